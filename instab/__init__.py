@@ -1,0 +1,23 @@
+"""instab: vibration and parametric (Floquet) instabilities of planetary gears.
+
+The generic layer (:mod:`instab.system`, :mod:`instab.modal`, :mod:`instab.perturbation`,
+:mod:`instab.floquet`, :mod:`instab.chart`) knows nothing about gears; the gear layer
+(:mod:`instab.gears`) builds :class:`PeriodicSystem` objects. Importing instab changes no global state
+(matplotlib is imported only by :mod:`instab.plot`).
+"""
+
+from .errors import AccuracyWarning, InstabError, ModelError, SystemDefinitionError
+from .floquet import FloquetResult, Magnus, MpmathMagnus, PiecewiseExact, Reference, monodromy
+from .modal import Modes, ModeTrack, mac_matrix, modes, track_modes
+from .perturbation import Tongue, TongueTable, tongues
+from .system import PeriodicSystem, PiecewiseSystem, mathieu_system, random_gyroscopic_system
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "PeriodicSystem", "PiecewiseSystem", "mathieu_system", "random_gyroscopic_system",
+    "Modes", "ModeTrack", "modes", "mac_matrix", "track_modes",
+    "Tongue", "TongueTable", "tongues",
+    "monodromy", "FloquetResult", "Magnus", "PiecewiseExact", "Reference", "MpmathMagnus",
+    "InstabError", "SystemDefinitionError", "ModelError", "AccuracyWarning",
+]

@@ -1,0 +1,8 @@
+"""Floquet analysis: monodromy matrices, multipliers and their self-checks."""
+
+from .methods import Magnus, MpmathMagnus, PiecewiseExact, Reference, StateScaling
+from .monodromy import monodromy
+from .result import FloquetResult
+
+__all__ = ["monodromy", "FloquetResult", "Magnus", "PiecewiseExact", "Reference", "MpmathMagnus",
+           "StateScaling"]

@@ -1,0 +1,293 @@
+"""Interchangeable monodromy methods behind one interface.
+
+Every method integrates ``x' = J(t) x`` over one period ``T = 2 pi / omega_m`` from ``x(0) = I`` for a
+batch of points and returns the monodromy matrices ``Phi(T)`` in the *scaled* state
+``x~ = S x`` (``S`` diagonal, see :class:`StateScaling`), so that stiffnesses spanning many decades do not
+spoil the eigenvalues of ``Phi``.
+
+* :class:`Magnus` -- Gauss-Legendre Magnus exponential integrator of order 4 or 6 (Blanes, Casas & Ros,
+  BIT 40 (2000) 434; Iserles et al., Acta Numerica 9 (2000) 215), for Fourier-series stiffness.
+* :class:`PiecewiseExact` -- exact product of matrix exponentials, for piecewise-constant stiffness.
+* :class:`Reference` -- ``scipy.integrate.solve_ivp`` (DOP853 or Radau) at tight tolerance.
+* :class:`MpmathMagnus` -- order-6 Magnus in mpmath extended precision with Richardson extrapolation
+  (spot checks of small systems).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.integrate import solve_ivp
+
+from ..system import PeriodicSystem, PiecewiseSystem
+
+__all__ = ["StateScaling", "Magnus", "PiecewiseExact", "Reference", "MpmathMagnus", "default_method"]
+
+
+class StateScaling:
+    """Diagonal scaling ``x~ = S x`` with ``S = diag(sqrt(k_ii), sqrt(m_ii))`` (energy-like units).
+
+    Also holds the scaled mean matrix ``J0~`` and the scaled harmonic matrices ``J_L~`` so that
+    ``J~(t) = J0~ + eps * sum_L 2 Re(J_L~ e^{j L omega_m t})`` for a :class:`PeriodicSystem`.
+    """
+
+    def __init__(self, system):
+        n = system.n_dof
+        kd = np.abs(np.diag(system.K0)).copy()
+        md = np.diag(system.M)
+        fallback = np.median(kd[kd > 0]) if np.any(kd > 0) else 1.0
+        kd[kd <= 0] = fallback
+        self.s = np.concatenate([np.sqrt(kd), np.sqrt(md)])
+        self.n = n
+        sc = self.s[:, None] / self.s[None, :]
+        self.J0 = system.mean_state_matrix() * sc
+        self.JL = ()
+        if isinstance(system, PeriodicSystem):
+            Minv = np.linalg.inv(system.M)
+            out = []
+            for KL in system.harmonics:
+                J = np.zeros((2 * n, 2 * n), dtype=complex)
+                J[n:, :n] = -Minv @ KL
+                out.append(J * sc)
+            self.JL = tuple(out)
+        if isinstance(system, PiecewiseSystem):
+            Minv = np.linalg.inv(system.M)
+            out = []
+            for dK in system.deviations:
+                J = np.zeros((2 * n, 2 * n))
+                J[n:, :n] = -Minv @ dK
+                out.append(J * sc)
+            self.Jdev = tuple(out)
+
+    def fluctuation(self, phase: np.ndarray) -> np.ndarray:
+        """``D(phase) = sum_L 2 Re(J_L~ e^{j L phase})``, shape ``phase.shape + (2n, 2n)``."""
+        phase = np.asarray(phase, dtype=float)
+        D = np.zeros(phase.shape + self.J0.shape)
+        for L, JL in enumerate(self.JL, start=1):
+            D += 2.0 * (JL * np.exp(1j * L * phase)[..., None, None]).real
+        return D
+
+    def unscale(self, Phi: np.ndarray) -> np.ndarray:
+        """Monodromy in the original state x = [q; q']."""
+        return Phi * (self.s[None, :] / self.s[:, None])
+
+    def spectral_bound(self) -> float:
+        """Largest |eigenvalue| of the mean state matrix (sets the step size)."""
+        return float(np.max(np.abs(np.linalg.eigvals(self.J0)), initial=0.0))
+
+
+def _comm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a @ b - b @ a
+
+
+@dataclass(frozen=True)
+class Magnus:
+    """Gauss-Legendre Magnus exponential integrator (orders 4 and 6).
+
+    Parameters
+    ----------
+    order : {4, 6}
+    steps : int or None
+        Steps per period. ``None`` picks ``max(min_steps, ceil(rho * T / h_rho))`` with ``rho`` the spectral
+        radius of the mean state matrix, so the step resolves the fastest retained mode.
+    h_rho : float
+        Target ``rho * h`` when ``steps`` is None (0.5 gives about 1e-10 relative error at order 6).
+    min_steps : int
+        Lower bound on the steps per period (resolves the harmonics of the excitation).
+    """
+
+    order: int = 6
+    steps: int | None = None
+    h_rho: float = 0.5
+    min_steps: int = 32
+
+    def __post_init__(self):
+        if self.order not in (4, 6):
+            raise ValueError(f"Magnus order must be 4 or 6; got {self.order}")
+        if self.steps is not None and self.steps < 1:
+            raise ValueError(f"steps must be a positive integer; got {self.steps}")
+
+    @property
+    def name(self) -> str:
+        return f"magnus{self.order}(steps={self.steps or 'auto'}, h_rho={self.h_rho:g})"
+
+    def n_steps(self, scaling: StateScaling, omega_m: np.ndarray, n_harmonics: int) -> int:
+        if self.steps is not None:
+            return int(self.steps)
+        T = 2 * np.pi / float(np.min(omega_m))
+        return max(self.min_steps, 8 * max(n_harmonics, 1), math.ceil(scaling.spectral_bound() * T / self.h_rho))
+
+    def compute(self, system: PeriodicSystem, omega_m: np.ndarray, eps: np.ndarray, scaling: StateScaling):
+        if not isinstance(system, PeriodicSystem):
+            raise TypeError("Magnus needs a PeriodicSystem (Fourier-series stiffness); use PiecewiseExact "
+                            "for a PiecewiseSystem")
+        S = self.n_steps(scaling, omega_m, system.n_harmonics)
+        if self.order == 4:
+            nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
+        else:
+            nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
+        dphase = 2 * np.pi / S
+        h = (dphase / omega_m)[:, None, None]
+        e = eps[:, None, None]
+        J0 = scaling.J0
+        Phi = np.broadcast_to(np.eye(J0.shape[0]), (omega_m.size,) + J0.shape).copy()
+        for i in range(S):
+            D = scaling.fluctuation((i + nodes) * dphase)
+            A = [h * (J0 + e * D[k]) for k in range(nodes.size)]
+            if self.order == 4:
+                Om = 0.5 * (A[0] + A[1]) + (np.sqrt(3) / 12) * _comm(A[1], A[0])
+            else:
+                # Blanes, Casas & Ros (2000), order 6 with three Gauss-Legendre nodes
+                a1 = A[1]
+                a2 = (np.sqrt(15) / 3) * (A[2] - A[0])
+                a3 = (10 / 3) * (A[2] - 2 * A[1] + A[0])
+                C1 = _comm(a1, a2)
+                C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
+                Om = a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
+            Phi = sla.expm(Om) @ Phi
+        return Phi, {"steps": S, "expm": S * omega_m.size}
+
+
+@dataclass(frozen=True)
+class PiecewiseExact:
+    """Exact monodromy of a piecewise-constant system: ``Phi = prod_i expm(J_i d_i T)`` (later intervals left)."""
+
+    @property
+    def name(self) -> str:
+        return "piecewise-exact"
+
+    def compute(self, system: PiecewiseSystem, omega_m, eps, scaling: StateScaling):
+        if not isinstance(system, PiecewiseSystem):
+            raise TypeError("PiecewiseExact needs a PiecewiseSystem")
+        T = (2 * np.pi / omega_m)[:, None, None]
+        e = eps[:, None, None]
+        Phi = np.broadcast_to(np.eye(scaling.J0.shape[0]), (omega_m.size,) + scaling.J0.shape).copy()
+        for d, Jd in zip(system.durations, scaling.Jdev):
+            Phi = sla.expm((scaling.J0 + e * Jd) * (d * T)) @ Phi
+        return Phi, {"expm": system.n_segments * omega_m.size}
+
+
+def _rhs_matrix(system, scaling: StateScaling, omega_m: float, eps: float):
+    """J~(t) as a function of time for one point (both system variants)."""
+    if isinstance(system, PiecewiseSystem):
+        edges = np.cumsum(system.durations)
+        T = 2 * np.pi / omega_m
+
+        def J(t):
+            i = min(int(np.searchsorted(edges, (t / T) % 1.0, side="right")), system.n_segments - 1)
+            return scaling.J0 + eps * scaling.Jdev[i]
+
+        breaks = np.concatenate([[0.0], edges]) * T
+        return J, breaks
+    return (lambda t: scaling.J0 + eps * scaling.fluctuation(omega_m * t)), np.array([0.0, 2 * np.pi / omega_m])
+
+
+@dataclass(frozen=True)
+class Reference:
+    """``scipy.integrate.solve_ivp`` on the matrix ODE ``Phi' = J(t) Phi``, one point at a time.
+
+    Piecewise-constant systems are integrated interval by interval (no step across a jump).
+    """
+
+    integrator: str = "DOP853"
+    rtol: float = 1e-11
+    atol: float = 1e-13
+
+    @property
+    def name(self) -> str:
+        return f"solve_ivp({self.integrator}, rtol={self.rtol:g}, atol={self.atol:g})"
+
+    def compute(self, system, omega_m, eps, scaling: StateScaling):
+        m = scaling.J0.shape[0]
+        out = np.empty((omega_m.size, m, m))
+        nfev = 0
+        for p in range(omega_m.size):
+            J, breaks = _rhs_matrix(system, scaling, float(omega_m[p]), float(eps[p]))
+            y = np.eye(m).ravel()
+            for t0, t1 in zip(breaks[:-1], breaks[1:]):
+                tm = 0.5 * (t0 + t1)
+                if isinstance(system, PiecewiseSystem):
+                    Jc = J(tm)
+                    f = (lambda t, y, Jc=Jc: (Jc @ y.reshape(m, m)).ravel())
+                    jac = (lambda t, y, Jc=Jc: np.kron(Jc, np.eye(m)))
+                else:
+                    f = (lambda t, y: (J(t) @ y.reshape(m, m)).ravel())
+                    jac = (lambda t, y: np.kron(J(t), np.eye(m)))
+                kw = {"jac": jac} if self.integrator in ("Radau", "BDF", "LSODA") else {}
+                sol = solve_ivp(f, (t0, t1), y, method=self.integrator, rtol=self.rtol, atol=self.atol, **kw)
+                if not sol.success:
+                    raise RuntimeError(f"solve_ivp failed at omega_m={omega_m[p]:g}, eps={eps[p]:g}: "
+                                       f"{sol.message}")
+                y = sol.y[:, -1]
+                nfev += sol.nfev
+            out[p] = y.reshape(m, m)
+        return out, {"nfev": nfev}
+
+
+@dataclass(frozen=True)
+class MpmathMagnus:
+    """Order-6 Magnus in mpmath at ``dps`` digits, Richardson-extrapolated from ``steps`` and ``2 steps``.
+
+    For spot checks of small systems (each step is an mpmath ``expm``); the returned ``cost`` holds the
+    extrapolation error estimate ``richardson``.
+    """
+
+    dps: int = 30
+    steps: int = 200
+
+    @property
+    def name(self) -> str:
+        return f"mpmath-magnus6(dps={self.dps}, steps={self.steps}, richardson)"
+
+    def compute(self, system, omega_m, eps, scaling: StateScaling):
+        import mpmath as mp
+
+        if not isinstance(system, PeriodicSystem):
+            raise TypeError("MpmathMagnus needs a PeriodicSystem")
+        m = scaling.J0.shape[0]
+        out = np.empty((omega_m.size, m, m))
+        errs = []
+        with mp.workdps(self.dps):
+            J0 = mp.matrix(scaling.J0.tolist())
+            JL = [(mp.matrix(J.real.tolist()), mp.matrix(J.imag.tolist())) for J in scaling.JL]
+            for p in range(omega_m.size):
+                w, e = mp.mpf(float(omega_m[p])), mp.mpf(float(eps[p]))
+                P1 = self._magnus6(J0, JL, w, e, self.steps, mp)
+                P2 = self._magnus6(J0, JL, w, e, 2 * self.steps, mp)
+                P = P2 + (P2 - P1) / 63
+                errs.append(float(mp.mnorm(P2 - P1, 1) / 63))
+                out[p] = np.array(P.tolist(), dtype=float)
+        return out, {"steps": 3 * self.steps * omega_m.size, "richardson": max(errs)}
+
+    @staticmethod
+    def _magnus6(J0, JL, w, e, S, mp):
+        nodes = [mp.mpf(1) / 2 - mp.sqrt(15) / 10, mp.mpf(1) / 2, mp.mpf(1) / 2 + mp.sqrt(15) / 10]
+        dph = 2 * mp.pi / S
+        h = dph / w
+
+        def A(ph):
+            D = J0 * 1
+            for L, (Jr, Ji) in enumerate(JL, start=1):
+                D += 2 * e * (Jr * mp.cos(L * ph) - Ji * mp.sin(L * ph))
+            return h * D
+
+        def comm(a, b):
+            return a * b - b * a
+
+        Phi = mp.eye(J0.rows)
+        for i in range(S):
+            A0, A1, A2 = (A((i + c) * dph) for c in nodes)
+            a1, a2, a3 = A1, (mp.sqrt(15) / 3) * (A2 - A0), (mp.mpf(10) / 3) * (A2 - 2 * A1 + A0)
+            C1 = comm(a1, a2)
+            C2 = -comm(a1, 2 * a3 + C1) / 60
+            Om = a1 + a3 / 12 + comm(-20 * a1 - a3 + C1, a2 + C2) / 240
+            Phi = mp.expm(Om) * Phi
+        return Phi
+
+
+def default_method(system):
+    """The fast method suited to the system's kind of stiffness variation."""
+    return PiecewiseExact() if isinstance(system, PiecewiseSystem) else Magnus()

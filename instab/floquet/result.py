@@ -1,0 +1,69 @@
+"""The result object of a monodromy computation."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["FloquetResult"]
+
+
+@dataclass(frozen=True, eq=False)
+class FloquetResult:
+    """Floquet multipliers of one or many (omega_m, eps) points; sweep axes first, multiplier axis last.
+
+    Attributes
+    ----------
+    omega_m, eps : arrays of the sweep shape
+        Mesh (fundamental) frequency in rad/s and fluctuation amplitude of each point.
+    multipliers : (..., 2n) complex
+        Eigenvalues of the monodromy matrix, sorted by decreasing modulus.
+    monodromy : (..., 2n, 2n) float or None
+        The monodromy matrix in the state x = [q; q'] (kept when requested).
+    liouville_defect : (...,) float
+        ``|det(Phi) / exp(-T tr(M^-1 C)) - 1|`` (Liouville's formula; exact value 0).
+    symplectic_defect : (...,) float or None
+        ``|Phi^T S Phi - S| / |S|`` with ``S = [[G, M], [-M, 0]]``, the bilinear form an undamped
+        gyroscopic system conserves (exact value 0); None for damped systems.
+    method : str
+        Name and settings of the monodromy method.
+    cost : dict
+        Work done: steps or function evaluations, matrix exponentials, wall time in seconds.
+    """
+
+    omega_m: np.ndarray
+    eps: np.ndarray
+    multipliers: np.ndarray
+    liouville_defect: np.ndarray
+    symplectic_defect: np.ndarray | None
+    method: str
+    cost: dict = field(default_factory=dict)
+    monodromy: np.ndarray | None = None
+    step_error: np.ndarray | None = None
+
+    @property
+    def period(self) -> np.ndarray:
+        return 2 * np.pi / self.omega_m
+
+    @property
+    def spectral_radius(self) -> np.ndarray:
+        return np.abs(self.multipliers[..., 0])
+
+    @property
+    def exponents(self) -> np.ndarray:
+        """Floquet exponents ``log(mu) / T`` (complex; real part = growth rate per unit time, 1/s)."""
+        return np.log(self.multipliers) / self.period[..., None]
+
+    @property
+    def growth_rate(self) -> np.ndarray:
+        """Largest growth rate ``log(spectral radius) / T`` in 1/s (> 0 means unstable)."""
+        return np.log(self.spectral_radius) / self.period
+
+    def unstable(self, tol: float = 1e-7) -> np.ndarray:
+        """Points whose spectral radius exceeds ``1 + tol`` (tol above the integration error)."""
+        return self.spectral_radius > 1.0 + tol
+
+    @property
+    def shape(self) -> tuple:
+        return self.omega_m.shape
