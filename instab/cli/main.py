@@ -1,0 +1,41 @@
+"""``instab`` entry point. Each module ``instab.cli.<name>`` with a ``register(subparsers)`` function
+adds one subcommand; ``register`` sets ``func`` on its parser to the function that runs it."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+
+import instab.cli as _pkg
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="instab", description="Planetary-gear modes and parametric instabilities")
+    parser.add_argument("--version", action="version", version=f"instab {importlib.import_module('instab').__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for info in sorted(pkgutil.iter_modules(_pkg.__path__), key=lambda i: i.name):
+        if info.name in ("main",) or info.name.startswith("_"):
+            continue
+        mod = importlib.import_module(f"instab.cli.{info.name}")
+        if hasattr(mod, "register"):
+            mod.register(sub)
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except (ValueError, FileNotFoundError) as exc:  # invalid input: message names parameter, value, rule
+        print(f"instab {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

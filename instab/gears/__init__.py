@@ -1,0 +1,1 @@
+"""Gear layer: builds :class:`~instab.system.PeriodicSystem` objects for planetary gear models."""
