@@ -2,7 +2,7 @@
 
 from .methods import Magnus, MpmathMagnus, PiecewiseExact, Reference, StateScaling
 from .monodromy import monodromy
-from .result import FloquetResult
+from .result import FloquetResult, multiplier_distance
 
 __all__ = ["monodromy", "FloquetResult", "Magnus", "PiecewiseExact", "Reference", "MpmathMagnus",
-           "StateScaling"]
+           "StateScaling", "multiplier_distance"]

@@ -44,6 +44,16 @@ class StateScaling:
         self.n = n
         sc = self.s[:, None] / self.s[None, :]
         self.J0 = system.mean_state_matrix() * sc
+        Lc = np.linalg.cholesky(system.M)
+
+        def mass_normalized_norm(K):
+            X = np.linalg.solve(Lc, np.linalg.solve(Lc, K).conj().T).conj().T
+            return float(np.linalg.norm(X, 2))
+
+        if isinstance(system, PeriodicSystem):
+            self.fluctuation_norm = 2.0 * sum(mass_normalized_norm(KL) for KL in system.harmonics)
+        else:
+            self.fluctuation_norm = max(mass_normalized_norm(dK) for dK in system.deviations)
         self.JL = ()
         if isinstance(system, PeriodicSystem):
             Minv = np.linalg.inv(system.M)
@@ -74,9 +84,18 @@ class StateScaling:
         """Monodromy in the original state x = [q; q']."""
         return Phi * (self.s[None, :] / self.s[:, None])
 
-    def spectral_bound(self) -> float:
-        """Largest |eigenvalue| of the mean state matrix (sets the step size)."""
-        return float(np.max(np.abs(np.linalg.eigvals(self.J0)), initial=0.0))
+    def spectral_bound(self, eps=0.0) -> float:
+        """Estimate of the largest |eigenvalue| of ``J(t)`` over the period at amplitude ``eps`` (sets the step).
+
+        ``rho0`` is the spectral radius of the mean state matrix. The fluctuation adds at most
+        ``eps * kappa`` to the eigenvalues of ``M^-1/2 K(t) M^-1/2`` (Weyl's inequality), with
+        ``kappa = 2 sum_L |M^-1/2 K_L M^-1/2|_2`` (``max_L |M^-1/2 dK_i M^-1/2|_2`` for piecewise
+        stiffness), and the frequencies are square roots of those eigenvalues, hence
+        ``sqrt(rho0^2 + eps * kappa)``. Exact for an undamped non-gyroscopic system at eps = 0.
+        """
+        rho0 = float(np.max(np.abs(np.linalg.eigvals(self.J0)), initial=0.0))
+        eps = float(np.max(np.asarray(eps, dtype=float), initial=0.0))
+        return float(np.sqrt(rho0**2 + eps * self.fluctuation_norm))
 
 
 def _comm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -114,17 +133,22 @@ class Magnus:
     def name(self) -> str:
         return f"magnus{self.order}(steps={self.steps or 'auto'}, h_rho={self.h_rho:g})"
 
-    def n_steps(self, scaling: StateScaling, omega_m: np.ndarray, n_harmonics: int) -> int:
+    def n_steps(self, scaling: StateScaling, omega_m: np.ndarray, n_harmonics: int, eps=0.0) -> int:
+        """Steps per period: ``steps`` if given, else ``ceil(rho * T / h_rho)`` over the batch's longest period.
+
+        ``rho`` is :meth:`StateScaling.spectral_bound` at the batch's largest ``eps``.
+        """
         if self.steps is not None:
             return int(self.steps)
         T = 2 * np.pi / float(np.min(omega_m))
-        return max(self.min_steps, 8 * max(n_harmonics, 1), math.ceil(scaling.spectral_bound() * T / self.h_rho))
+        return max(self.min_steps, 8 * max(n_harmonics, 1),
+                   math.ceil(scaling.spectral_bound(eps) * T / self.h_rho))
 
     def compute(self, system: PeriodicSystem, omega_m: np.ndarray, eps: np.ndarray, scaling: StateScaling):
         if not isinstance(system, PeriodicSystem):
             raise TypeError("Magnus needs a PeriodicSystem (Fourier-series stiffness); use PiecewiseExact "
                             "for a PiecewiseSystem")
-        S = self.n_steps(scaling, omega_m, system.n_harmonics)
+        S = self.n_steps(scaling, omega_m, system.n_harmonics, eps)
         if self.order == 4:
             nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
         else:

@@ -85,7 +85,7 @@ def monodromy(system, omega_m, eps, method=None, keep_matrix: bool = False,
 
         if not isinstance(method, Magnus):
             raise ValueError("step_check applies to the fixed-step Magnus method only")
-        S = method.n_steps(scaling, w, system.n_harmonics)
+        S = method.n_steps(scaling, w, system.n_harmonics, e)
         fine = Magnus(order=method.order, steps=2 * S)
         Phi2, _ = fine.compute(system, w, e, scaling)
         mu2 = _sorted_eigvals(Phi2)

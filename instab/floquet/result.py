@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 
-__all__ = ["FloquetResult"]
+__all__ = ["FloquetResult", "multiplier_distance"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,3 +68,35 @@ class FloquetResult:
     @property
     def shape(self) -> tuple:
         return self.omega_m.shape
+
+
+def multiplier_distance(mu_a, mu_b) -> np.ndarray:
+    """Largest distance between two sets of multipliers after pairing them optimally.
+
+    Multipliers sorted by modulus are not comparable element by element when several share a modulus
+    (a stable undamped system has all of them on the unit circle), so the two sets are paired by the
+    assignment that minimizes the summed distance (Hungarian algorithm) and the largest pair distance
+    is returned.
+
+    Parameters
+    ----------
+    mu_a, mu_b : (..., m) complex
+        Multipliers of the same points (e.g. ``FloquetResult.multipliers`` of two methods); the
+        sweep axes broadcast.
+
+    Returns
+    -------
+    (...,) float
+        ``max_i |mu_a[i] - mu_b[p(i)]|`` for the optimal pairing ``p`` at each point.
+    """
+    a, b = np.broadcast_arrays(np.asarray(mu_a, dtype=complex), np.asarray(mu_b, dtype=complex))
+    if a.shape[-1:] == ():
+        raise ValueError("multiplier_distance needs arrays with a multiplier axis (last axis)")
+    flat_a = a.reshape(-1, a.shape[-1])
+    flat_b = b.reshape(-1, b.shape[-1])
+    out = np.empty(flat_a.shape[0])
+    for p, (x, y) in enumerate(zip(flat_a, flat_b)):
+        d = np.abs(x[:, None] - y[None, :])
+        rows, cols = linear_sum_assignment(d)
+        out[p] = d[rows, cols].max()
+    return out.reshape(a.shape[:-1])
