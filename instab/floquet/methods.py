@@ -84,8 +84,8 @@ class StateScaling:
         """Monodromy in the original state x = [q; q']."""
         return Phi * (self.s[None, :] / self.s[:, None])
 
-    def spectral_bound(self, eps=0.0) -> float:
-        """Estimate of the largest |eigenvalue| of ``J(t)`` over the period at amplitude ``eps`` (sets the step).
+    def spectral_bound(self, eps=0.0):
+        """Estimate of the largest |eigenvalue| of ``J(t)`` over the period at amplitude(s) ``eps`` (sets the step).
 
         ``rho0`` is the spectral radius of the mean state matrix. The fluctuation adds at most
         ``eps * kappa`` to the eigenvalues of ``M^-1/2 K(t) M^-1/2`` (Weyl's inequality), with
@@ -93,9 +93,10 @@ class StateScaling:
         stiffness), and the frequencies are square roots of those eigenvalues, hence
         ``sqrt(rho0^2 + eps * kappa)``. Exact for an undamped non-gyroscopic system at eps = 0.
         """
-        rho0 = float(np.max(np.abs(np.linalg.eigvals(self.J0)), initial=0.0))
-        eps = float(np.max(np.asarray(eps, dtype=float), initial=0.0))
-        return float(np.sqrt(rho0**2 + eps * self.fluctuation_norm))
+        rho0 = self.__dict__.get("_rho0")
+        if rho0 is None:
+            rho0 = self._rho0 = float(np.max(np.abs(np.linalg.eigvals(self.J0)), initial=0.0))
+        return np.sqrt(rho0**2 + np.asarray(eps, dtype=float) * self.fluctuation_norm)
 
 
 def _comm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -110,8 +111,8 @@ class Magnus:
     ----------
     order : {4, 6}
     steps : int or None
-        Steps per period. ``None`` picks ``max(min_steps, ceil(rho * T / h_rho))`` with ``rho`` the spectral
-        radius of the mean state matrix, so the step resolves the fastest retained mode.
+        Steps per period. ``None`` picks about ``rho * T / h_rho`` per point (see :meth:`n_steps`), with ``rho``
+        an estimate of the spectral radius of ``J(t)``, so the step resolves the fastest retained mode.
     h_rho : float
         Target ``rho * h`` when ``steps`` is None (0.5 gives about 1e-10 relative error at order 6).
     min_steps : int
@@ -133,22 +134,37 @@ class Magnus:
     def name(self) -> str:
         return f"magnus{self.order}(steps={self.steps or 'auto'}, h_rho={self.h_rho:g})"
 
-    def n_steps(self, scaling: StateScaling, omega_m: np.ndarray, n_harmonics: int, eps=0.0) -> int:
-        """Steps per period: ``steps`` if given, else ``ceil(rho * T / h_rho)`` over the batch's longest period.
+    def n_steps(self, scaling: StateScaling, omega_m: np.ndarray, n_harmonics: int, eps=0.0) -> np.ndarray:
+        """Steps per period of each point, an int array of ``omega_m``'s shape.
 
-        ``rho`` is :meth:`StateScaling.spectral_bound` at the batch's largest ``eps``.
+        ``steps`` if given; otherwise the need ``max(min_steps, 8 H, rho T / h_rho)`` with
+        ``T = 2 pi / omega_m`` and ``rho`` = :meth:`StateScaling.spectral_bound` at the point's ``eps``,
+        rounded up to the ladder ``{8, 10, 12, 14} x 2^j`` (at most 25 % above the need, a few distinct
+        counts per batch). A point's step count depends on its own ``(omega_m, eps)`` only, so its
+        multipliers do not depend on how points are batched or chunked.
         """
+        omega_m = np.asarray(omega_m, dtype=float)
         if self.steps is not None:
-            return int(self.steps)
-        T = 2 * np.pi / float(np.min(omega_m))
-        return max(self.min_steps, 8 * max(n_harmonics, 1),
-                   math.ceil(scaling.spectral_bound(eps) * T / self.h_rho))
+            return np.full(omega_m.shape, int(self.steps))
+        need = np.maximum(scaling.spectral_bound(eps) * (2 * np.pi / omega_m) / self.h_rho,
+                          max(self.min_steps, 8 * max(n_harmonics, 1)))
+        return _step_ladder(need)
 
-    def compute(self, system: PeriodicSystem, omega_m: np.ndarray, eps: np.ndarray, scaling: StateScaling):
+    def compute(self, system: PeriodicSystem, omega_m: np.ndarray, eps: np.ndarray, scaling: StateScaling,
+                steps=None):
+        """Monodromy of each point; ``steps`` (per-point int array) overrides :meth:`n_steps`."""
         if not isinstance(system, PeriodicSystem):
             raise TypeError("Magnus needs a PeriodicSystem (Fourier-series stiffness); use PiecewiseExact "
                             "for a PiecewiseSystem")
-        S = self.n_steps(scaling, omega_m, system.n_harmonics, eps)
+        S = self.n_steps(scaling, omega_m, system.n_harmonics, eps) if steps is None else np.asarray(steps)
+        Phi = np.empty((omega_m.size,) + scaling.J0.shape)
+        for count in np.unique(S):
+            idx = np.flatnonzero(S == count)
+            Phi[idx] = self._product(scaling, omega_m[idx], eps[idx], int(count))
+        return Phi, {"steps": int(S.max(initial=0)), "expm": int(S.sum())}
+
+    def _product(self, scaling: StateScaling, omega_m: np.ndarray, eps: np.ndarray, S: int) -> np.ndarray:
+        """Product of ``S`` Magnus exponentials over one period for points sharing the step count."""
         if self.order == 4:
             nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
         else:
@@ -162,6 +178,7 @@ class Magnus:
             D = scaling.fluctuation((i + nodes) * dphase)
             A = [h * (J0 + e * D[k]) for k in range(nodes.size)]
             if self.order == 4:
+                # Iserles & Norsett (1999) / Blanes, Casas & Ros (2000), two Gauss-Legendre nodes
                 Om = 0.5 * (A[0] + A[1]) + (np.sqrt(3) / 12) * _comm(A[1], A[0])
             else:
                 # Blanes, Casas & Ros (2000), order 6 with three Gauss-Legendre nodes
@@ -172,7 +189,14 @@ class Magnus:
                 C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
                 Om = a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
             Phi = sla.expm(Om) @ Phi
-        return Phi, {"steps": S, "expm": S * omega_m.size}
+        return Phi
+
+
+def _step_ladder(need) -> np.ndarray:
+    """Smallest ``m * 2^j >= need`` with ``m`` in {8, 10, 12, 14} (int array)."""
+    need = np.maximum(np.ceil(np.asarray(need, dtype=float)), 8.0)
+    base = 2.0 ** np.floor(np.log2(need / 8.0))
+    return (2.0 * np.ceil(need / (2.0 * base)) * base).astype(int)
 
 
 @dataclass(frozen=True)

@@ -86,8 +86,7 @@ def monodromy(system, omega_m, eps, method=None, keep_matrix: bool = False,
         if not isinstance(method, Magnus):
             raise ValueError("step_check applies to the fixed-step Magnus method only")
         S = method.n_steps(scaling, w, system.n_harmonics, e)
-        fine = Magnus(order=method.order, steps=2 * S)
-        Phi2, _ = fine.compute(system, w, e, scaling)
+        Phi2, _ = method.compute(system, w, e, scaling, steps=2 * S)
         mu2 = _sorted_eigvals(Phi2)
         step_error = np.max(np.abs(mu2 - mu), axis=-1).reshape(shape)
     cost["seconds"] = time.perf_counter() - t0
