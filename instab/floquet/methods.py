@@ -15,7 +15,6 @@ spoil the eigenvalues of ``Phi``.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np

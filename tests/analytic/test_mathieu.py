@@ -83,7 +83,7 @@ def test_mathieu_system_convention():
         return float(np.trace(monodromy(sys, w_m, eps, keep_matrix=True).monodromy)) + 2.0
 
     for curve in (mathieu_a, mathieu_b):
-        a_star = brentq(lambda a: a - curve(1, a * eps), 0.3, 3.0, xtol=1e-14)
+        a_star = brentq(lambda a, c=curve: a - c(1, a * eps), 0.3, 3.0, xtol=1e-14)
         w_exact = 2 * w0 / np.sqrt(a_star)
         # the tongue spans 2 w0 (1 +- eps/2) to first order; bracket each side from the centre
         side = 1.0 if w_exact > 2 * w0 else -1.0
