@@ -1,0 +1,368 @@
+"""Stability charts over an (eps, omega_m) grid, every unstable point labelled by its tongue.
+
+Per point the monodromy (batched Magnus by default) gives the spectral radius and the growth rate
+``log(rho) / T`` (1/s). The growing Floquet eigenvector (of the largest multiplier) is expanded in the
+modes of the mean system with the A-inner product of Wang & Parker 2021 Eq. (34): for the state
+``x = [q; q']`` and ``phi_k = [j w_k u_k; u_k]`` (velocity first), ``A = diag(M, K0)``,
+
+    c_k^+ = phi_k^H A [q'; q],     c_k^- = conj(phi_k)^H A [q'; q],     p_k = |c_k^+|^2 + |c_k^-|^2,
+
+normalized to ``sum_k p_k = 1`` over the elastic modes (rigid-body modes have ``A``-norm 0 and carry
+no label information). The two modes of largest participation, l and k, and the harmonic
+``L = round((w_l +- w_k) / w_m)`` identify the tongue in the multiple-scales table
+(:func:`instab.perturbation.tongues`; physics.md §5). Inside a first-order sum tongue the Floquet
+solution is ``a_l phi_l e^{j w_l t} + conj(a_k phi_k) e^{-j w_k t}`` with ``|a_l|^2 / |a_k|^2 = w_l / w_k``
+(from the amplitude equations of physics.md §5 step 5), which is what the pair test below expects.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .floquet import monodromy
+from .floquet.methods import StateScaling
+from .modal import Modes, modes as compute_modes
+from .perturbation import TongueTable, tongues as compute_tongues
+from .sweep import DEFAULT_CHUNK_SIZE, run_points
+from .system import PiecewiseSystem
+
+__all__ = ["StabilityChart", "stability_chart", "ModalProjector", "read_chart_csv", "UNSTABLE_TOL"]
+
+#: Harmonics of the Fourier equivalent used to label the tongues of a :class:`PiecewiseSystem`.
+PIECEWISE_HARMONICS = 8
+
+#: Floor of the instability threshold on ``spectral_radius - 1``.
+UNSTABLE_TOL = 1e-7
+
+#: A labelled point farther than this many first-order half-widths from its tongue centre is flagged.
+_MAX_SCORE = 3.0
+
+
+@dataclass(frozen=True, eq=False)
+class ModalProjector:
+    """Rows that give the A-inner products of a state ``x = [q; q']`` with ``phi_k`` and ``conj(phi_k)``.
+
+    Attributes
+    ----------
+    index : (r,) int
+        Indices (in the :class:`~instab.modal.Modes` list) of the elastic modes used.
+    omega : (r,) float
+        Their frequencies, rad/s.
+    rows : (2r, 2n) complex
+        ``rows[:r] @ x = phi_k^H A [q'; q]`` and ``rows[r:] @ x = conj(phi_k)^H A [q'; q]``.
+    """
+
+    index: np.ndarray
+    omega: np.ndarray
+    rows: np.ndarray
+
+    @classmethod
+    def from_modes(cls, system, md: Modes) -> "ModalProjector":
+        idx = np.flatnonzero(~md.rigid & (md.krein != 0))
+        U, w = md.shapes[:, idx], md.omega[idx]
+        # phi^H A [q'; q] = conj(j w u)^T M q' + conj(u)^T K0 q  (M, K0 symmetric)
+        plus = np.concatenate([(system.K0 @ U.conj()).T, (-1j * w[:, None]) * (system.M @ U.conj()).T], axis=1)
+        minus = np.concatenate([(system.K0 @ U).T, (1j * w[:, None]) * (system.M @ U).T], axis=1)
+        return cls(idx, w, np.concatenate([plus, minus], axis=0))
+
+    def participation(self, vectors: np.ndarray) -> np.ndarray:
+        """Normalized participations ``p_k`` of state vectors (..., 2n, m) -> (..., m, r)."""
+        c = np.abs(self.rows @ vectors) ** 2
+        r = self.index.size
+        p = np.swapaxes(c[..., :r, :] + c[..., r:, :], -1, -2)
+        return p / np.maximum(p.sum(axis=-1, keepdims=True), np.finfo(float).tiny)
+
+
+def floquet_eigen(system, omega_m, eps, method):
+    """Monodromy, multipliers and eigenvectors (state x = [q; q']) of a batch of points.
+
+    The eigenvectors are computed from the diagonally scaled monodromy (:class:`StateScaling`) and
+    mapped back, so that stiffnesses spanning decades do not spoil them.
+
+    Returns
+    -------
+    result : FloquetResult
+    mu : (P, 2n) complex
+        Multipliers (eig order).
+    vectors : (P, 2n, 2n) complex
+        Right eigenvectors in the original state, columns matching ``mu``.
+    """
+    res = monodromy(system, omega_m, eps, method=method, keep_matrix=True)
+    s = StateScaling(system).s
+    mu, Vs = np.linalg.eig(res.monodromy * (s[:, None] / s[None, :]))
+    return res, mu, Vs / s[:, None]
+
+
+def _chart_kernel(system, omega_m, eps, method, projector: ModalProjector):
+    """Sweep kernel: growth rate, spectral radius, defects and the dominant vector's top-2 modes."""
+    res, mu, V = floquet_eigen(system, omega_m, eps, method)
+    top = np.argmax(np.abs(mu), axis=-1)
+    v = np.take_along_axis(V, top[:, None, None], axis=-1)
+    p = projector.participation(v)[:, 0, :]
+    order = np.argsort(-p, axis=-1, kind="stable")[:, :2]
+    if order.shape[1] == 1:  # a single elastic mode
+        order = np.concatenate([order, order], axis=1)
+    symp = res.symplectic_defect if res.symplectic_defect is not None else np.full(omega_m.size, np.nan)
+    return {"growth_rate": res.growth_rate, "spectral_radius": res.spectral_radius,
+            "liouville": res.liouville_defect, "symplectic": symp,
+            "modes": projector.index[order], "share": np.take_along_axis(p, order, axis=-1),
+            "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+
+
+def _tongue_lookup(table: TongueTable) -> dict:
+    return {(min(t.l, t.k), max(t.l, t.k), t.harmonic, t.kind): i for i, t in enumerate(table)}
+
+
+def label_points(table: TongueTable, omega_m, eps, top_modes, top_share):
+    """Tongue index (into ``table``, -1 if none) and label of each point from its two dominant modes.
+
+    Candidates are ``2 w_l`` (l the dominant mode) and, when the second mode k carries at least a quarter
+    of the share a combination tongue gives it (``w_k / w_l`` relative to mode l), ``w_l + w_k`` and
+    ``|w_l - w_k|``, each at ``L = round(combination / w_m)``. The existing first-order tongue whose
+    centre is nearest in units of its half-width ``eps * half_width_per_eps`` wins; farther than 3
+    half-widths its label gets ``" (off first-order bounds)"`` (a tongue bent by O(eps^2) terms at large
+    eps). With no existing candidate the label names the modes and says ``(order >= 2)``: an instability
+    the first-order table does not have (products of harmonics, or a suppressed first-order tongue).
+    """
+    lookup = _tongue_lookup(table)
+    omega = table.modes.omega
+    omega_m, eps = np.asarray(omega_m, float).ravel(), np.asarray(eps, float).ravel()
+    top_modes = np.asarray(top_modes).reshape(-1, 2)
+    top_share = np.asarray(top_share).reshape(-1, 2)
+    index = np.full(omega_m.size, -1, dtype=int)
+    labels = np.empty(omega_m.size, dtype=object)
+    for p in range(omega_m.size):
+        l, k = (int(x) for x in top_modes[p])
+        wl, wk = omega[l], omega[k]
+        cands = [(l, l, "sum", 2 * wl)]
+        if k != l and top_share[p, 1] >= 0.25 * top_share[p, 0] * min(wk / wl, 1.0):
+            cands += [(l, k, "sum", wl + wk), (l, k, "difference", abs(wl - wk))]
+        best, best_score, fallback = -1, np.inf, None
+        for a, b, kind, comb in cands:
+            L = int(round(comb / omega_m[p]))
+            if fallback is None and kind == "sum" and (a != b or len(cands) == 1):
+                fallback = (a, b, max(L, 1))
+            i = lookup.get((min(a, b), max(a, b), L, kind))
+            if i is None or not table[i].exists:
+                continue
+            t = table[i]
+            score = abs(omega_m[p] - t.center) / max(eps[p] * t.half_width_per_eps, np.finfo(float).tiny)
+            if score < best_score:
+                best, best_score = i, score
+        if best >= 0:
+            index[p] = best
+            labels[p] = table[best].label + ("" if best_score <= _MAX_SCORE else " (off first-order bounds)")
+        else:
+            a, b, L = fallback if fallback is not None else (l, l, max(int(round(2 * wl / omega_m[p])), 1))
+            pair = f"2ω{a}" if a == b else f"ω{min(a, b)}+ω{max(a, b)}"
+            labels[p] = f"{pair}, L={L} (order >= 2)"
+    return index, labels
+
+
+@dataclass(frozen=True, eq=False)
+class StabilityChart:
+    """Stability map over an (eps, omega_m) grid. Grid arrays have shape ``(n_eps, n_omega)``.
+
+    Attributes
+    ----------
+    eps : (n_eps,) float
+        Fluctuation amplitudes (first sweep axis).
+    omega_m : (n_omega,) float
+        Mesh frequencies, rad/s (second sweep axis).
+    growth_rate : (n_eps, n_omega) float
+        Largest Floquet growth rate ``log(rho) / T``, 1/s.
+    spectral_radius : (n_eps, n_omega) float
+        Largest multiplier modulus.
+    unstable : (n_eps, n_omega) bool
+        ``spectral_radius > 1 + tolerance``.
+    tolerance : (n_eps, n_omega) float
+        Instability threshold per point: ``max(unstable_tol, sqrt(max(liouville, symplectic defect)))``.
+        The square root is the error of a multiplier at a collision (Jordan block) caused by a matrix
+        error of the size of the defect, so points at round-off distance from a boundary are not flagged.
+    tongue_index : (n_eps, n_omega) int
+        Index into ``tongues`` of the tongue each unstable point belongs to; -1 for stable points and for
+        instabilities not in the first-order table.
+    label : (n_eps, n_omega) str
+        Tongue label (``"ω3+ω5, L=1"``); ``""`` for stable points.
+    dominant_modes : (n_eps, n_omega, 2) int
+        The two modes of largest participation in the growing Floquet vector (indices of ``modes``).
+    participation : (n_eps, n_omega, 2) float
+        Their normalized participations.
+    liouville_defect, symplectic_defect : (n_eps, n_omega) float
+        Self-checks of the monodromy (symplectic is NaN for a damped system).
+    tongues : TongueTable
+        The multiple-scales table used for the labels (all harmonics, all mode pairs).
+    method : str
+        Name of the monodromy method.
+    cost : dict
+        ``points``, ``chunks``, ``expm`` (matrix exponentials) and ``seconds``.
+    system_name : str
+    """
+
+    eps: np.ndarray
+    omega_m: np.ndarray
+    growth_rate: np.ndarray
+    spectral_radius: np.ndarray
+    unstable: np.ndarray
+    tolerance: np.ndarray
+    tongue_index: np.ndarray
+    label: np.ndarray
+    dominant_modes: np.ndarray
+    participation: np.ndarray
+    liouville_defect: np.ndarray
+    symplectic_defect: np.ndarray
+    tongues: TongueTable = field(repr=False)
+    method: str = ""
+    cost: dict = field(default_factory=dict)
+    system_name: str = ""
+
+    @property
+    def shape(self) -> tuple:
+        return self.growth_rate.shape
+
+    @property
+    def max_liouville_defect(self) -> float:
+        return float(np.max(self.liouville_defect))
+
+    @property
+    def max_symplectic_defect(self) -> float:
+        """Largest symplectic defect (NaN for a damped system)."""
+        s = self.symplectic_defect
+        return float("nan") if np.all(np.isnan(s)) else float(np.nanmax(s))
+
+    def labels_present(self) -> list[str]:
+        """Distinct labels of the unstable points, ordered by their first omega_m."""
+        out: dict[str, float] = {}
+        for lab, w in zip(self.label[self.unstable], np.broadcast_to(self.omega_m, self.shape)[self.unstable]):
+            out[lab] = min(out.get(lab, np.inf), w)
+        return sorted(out, key=out.get)
+
+    def to_xarray(self):
+        """The chart as an ``xarray.Dataset`` (dims ``eps``, ``omega_m``); needs xarray (``io`` extra)."""
+        try:
+            import xarray as xr
+        except ImportError as exc:  # pragma: no cover - depends on the installation
+            raise ImportError("StabilityChart.to_xarray needs xarray; install the io extra: "
+                              "pip install 'instab[io]'") from exc
+        dims = ("eps", "omega_m")
+        data = {
+            "growth_rate": (dims, self.growth_rate, {"units": "1/s", "long_name": "largest Floquet growth rate"}),
+            "spectral_radius": (dims, self.spectral_radius, {"long_name": "largest multiplier modulus"}),
+            "unstable": (dims, self.unstable.astype(np.int8), {"long_name": "spectral_radius > 1 + tolerance"}),
+            "tolerance": (dims, self.tolerance),
+            "tongue_index": (dims, self.tongue_index, {"long_name": "index into the tongue table, -1: none"}),
+            "label": (dims, self.label.astype(str)),
+            "liouville_defect": (dims, self.liouville_defect),
+            "symplectic_defect": (dims, self.symplectic_defect),
+        }
+        attrs = {"system": self.system_name, "method": self.method,
+                 "max_liouville_defect": self.max_liouville_defect,
+                 "max_symplectic_defect": self.max_symplectic_defect,
+                 **{f"cost_{k}": v for k, v in self.cost.items()}}
+        return xr.Dataset(data, coords={"eps": ("eps", self.eps), "omega_m": ("omega_m", self.omega_m,
+                                                                            {"units": "rad/s"})}, attrs=attrs)
+
+    def to_netcdf(self, path) -> None:
+        """Write the :meth:`to_xarray` dataset with the h5netcdf engine (``io`` extra)."""
+        try:
+            import h5netcdf  # noqa: F401
+        except ImportError as exc:  # pragma: no cover - depends on the installation
+            raise ImportError("StabilityChart.to_netcdf needs h5netcdf; install the io extra: "
+                              "pip install 'instab[io]'") from exc
+        self.to_xarray().to_netcdf(path, engine="h5netcdf")
+
+    def to_csv(self, path) -> None:
+        """Long format, one row per point: eps, omega_m, growth_rate, spectral_radius, unstable, label."""
+        E, W = np.meshgrid(self.eps, self.omega_m, indexing="ij")
+        with open(path, "w", newline="", encoding="utf-8") as f:
+            w = csv.writer(f)
+            w.writerow(["eps", "omega_m", "growth_rate", "spectral_radius", "unstable", "label"])
+            for row in zip(E.ravel(), W.ravel(), self.growth_rate.ravel(), self.spectral_radius.ravel(),
+                           self.unstable.ravel(), self.label.ravel()):
+                w.writerow([repr(float(row[0])), repr(float(row[1])), repr(float(row[2])), repr(float(row[3])),
+                            int(row[4]), row[5]])
+
+
+def read_chart_csv(path) -> dict:
+    """Read a :meth:`StabilityChart.to_csv` file back as columns (1-D arrays, file order)."""
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    cols = {k: [r[k] for r in rows] for k in ("eps", "omega_m", "growth_rate", "spectral_radius")}
+    out = {k: np.array(v, dtype=float) for k, v in cols.items()}
+    out["unstable"] = np.array([r["unstable"] == "1" for r in rows])
+    out["label"] = np.array([r["label"] for r in rows], dtype=object)
+    return out
+
+
+def _axis(name: str, values) -> np.ndarray:
+    a = np.asarray(values, dtype=float)
+    if a.ndim != 1 or a.size == 0:
+        raise ValueError(f"{name} must be a non-empty 1-D array; got shape {a.shape}")
+    return a
+
+
+def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
+                    progress: bool = True, modes: Modes | None = None,
+                    unstable_tol: float = UNSTABLE_TOL) -> StabilityChart:
+    """Stability chart of ``system`` on the grid ``eps x omega_m``, unstable points labelled by tongue.
+
+    Parameters
+    ----------
+    system : PeriodicSystem or PiecewiseSystem
+    omega_m : 1-D array
+        Mesh frequencies, rad/s (> 0).
+    eps : 1-D array
+        Fluctuation amplitudes (>= 0).
+    method : monodromy method, optional
+        Default: the core's fast method (Magnus order 6 for Fourier stiffness), with per-point step
+        counts (see :mod:`instab.sweep`).
+    executor : concurrent.futures.Executor, optional
+        Serial when None; see :func:`instab.sweep.run_points`.
+    chunk_size : int
+        Points per vectorized monodromy call (does not change the result).
+    progress : bool
+        tqdm progress bar.
+    modes : Modes, optional
+        Modes of the mean system (computed when omitted). For a :class:`~instab.system.PiecewiseSystem`
+        the mean system and the tongue table are those of its Fourier equivalent with
+        ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
+    unstable_tol : float
+        Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
+
+    Returns
+    -------
+    StabilityChart
+    """
+    import time
+
+    w_axis, e_axis = _axis("omega_m", omega_m), _axis("eps", eps)
+    mean = system.fourier_equivalent(PIECEWISE_HARMONICS) if isinstance(system, PiecewiseSystem) else system
+    md = compute_modes(mean) if modes is None else modes
+    table = compute_tongues(mean, modes=md)
+    projector = ModalProjector.from_modes(mean, md)
+    if projector.index.size == 0:
+        raise ValueError("the system has no elastic (oscillating) modes to label tongues with")
+    E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
+    t0 = time.perf_counter()
+    out, info = run_points(_chart_kernel, system, W, E, method=method, executor=executor,
+                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
+    seconds = time.perf_counter() - t0
+    defect = np.fmax(out["liouville"], np.nan_to_num(out["symplectic"], nan=0.0))
+    tol = np.maximum(unstable_tol, np.sqrt(defect))
+    unstable = out["spectral_radius"] > 1.0 + tol
+    index = np.full(E.shape, -1, dtype=int)
+    labels = np.full(E.shape, "", dtype=object)
+    if np.any(unstable):
+        i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
+        index[unstable], labels[unstable] = i, lab
+    cost = {"points": info["n_points"], "chunks": info["n_chunks"], "expm": int(round(out["expm"].sum())),
+            "seconds": seconds}
+    return StabilityChart(eps=e_axis, omega_m=w_axis, growth_rate=out["growth_rate"],
+                          spectral_radius=out["spectral_radius"], unstable=unstable, tolerance=tol,
+                          tongue_index=index, label=labels.astype(str), dominant_modes=out["modes"],
+                          participation=out["share"], liouville_defect=out["liouville"],
+                          symplectic_defect=out["symplectic"], tongues=table, method=info["method"],
+                          cost=cost, system_name=system.name)

@@ -1,0 +1,195 @@
+"""Sweeps: evaluate a per-point kernel over many (omega_m, eps) points in deterministic chunks.
+
+A *kernel* is a top-level (picklable) function ``kernel(system, omega_m, eps, method, *args) -> dict``
+that evaluates a 1-D batch of points in one vectorized call (the Magnus method is batched over points)
+and returns arrays whose first axis is the point axis. :func:`run_points` splits the points into chunks,
+sends them through any :class:`concurrent.futures.Executor` and reassembles the arrays in the sweep
+shape (sweep axes first, the kernel's trailing axes last).
+
+Determinism. Each point's result depends on that point alone, never on its chunk or worker:
+
+* a :class:`~instab.floquet.Magnus` method with ``steps=None`` gives each point a step count from its
+  own ``(omega_m, eps)`` (``Magnus.n_steps``); points are grouped by step count and each group is
+  chunked separately, so every vectorized call has a single step count.
+* scipy's ``expm``, numpy's batched ``matmul`` and LAPACK ``eig`` treat each matrix of a stack on its
+  own, so the numbers do not change with the chunk size (tested bit for bit).
+
+Executors. ``executor=None`` runs serially in this process (no pickling). :func:`process_pool` makes a
+:class:`~concurrent.futures.ProcessPoolExecutor` whose workers start with one BLAS thread
+(``OMP_NUM_THREADS=OPENBLAS_NUM_THREADS=MKL_NUM_THREADS=1``). Those variables are read only when the
+BLAS library is loaded, i.e. when the worker imports numpy -- which happens *before* any
+``initializer`` can run (unpickling the initializer or the ``__main__`` module imports numpy). So the
+variables are put into the environment the worker process is *started* with: the pool uses the
+``spawn`` start method (a fresh interpreter, never a fork of a parent that has already loaded BLAS)
+and each worker's ``start()`` sets the variables in ``os.environ`` just for the duration of the
+launch. A dask.distributed cluster is used through ``client.get_executor()``; dask's nanny already
+starts its workers with ``OMP_NUM_THREADS=1`` etc. (its ``distributed.nanny.pre-spawn-environ`` setting).
+"""
+
+from __future__ import annotations
+
+import multiprocessing.context as mpc
+import os
+from concurrent.futures import Executor, ProcessPoolExecutor
+from contextlib import contextmanager
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from .floquet import Magnus
+from .floquet.methods import StateScaling, default_method
+
+__all__ = ["run_points", "step_groups", "process_pool", "BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE"]
+
+#: Environment variables that cap the BLAS/OpenMP thread pools of a worker process.
+BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+#: Points per chunk (one vectorized monodromy call each).
+DEFAULT_CHUNK_SIZE = 256
+
+def step_groups(system, omega_m, eps, method=None) -> np.ndarray:
+    """Group index of each point by its Magnus step count (one group for other methods).
+
+    Chunks are cut within a group so that each vectorized call has one step count (the core's
+    :meth:`~instab.floquet.Magnus.n_steps` gives each point a count from its own ``(omega_m, eps)``).
+    """
+    omega_m = np.asarray(omega_m, dtype=float).ravel()
+    method = default_method(system) if method is None else method
+    if not isinstance(method, Magnus):
+        return np.zeros(omega_m.size, dtype=int)
+    steps = method.n_steps(StateScaling(system), omega_m, system.n_harmonics, np.asarray(eps, float).ravel())
+    steps = np.broadcast_to(np.asarray(steps), omega_m.shape)
+    return np.unique(steps, return_inverse=True)[1].reshape(-1)
+
+
+def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | None = None,
+               chunk_size: int = DEFAULT_CHUNK_SIZE, progress: bool = True, desc: str = "points",
+               args: tuple = ()):
+    """Evaluate ``kernel`` on every (omega_m, eps) point, in chunks, through an executor.
+
+    Parameters
+    ----------
+    kernel : callable
+        Top-level function ``kernel(system, omega_m, eps, method, *args) -> dict[str, ndarray]`` for 1-D
+        batches; every returned array has the batch as its first axis.
+    system : PeriodicSystem or PiecewiseSystem
+    omega_m, eps : array_like
+        Broadcast together; their broadcast shape is the sweep shape.
+    method : monodromy method, optional
+        Default: the core's fast method for the system (:func:`instab.floquet.methods.default_method`).
+    executor : concurrent.futures.Executor, optional
+        ``None``: serial, in this process. Any executor with ``submit`` works (process pool from
+        :func:`process_pool`, ``dask.distributed.Client.get_executor()``, a thread pool).
+    chunk_size : int
+        Points per kernel call (>= 1). Does not change the results.
+    progress : bool
+        Show a tqdm progress bar (counts points).
+    desc : str
+        Progress-bar label.
+    args : tuple
+        Extra positional arguments passed to the kernel (must be picklable for a process pool).
+
+    Returns
+    -------
+    results : dict[str, ndarray]
+        Each array has shape ``sweep_shape + trailing``.
+    info : dict
+        ``n_points``, ``n_chunks`` and ``method`` (name of the monodromy method).
+    """
+    if int(chunk_size) != chunk_size or chunk_size < 1:
+        raise ValueError(f"chunk_size must be a positive integer; got {chunk_size!r}")
+    chunk_size = int(chunk_size)
+    omega_m = np.asarray(omega_m, dtype=float)
+    eps = np.asarray(eps, dtype=float)
+    shape = np.broadcast_shapes(omega_m.shape, eps.shape)
+    w = np.broadcast_to(omega_m, shape).ravel()
+    e = np.broadcast_to(eps, shape).ravel()
+    if w.size == 0:
+        raise ValueError("the sweep has no points (omega_m and eps broadcast to an empty shape)")
+    method = default_method(system) if method is None else method
+    group = step_groups(system, w, e, method)
+    tasks = []  # point indices of each chunk
+    for g in range(int(group.max()) + 1):
+        idx = np.flatnonzero(group == g)
+        tasks += [idx[start:start + chunk_size] for start in range(0, idx.size, chunk_size)]
+    parts: list = [None] * len(tasks)
+    with tqdm(total=w.size, disable=not progress, desc=desc, unit="pt") as bar:
+        if executor is None:
+            for i, idx in enumerate(tasks):
+                parts[i] = kernel(system, w[idx], e[idx], method, *args)
+                bar.update(idx.size)
+        else:
+            futures = {executor.submit(kernel, system, w[idx], e[idx], method, *args): i
+                       for i, idx in enumerate(tasks)}
+            for fut in _as_completed(futures):
+                i = futures[fut]
+                parts[i] = fut.result()
+                bar.update(tasks[i].size)
+    out = {}
+    for key in parts[0]:
+        first = np.asarray(parts[0][key])
+        arr = np.empty((w.size,) + first.shape[1:], dtype=first.dtype)
+        for idx, part in zip(tasks, parts):
+            arr[idx] = part[key]
+        out[key] = arr.reshape(shape + first.shape[1:])
+    info = {"n_points": int(w.size), "n_chunks": len(tasks), "method": method.name}
+    return out, info
+
+
+def _as_completed(futures):
+    """``concurrent.futures.as_completed`` that also accepts dask's futures (they are not cf.Futures)."""
+    from concurrent.futures import Future, as_completed
+
+    if all(isinstance(f, Future) for f in futures):
+        return as_completed(futures)
+    from distributed import as_completed as dask_as_completed  # dask's executor returns its own futures
+
+    return dask_as_completed(list(futures))
+
+
+# ---------------------------------------------------------------------------------------------------
+# Process pool with single-threaded BLAS in the workers
+
+
+@contextmanager
+def _environment(values: dict):
+    old = {k: os.environ.get(k) for k in values}
+    os.environ.update(values)
+    try:
+        yield
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+class _PinnedSpawnProcess(mpc.SpawnProcess):
+    """Spawned process whose environment caps BLAS threads at one (set only while it is launched)."""
+
+    def start(self):
+        with _environment({k: "1" for k in BLAS_THREAD_VARIABLES}):
+            super().start()
+
+
+class _PinnedSpawnContext(mpc.SpawnContext):
+    Process = _PinnedSpawnProcess
+
+
+def process_pool(max_workers: int | None = None) -> ProcessPoolExecutor:
+    """A process pool for sweeps: ``spawn`` start method, one BLAS thread per worker.
+
+    Parameters
+    ----------
+    max_workers : int, optional
+        Number of worker processes (default ``os.cpu_count()``).
+
+    Returns
+    -------
+    ProcessPoolExecutor
+        Use it as a context manager (``with process_pool(2) as ex: ...``) so that it shuts down.
+    """
+    if max_workers is not None and (int(max_workers) != max_workers or max_workers < 1):
+        raise ValueError(f"max_workers must be a positive integer; got {max_workers!r}")
+    return ProcessPoolExecutor(max_workers=max_workers, mp_context=_PinnedSpawnContext())
