@@ -1,0 +1,476 @@
+"""Elastic-discrete planetary gear of Wang & Parker (2021, Sec. 2.1; 2020 MSSP model), assembled as a PeriodicSystem.
+
+Discrete bodies (physics.md §1.2): sun ``s``, carrier ``c``, ring rigid body ``b`` with ``(x, y, u)`` in the
+carrier frame (``u`` = rotation x the body's radius) and N planets ``(zeta, eta, u)``; the elastic ring's real
+Fourier coefficients (:mod:`.ring`). DOF order: ``sun.x sun.y sun.u carrier.* ringbody.* planet1.zeta ...
+planetN.u ring.a0.u ring.a1.u ring.b1.u ... ring.bP.beta``.
+
+Energies:
+
+* kinetic: every body and the ring material through the moving-frame form ``T = 1/2 (P q' + A q)^T W (P q' + A q)``
+  (:func:`kinetic_matrices`): rigid translations with ``A = Omega_c [[0, -1], [1, 0]]`` (physics.md §1.2), the
+  ring with the Eulerian velocities of physics.md §2.1 (Omega_r Coriolis/centripetal and Omega_rc transport terms);
+* bearings and supports (physics.md §1.3), carrier-planet bearings ``k_zeta``, ``k_eta``;
+* mean meshes ``k_sp delta_sn^2 + k_rp delta_rn^2`` with Lin & Parker's sun-planet deflection (Eq. 37a) and the
+  elastic ring-planet deflection at the tooth-contact offset e (Eq. 37b; physics.md §1.6);
+* ring strain energy (Timoshenko), uniform foundation to the ring rigid body (physics.md §1.5), optional hoop
+  prestress (physics.md §2.3, default off);
+* FE/CM comparison mode (paper Sec. 2.2): no foundation, ring-body motions tied to the ring's rigid-body
+  components by Eq. (7) (``ring_body_tie="eq7"``), applied as the constraint ``q = T q_reduced``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+
+import numpy as np
+
+from ...errors import ModelError
+from ...system import PeriodicSystem
+from .. import geometry
+from .ring import FourierRing, RingSection, coefficient_index
+
+__all__ = ["CentralBody", "PlanetSet", "MeshSet", "Foundation", "Truncation", "ModelOptions",
+           "ElasticPlanetary", "kinetic_matrices"]
+
+_J = np.array([[0.0, -1.0], [1.0, 0.0]])
+
+
+def _positive(owner: str, name: str, val: float, allow_zero: bool = True) -> None:
+    if not np.isfinite(val) or val < 0 or (val == 0 and not allow_zero):
+        rule = ">= 0" if allow_zero else "> 0"
+        raise ModelError(f"{owner}.{name} must be finite and {rule}; got {val!r}")
+
+
+@dataclass(frozen=True)
+class CentralBody:
+    """Sun, carrier or ring rigid body.
+
+    Attributes
+    ----------
+    mass : float
+        kg.
+    inertia_r2 : float
+        ``I / r^2``, kg: the inertia of the rotational coordinate ``u = r theta``.
+    k_translational : float
+        Isotropic support stiffness on x and y, N/m.
+    k_rotational : float
+        Support stiffness on ``u``, N/m (``k_theta / r^2``).
+    radius : float or None
+        ``r`` of ``u = r theta``, m (base radius for gears, centre distance for the carrier; Wang & Parker
+        Sec. 2.1). Only the ring rigid body needs it (its rotation meets the ring's ``v = R theta_b``).
+    """
+
+    mass: float
+    inertia_r2: float
+    k_translational: float
+    k_rotational: float
+    radius: float | None = None
+
+    def __post_init__(self):
+        for name in ("mass", "inertia_r2", "k_translational", "k_rotational"):
+            _positive("CentralBody", name, getattr(self, name))
+        if self.radius is not None:
+            _positive("CentralBody", "radius", self.radius, allow_zero=False)
+
+
+@dataclass(frozen=True)
+class PlanetSet:
+    """N identical planets on carrier-planet bearings ``k_radial`` (k_zeta) and ``k_tangential`` (k_eta), N/m."""
+
+    n: int
+    mass: float
+    inertia_r2: float
+    k_radial: float
+    k_tangential: float
+    angles_deg: tuple | None = None
+
+    def __post_init__(self):
+        for name in ("mass", "inertia_r2"):
+            _positive("PlanetSet", name, getattr(self, name), allow_zero=False)
+        for name in ("k_radial", "k_tangential"):
+            _positive("PlanetSet", name, getattr(self, name))
+
+    @property
+    def angles(self) -> np.ndarray:
+        return geometry.planet_angles(self.n, self.angles_deg)
+
+    @property
+    def equally_spaced(self) -> bool:
+        return self.angles_deg is None
+
+
+@dataclass(frozen=True)
+class MeshSet:
+    """Mean mesh stiffnesses (N/m), pressure angles (rad) and ring tooth-contact offset e (m, inward from R)."""
+
+    k_sp: float
+    k_rp: float
+    alpha_s: float
+    alpha_r: float
+    tooth_offset: float
+
+    def __post_init__(self):
+        for name in ("k_sp", "k_rp", "tooth_offset"):
+            _positive("MeshSet", name, getattr(self, name))
+        for name in ("alpha_s", "alpha_r"):
+            val = getattr(self, name)
+            if not 0 <= val < np.pi / 2:
+                raise ModelError(f"MeshSet.{name} is a pressure angle in radians in [0, pi/2); got {val!r}")
+
+
+@dataclass(frozen=True)
+class Foundation:
+    """Uniform foundation between ring and ring rigid body, per unit arclength (N/m^2) (physics.md §1.5).
+
+    ``attachment_offset`` (m, outward from the neutral axis) replaces ``v`` by ``v + offset*beta`` in the
+    tangential term; the paper attaches at the neutral axis (0).
+    """
+
+    k_u: float
+    k_v: float
+    attachment_offset: float = 0.0
+
+    def __post_init__(self):
+        _positive("Foundation", "k_u", self.k_u)
+        _positive("Foundation", "k_v", self.k_v)
+
+
+@dataclass(frozen=True)
+class Truncation:
+    """Highest Fourier harmonics of u, v, beta (paper Eq. 4: L_b, M_b, P_b). Default 40 (see docs convergence)."""
+
+    n_u: int = 40
+    n_v: int = 40
+    n_beta: int = 40
+
+    @classmethod
+    def uniform(cls, n: int) -> "Truncation":
+        return cls(n, n, n)
+
+
+_TIES = ("foundation", "eq7")
+_SURFACES = ("outer", "neutral")
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Modelling choices the paper leaves open, with their defaults (docs/theory/elastic_ring.md).
+
+    Attributes
+    ----------
+    hoop_prestress : bool
+        Add the centrifugal hoop-stress geometric stiffness (physics.md §2.3). Default False: that reproduces
+        Wang & Parker's Fig. 4 values (physics.md §9).
+    ring_body_tie : {"foundation", "eq7"}
+        ``"foundation"``: ring rigid body joined to the ring by the uniform foundation (paper Sec. 2.1).
+        ``"eq7"``: FE/CM comparison mode (Sec. 2.2): no foundation, ``x_b = x_r``, ``y_b = y_r``,
+        ``u_b/R_b = u_r/R_r`` with the ring rigid-body components of Eq. (7).
+    tie_surface : {"outer", "neutral"}
+        Surface whose deflections enter Eq. (7): ``"outer"`` (paper: the FE/CM ring's outer surface, radius
+        ``R + H/2``, ``v_o = v + (H/2) beta``) or the neutral axis.
+    """
+
+    hoop_prestress: bool = False
+    ring_body_tie: str = "foundation"
+    tie_surface: str = "outer"
+
+    def __post_init__(self):
+        if self.ring_body_tie not in _TIES:
+            raise ModelError(f"ModelOptions.ring_body_tie must be one of {_TIES}; got {self.ring_body_tie!r}")
+        if self.tie_surface not in _SURFACES:
+            raise ModelError(f"ModelOptions.tie_surface must be one of {_SURFACES}; got {self.tie_surface!r}")
+
+
+def kinetic_matrices(terms, n: int):
+    """``(M, G, K_c)`` of ``T = 1/2 sum (P q' + A q)^T W (P q' + A q)``.
+
+    Lagrange's equations give ``M q'' + G q' + K_c q`` with ``M = sum P^T W P``, ``G = sum (P^T W A - A^T W P)``
+    (skew) and the centripetal ``K_c = -sum A^T W A`` (physics.md §1.2, §2.1).
+    """
+    M, G, K = (np.zeros((n, n)) for _ in range(3))
+    for P, A, W in terms:
+        WP, WA = W @ P, W @ A
+        M += P.T @ WP
+        G += P.T @ WA - A.T @ WP
+        K -= A.T @ WA
+    return M, 0.5 * (G - G.T), 0.5 * (K + K.T)
+
+
+@dataclass(frozen=True)
+class ElasticPlanetary:
+    """Spur planetary gear with an elastic ring (Wang & Parker 2021). All inputs SI and radians.
+
+    Use :meth:`system` for the mean :class:`~instab.system.PeriodicSystem` at given speeds, :meth:`mesh_rows` for
+    the mesh deflection rows (issue-5 hook: ``K_L = sum_n k_sn^(L) b_sn b_sn^T + k_rn^(L) b_rn b_rn^T``),
+    :meth:`symmetry_operator` for :mod:`instab.gears.cyclic`.
+    """
+
+    sun: CentralBody
+    carrier: CentralBody
+    ring_body: CentralBody
+    planets: PlanetSet
+    ring: RingSection
+    meshes: MeshSet
+    foundation: Foundation
+    truncation: Truncation = field(default_factory=Truncation)
+    options: ModelOptions = field(default_factory=ModelOptions)
+    name: str = "elastic-ring planetary"
+
+    def __post_init__(self):
+        if self.ring_body.radius is None:
+            raise ModelError("ring_body.radius (R_b of u_b = R_b theta_b) is required")
+        if self.meshes.tooth_offset >= self.ring.radius:
+            raise ModelError(f"tooth_offset={self.meshes.tooth_offset} m must be below the ring radius "
+                             f"{self.ring.radius} m")
+
+    def with_(self, **changes) -> "ElasticPlanetary":
+        """Copy with fields replaced; ``truncation=int`` means a uniform truncation."""
+        if isinstance(changes.get("truncation"), int):
+            changes["truncation"] = Truncation.uniform(changes["truncation"])
+        if "options" in changes and isinstance(changes["options"], dict):
+            changes["options"] = replace(self.options, **changes["options"])
+        return replace(self, **changes)
+
+    # -- layout -----------------------------------------------------------------------------------------------
+
+    @property
+    def n_planets(self) -> int:
+        return self.planets.n
+
+    @property
+    def n_discrete(self) -> int:
+        return 3 * self.planets.n + 9
+
+    @property
+    def n_full(self) -> int:
+        """DOFs before the Eq. (7) tie (discrete + ring coefficients)."""
+        return self.n_discrete + self.fourier.n_ring
+
+    @cached_property
+    def fourier(self) -> FourierRing:
+        t = self.truncation
+        n_ring = sum(2 * n + 1 for n in (t.n_u, t.n_v, t.n_beta))
+        return FourierRing(self.ring, t.n_u, t.n_v, t.n_beta, self.n_discrete, self.n_discrete + n_ring)
+
+    @cached_property
+    def full_labels(self) -> tuple:
+        out = []
+        for b in ("sun", "carrier", "ringbody"):
+            out += [f"{b}.x", f"{b}.y", f"{b}.u"]
+        for n in range(1, self.planets.n + 1):
+            out += [f"planet{n}.zeta", f"planet{n}.eta", f"planet{n}.u"]
+        return tuple(out + self.fourier.labels())
+
+    def body_index(self, body: str) -> int:
+        """First DOF (full layout) of ``"sun"``, ``"carrier"``, ``"ringbody"`` or ``"planet<n>"`` (1-based)."""
+        fixed = {"sun": 0, "carrier": 3, "ringbody": 6}
+        if body in fixed:
+            return fixed[body]
+        if body.startswith("planet") and body[6:].isdigit() and 1 <= int(body[6:]) <= self.planets.n:
+            return 9 + 3 * (int(body[6:]) - 1)
+        raise ModelError(f"unknown body {body!r}: use sun, carrier, ringbody or planet1..planet{self.planets.n}")
+
+    @property
+    def tied(self) -> bool:
+        return self.options.ring_body_tie == "eq7"
+
+    @cached_property
+    def constraint(self) -> np.ndarray:
+        """``T`` (n_full x n_dof) with ``q_full = T q``: identity, or the Eq. (7) tie eliminating the ring body."""
+        n = self.n_full
+        if not self.tied:
+            return np.eye(n)
+        keep = [i for i in range(n) if not 6 <= i < 9]
+        T = np.zeros((n, len(keep)))
+        T[keep, np.arange(len(keep))] = 1.0
+        f, R, Rb = self.fourier, self.ring.radius, self.ring_body.radius
+        col = {k: j for j, k in enumerate(keep)}
+        u0, v0, b0 = (f.field_slice(x).start for x in ("u", "v", "beta"))
+        # Eq. (7): x_r = a_1 of u_o, y_r = b_1 of u_o (u_o = u), u_r/R_r = (1/2pi R_o) int v_o = a_0(v_o)/R_o
+        T[6, col[u0 + coefficient_index(1, "a")]] = 1.0
+        T[7, col[u0 + coefficient_index(1, "b")]] = 1.0
+        if self.options.tie_surface == "outer":
+            h = 0.5 * self.ring.thickness
+            T[8, col[v0]] = Rb / (R + h)
+            T[8, col[b0]] = Rb * h / (R + h)
+        else:
+            T[8, col[v0]] = Rb / R
+        return T
+
+    @property
+    def labels(self) -> tuple:
+        """DOF labels of the system's coordinates (ring body absent when tied)."""
+        if not self.tied:
+            return self.full_labels
+        return tuple(lab for i, lab in enumerate(self.full_labels) if not 6 <= i < 9)
+
+    @property
+    def n_dof(self) -> int:
+        return self.constraint.shape[1]
+
+    # -- deflections ------------------------------------------------------------------------------------------
+
+    def _unit(self, i: int) -> np.ndarray:
+        e = np.zeros(self.n_full)
+        e[i] = 1.0
+        return e
+
+    @cached_property
+    def _mesh_rows_full(self):
+        m, f = self.meshes, self.fourier
+        Bs, Br = np.zeros((self.planets.n, self.n_full)), np.zeros((self.planets.n, self.n_full))
+        for n, psi in enumerate(self.planets.angles):
+            p = self.body_index(f"planet{n + 1}")
+            a_s, b_p = geometry.sun_planet_deflection(psi, m.alpha_s)
+            Bs[n, 0:3] = a_s
+            Bs[n, p:p + 3] = b_p
+            _, b_pr = geometry.ring_planet_deflection(psi, m.alpha_r)
+            Br[n, p:p + 3] = b_pr
+            # Eq. (37b): [-u sin a_r + v cos a_r - e beta cos a_r] at theta = psi_n
+            Br[n] += (-np.sin(m.alpha_r) * f.point_row("u", psi) + np.cos(m.alpha_r) * f.point_row("v", psi)
+                      - m.tooth_offset * np.cos(m.alpha_r) * f.point_row("beta", psi))
+        return Bs, Br
+
+    def mesh_rows(self):
+        """Sun-planet and ring-planet deflection rows ``(B_s, B_r)``, each (N, n_dof): ``delta_n = B[n] @ q``.
+
+        Wang & Parker 2021 Eq. (37a)/(37b), compression positive, in the system's coordinates (after the tie).
+        """
+        T = self.constraint
+        Bs, Br = self._mesh_rows_full
+        return Bs @ T, Br @ T
+
+    def mesh_stiffness(self, k_sun, k_ring) -> np.ndarray:
+        """``sum_n k_sun[n] b_sn b_sn^T + k_ring[n] b_rn b_rn^T`` (complex allowed; per-planet values broadcast).
+
+        With the L-th Fourier coefficients of the mesh stiffness this is the harmonic ``K_L`` of
+        :class:`~instab.system.PeriodicSystem` (Wang & Parker Eq. 30); with the means it is the mean mesh part.
+        """
+        Bs, Br = self.mesh_rows()
+        ks = np.broadcast_to(np.asarray(k_sun), (self.planets.n,))
+        kr = np.broadcast_to(np.asarray(k_ring), (self.planets.n,))
+        return (Bs.T * ks) @ Bs + (Br.T * kr) @ Br
+
+    # -- matrices ---------------------------------------------------------------------------------------------
+
+    def _kinetic_terms(self, omega_c: float, omega_r: float):
+        n = self.n_full
+        terms = []
+        bodies = [("sun", self.sun.mass, self.sun.inertia_r2), ("carrier", self.carrier.mass, self.carrier.inertia_r2),
+                  ("ringbody", self.ring_body.mass, self.ring_body.inertia_r2)]
+        bodies += [(f"planet{k}", self.planets.mass, self.planets.inertia_r2) for k in range(1, self.planets.n + 1)]
+        for body, mass, inertia in bodies:
+            i = self.body_index(body)
+            P = np.zeros((2, n))
+            P[:, i:i + 2] = np.eye(2)
+            terms.append((P, omega_c * _J @ P, mass * np.eye(2)))  # physics.md §1.2: T = m/2 |q' + Omega_c J q|^2
+            Pu = self._unit(i + 2)[None, :]
+            terms.append((Pu, 0 * Pu, np.array([[inertia]])))  # in-plane rotations: no speed terms
+        f, R = self.fourier, self.ring.radius
+        for P, A, rho in f.velocity_operators(omega_r, omega_r - omega_c):
+            terms.append((P, A, R * rho * f.W))
+        return terms
+
+    def _stiffness_full(self) -> np.ndarray:
+        n, f = self.n_full, self.fourier
+        K = f.elastic_stiffness()
+        for body, b in (("sun", self.sun), ("carrier", self.carrier), ("ringbody", self.ring_body)):
+            i = self.body_index(body)
+            K[i, i] += b.k_translational
+            K[i + 1, i + 1] += b.k_translational
+            K[i + 2, i + 2] += b.k_rotational
+        for k, psi in enumerate(self.planets.angles):
+            p = self.body_index(f"planet{k + 1}")
+            for (a_c, b_p), kb in zip(geometry.carrier_planet_deflections(psi),
+                                      (self.planets.k_radial, self.planets.k_tangential)):
+                row = np.zeros(n)
+                row[3:6] = a_c
+                row[p:p + 3] = b_p
+                K += kb * np.outer(row, row)
+        Bs, Br = self._mesh_rows_full
+        K += self.meshes.k_sp * Bs.T @ Bs + self.meshes.k_rp * Br.T @ Br
+        if not self.tied:
+            K += self._foundation_stiffness()
+        return K
+
+    def _foundation_stiffness(self) -> np.ndarray:
+        """physics.md §1.5: ``1/2 int [k_u (u - u_body)^2 + k_v (v + e_o beta - v_body)^2] R dtheta``."""
+        f, fd, R = self.fourier, self.foundation, self.ring.radius
+        i = self.body_index("ringbody")
+        body_u = np.zeros_like(f.Su)
+        body_v = np.zeros_like(f.Sv)
+        a1, b1 = coefficient_index(1, "a"), coefficient_index(1, "b")
+        body_u[a1, i], body_u[b1, i + 1] = 1.0, 1.0             # x_b cos + y_b sin
+        body_v[b1, i], body_v[a1, i + 1] = -1.0, 1.0            # -x_b sin + y_b cos
+        body_v[0, i + 2] = R / self.ring_body.radius            # + R theta_b, theta_b = u_b / R_b
+        Eu = f.Su - body_u
+        Ev = f.Sv + fd.attachment_offset * f.Sb - body_v
+        return f.quadratic(Eu, fd.k_u) + f.quadratic(Ev, fd.k_v)
+
+    def system(self, omega_c: float = 0.0, omega_r: float = 0.0, harmonics=()) -> PeriodicSystem:
+        """Mean system at carrier speed ``omega_c`` and ring speed ``omega_r`` (rad/s, absolute, CCW positive).
+
+        ``harmonics`` (optional) are the ``K_L`` per unit eps in the system's coordinates, e.g. from
+        :meth:`mesh_stiffness` with the L-th mesh Fourier coefficients.
+        """
+        for name, val in (("omega_c", omega_c), ("omega_r", omega_r)):
+            if not np.isfinite(val):
+                raise ModelError(f"{name} must be finite; got {val!r}")
+        M, G, Kc = kinetic_matrices(self._kinetic_terms(omega_c, omega_r), self.n_full)
+        K = self._stiffness_full() + Kc
+        if self.options.hoop_prestress:
+            K = K + self.fourier.hoop_stiffness(omega_r)
+        T = self.constraint
+        return PeriodicSystem(M=T.T @ M @ T, K0=T.T @ K @ T, G=T.T @ G @ T, labels=self.labels,
+                              name=f"{self.name} (Omega_c={omega_c:g}, Omega_r={omega_r:g} rad/s)",
+                              harmonics=tuple(harmonics))
+
+    def symmetry_operator(self) -> np.ndarray:
+        """R of :mod:`instab.gears.cyclic` in the system's coordinates (rotation of the system by -2 pi/N).
+
+        Raises ModelError unless the planets are equally spaced.
+        """
+        if not self.planets.equally_spaced:
+            raise ModelError("symmetry_operator needs equally spaced planets (planets.angles_deg=None)")
+        N, n = self.planets.n, self.n_full
+        phi = 2 * np.pi / N
+        c, s = np.cos(phi), np.sin(phi)
+        rot = np.array([[c, s], [-s, c]])  # (x, y) -> rotated by -2pi/N; same map for (a_m, b_m) with m phi
+        R = np.zeros((n, n))
+        for i in (0, 3, 6):
+            R[i:i + 2, i:i + 2] = rot
+            R[i + 2, i + 2] = 1.0
+        for k in range(N):
+            src, dst = self.body_index(f"planet{(k + 1) % N + 1}"), self.body_index(f"planet{k + 1}")
+            R[dst:dst + 3, src:src + 3] = np.eye(3)
+        f = self.fourier
+        for fld, nh in (("u", f.n_u), ("v", f.n_v), ("beta", f.n_beta)):
+            o = f.field_slice(fld).start
+            R[o, o] = 1.0
+            for m in range(1, nh + 1):
+                cm, sm = np.cos(m * phi), np.sin(m * phi)
+                ia, ib = o + 2 * m - 1, o + 2 * m
+                R[np.ix_([ia, ib], [ia, ib])] = [[cm, sm], [-sm, cm]]
+        if self.tied:
+            keep = [i for i in range(n) if not 6 <= i < 9]
+            R = R[np.ix_(keep, keep)]
+        return R
+
+    # -- paper's dimensionless scaling -------------------------------------------------------------------------
+
+    @property
+    def omega_scale(self) -> float:
+        """``sqrt(k_zeta / m_p)``, rad/s: the paper's frequency and speed unit (Sec. 2.1)."""
+        return float(np.sqrt(self.planets.k_radial / self.planets.mass))
+
+    def omega_dimless(self, omega_rad_s):
+        return np.asarray(omega_rad_s) / self.omega_scale
+
+    def speed_rad_s(self, speed_dimless):
+        return np.asarray(speed_dimless) * self.omega_scale
+
+    def expand(self, shapes: np.ndarray) -> np.ndarray:
+        """Shapes in the full layout (ring body restored from the tie): ``T @ shapes``."""
+        return self.constraint @ shapes
