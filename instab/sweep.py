@@ -64,14 +64,14 @@ def step_groups(system, omega_m, eps, method=None) -> np.ndarray:
 
 def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | None = None,
                chunk_size: int = DEFAULT_CHUNK_SIZE, progress: bool = True, desc: str = "points",
-               args: tuple = ()):
+               args: tuple = (), point_args: tuple = ()):
     """Evaluate ``kernel`` on every (omega_m, eps) point, in chunks, through an executor.
 
     Parameters
     ----------
     kernel : callable
-        Top-level function ``kernel(system, omega_m, eps, method, *args) -> dict[str, ndarray]`` for 1-D
-        batches; every returned array has the batch as its first axis.
+        Top-level function ``kernel(system, omega_m, eps, method, *point_args, *args) -> dict[str, ndarray]``
+        for 1-D batches; every returned array has the batch as its first axis.
     system : PeriodicSystem or PiecewiseSystem
     omega_m, eps : array_like
         Broadcast together; their broadcast shape is the sweep shape.
@@ -88,6 +88,9 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
         Progress-bar label.
     args : tuple
         Extra positional arguments passed to the kernel (must be picklable for a process pool).
+    point_args : tuple of array_like
+        Per-point arguments (broadcast to the sweep shape), passed to the kernel chunk by chunk as 1-D
+        arrays before ``args``.
 
     Returns
     -------
@@ -104,6 +107,7 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
     shape = np.broadcast_shapes(omega_m.shape, eps.shape)
     w = np.broadcast_to(omega_m, shape).ravel()
     e = np.broadcast_to(eps, shape).ravel()
+    pts = [np.broadcast_to(np.asarray(a), shape).ravel() for a in point_args]
     if w.size == 0:
         raise ValueError("the sweep has no points (omega_m and eps broadcast to an empty shape)")
     method = default_method(system) if method is None else method
@@ -116,10 +120,10 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
     with tqdm(total=w.size, disable=not progress, desc=desc, unit="pt") as bar:
         if executor is None:
             for i, idx in enumerate(tasks):
-                parts[i] = kernel(system, w[idx], e[idx], method, *args)
+                parts[i] = kernel(system, w[idx], e[idx], method, *(a[idx] for a in pts), *args)
                 bar.update(idx.size)
         else:
-            futures = {executor.submit(kernel, system, w[idx], e[idx], method, *args): i
+            futures = {executor.submit(kernel, system, w[idx], e[idx], method, *(a[idx] for a in pts), *args): i
                        for i, idx in enumerate(tasks)}
             for fut in _as_completed(futures):
                 i = futures[fut]

@@ -1,0 +1,227 @@
+"""Numerical tongue boundaries, refined from the multiple-scales estimate, tongue by tongue.
+
+For a tongue of modes (l, k) and harmonic L and an amplitude eps, the two boundary omega_m values are
+found by bracketing and k-section (a vectorized bisection: each round evaluates ``n_section`` interior
+points of every bracket in one batched monodromy call and keeps the sub-interval holding the
+transition). The instability indicator *follows the Floquet solution that lives on the tongue's modes*:
+at each point only the multipliers whose eigenvectors have at least half of their modal participation
+(:class:`instab.chart.ModalProjector`, A-inner product of Wang & Parker 2021 Eq. 34) on modes l and k
+count, so an overlapping tongue of another mode pair does not hide or fake the boundary.
+
+Procedure for each (tongue, eps), all of them batched together:
+
+1. inside point: the tongue centre and four points at +-0.4, +-0.8 of the first-order half-width
+   (physics.md §5); the unstable one nearest the centre. None unstable: status ``"tongue closed"``.
+2. outside point, per side: probes at the first-order bound and 0.5, 1, 2, 4, 8 half-widths beyond it;
+   the first stable probe going outward. None stable: status ``"not found"``.
+3. k-section of [inside, outside] until the bracket is shorter than ``rtol * centre``; the boundary is
+   the bracket midpoint (status ``"found"``).
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .chart import ModalProjector, UNSTABLE_TOL, floquet_eigen
+from .modal import Modes, modes as compute_modes
+from .sweep import DEFAULT_CHUNK_SIZE, run_points
+
+__all__ = ["TongueBoundaries", "refine_boundaries", "FOUND", "CLOSED", "NOT_FOUND"]
+
+FOUND, CLOSED, NOT_FOUND = "found", "tongue closed", "not found"
+
+_INSIDE = np.array([0.0, -0.4, 0.4, -0.8, 0.8])  # in first-order half-widths, nearest the centre first
+_OUTSIDE = np.array([0.0, 0.5, 1.0, 2.0, 4.0, 8.0])  # beyond the first-order bound, in half-widths
+
+
+def _pair_kernel(system, omega_m, eps, method, mode_l, mode_k, projector: ModalProjector):
+    """Sweep kernel: ``log|mu|`` of the largest multiplier living on modes (l, k) of each point."""
+    res, mu, V = floquet_eigen(system, omega_m, eps, method)
+    p = projector.participation(V)  # (P, 2n, r)
+    pos = {int(m): i for i, m in enumerate(projector.index)}
+    il = np.array([pos[int(m)] for m in mode_l])
+    ik = np.array([pos[int(m)] for m in mode_k])
+    rows = np.arange(omega_m.size)
+    share = p[rows, :, il] + np.where(il != ik, p[rows, :, ik].T, 0.0).T
+    on_pair = share >= 0.5
+    log_rho = np.where(on_pair, np.log(np.abs(mu)), -np.inf).max(axis=-1)
+    symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
+    return {"log_rho": log_rho, "defect": np.fmax(res.liouville_defect, symp),
+            "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+
+
+@dataclass(frozen=True, eq=False)
+class TongueBoundaries:
+    """Refined boundaries; arrays have shape ``(n_tongues, n_eps)`` (tongue axis, then eps).
+
+    Attributes
+    ----------
+    tongues : tuple of Tongue
+        The tongues refined (from :func:`instab.perturbation.tongues` of the same system).
+    eps : (n_eps,) float
+    lower, upper : (n_tongues, n_eps) float
+        Numerical boundaries (rad/s); NaN unless the status is ``"found"``.
+    predicted_lower, predicted_upper : (n_tongues, n_eps) float
+        First-order multiple-scales bounds ``centre -+ eps * half_width_per_eps`` (physics.md §5).
+    status_lower, status_upper : (n_tongues, n_eps) str
+        ``"found"``, ``"tongue closed"`` (no unstable point on the tongue's modes inside the predicted
+        tongue) or ``"not found"`` (no stable point within 8 half-widths beyond the predicted bound).
+    rtol : float
+        Relative tolerance on omega_m (bracket length / centre).
+    method : str
+    cost : dict
+        ``evaluations`` (monodromy points), ``rounds`` and ``expm``.
+    """
+
+    tongues: tuple
+    eps: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    predicted_lower: np.ndarray
+    predicted_upper: np.ndarray
+    status_lower: np.ndarray
+    status_upper: np.ndarray
+    rtol: float
+    method: str = ""
+    cost: dict = field(default_factory=dict)
+
+    @property
+    def labels(self) -> list[str]:
+        return [t.label for t in self.tongues]
+
+    @property
+    def lower_error(self) -> np.ndarray:
+        """``lower - predicted_lower`` (rad/s; NaN where not found)."""
+        return self.lower - self.predicted_lower
+
+    @property
+    def upper_error(self) -> np.ndarray:
+        return self.upper - self.predicted_upper
+
+    def to_csv(self, path) -> None:
+        """One row per (tongue, eps): label, l, k, harmonic, kind, eps, bounds, predictions, statuses."""
+        with open(path, "w", newline="", encoding="utf-8") as f:
+            w = csv.writer(f)
+            w.writerow(["label", "l", "k", "harmonic", "kind", "eps", "lower", "upper", "predicted_lower",
+                        "predicted_upper", "status_lower", "status_upper"])
+            for i, t in enumerate(self.tongues):
+                for j, e in enumerate(self.eps):
+                    w.writerow([t.label, t.l, t.k, t.harmonic, t.kind, repr(float(e)), repr(float(self.lower[i, j])),
+                                repr(float(self.upper[i, j])), repr(float(self.predicted_lower[i, j])),
+                                repr(float(self.predicted_upper[i, j])), self.status_lower[i, j],
+                                self.status_upper[i, j]])
+
+
+def _check_tongues(tongues, md: Modes) -> tuple:
+    ts = tuple(tongues)
+    if not ts:
+        raise ValueError("tongues is empty: select at least one tongue to refine")
+    for t in ts:
+        for idx, w in ((t.l, t.omega_l), (t.k, t.omega_k)):
+            if not 0 <= idx < md.n_modes or abs(md.omega[idx] - w) > 1e-8 * max(abs(w), 1.0):
+                raise ValueError(f"tongue {t.label} (mode {idx}, omega={w:.10g}) does not belong to this system's "
+                                 "modes; compute it with instab.tongues(system)")
+        if not t.exists:
+            raise ValueError(f"tongue {t.label} does not exist at first order (Krein signs or zero coupling); "
+                             "there is no estimate to refine from")
+    return ts
+
+
+def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e-9, modes: Modes | None = None,
+                      executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE, n_section: int = 7,
+                      unstable_tol: float = UNSTABLE_TOL, max_rounds: int = 60) -> TongueBoundaries:
+    """Both boundaries of each selected tongue at each eps, found numerically from the closed form.
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+    tongues : iterable of Tongue
+        Tongues of this system (e.g. ``instab.tongues(system).existing()`` or a selection of it).
+    eps_levels : 1-D array
+        Amplitudes (> 0).
+    method : monodromy method, optional
+        Default: the core's fast method.
+    rtol : float
+        Relative tolerance on the boundary omega_m (bracket length / tongue centre), > 0.
+    modes : Modes, optional
+        Modes of the mean system (the ones the tongues were computed from).
+    executor, chunk_size
+        As in :func:`instab.sweep.run_points` (each round is one sweep over all brackets).
+    n_section : int
+        Interior points per bracket per round (the bracket shrinks by ``n_section + 1`` per round).
+    unstable_tol : float
+        Floor of the threshold on ``log|mu|`` (raised to ``sqrt(defect)`` as in the chart).
+    max_rounds : int
+        Safety cap on k-section rounds.
+
+    Returns
+    -------
+    TongueBoundaries
+    """
+    eps = np.asarray(eps_levels, dtype=float)
+    if eps.ndim != 1 or eps.size == 0 or np.any(~np.isfinite(eps)) or np.any(eps <= 0):
+        raise ValueError(f"eps_levels must be a non-empty 1-D array of positive amplitudes; got {eps_levels!r}")
+    if not rtol > 0:
+        raise ValueError(f"rtol must be positive; got {rtol!r}")
+    if int(n_section) != n_section or n_section < 1:
+        raise ValueError(f"n_section must be a positive integer; got {n_section!r}")
+    md = compute_modes(system) if modes is None else modes
+    ts = _check_tongues(tongues, md)
+    projector = ModalProjector.from_modes(system, md)
+    nt, ne = len(ts), eps.size
+    centre = np.array([[t.center] * ne for t in ts])
+    hw = np.array([t.half_width_per_eps for t in ts])[:, None] * eps[None, :]
+    L = np.array([t.l for t in ts])[:, None] * np.ones(ne, dtype=int)
+    K = np.array([t.k for t in ts])[:, None] * np.ones(ne, dtype=int)
+    E = np.broadcast_to(eps, (nt, ne))
+    cost = {"evaluations": 0, "rounds": 0, "expm": 0}
+
+    def unstable(w, e, l, k):
+        out, info = run_points(_pair_kernel, system, w, e, method=method, executor=executor, chunk_size=chunk_size,
+                               progress=False, args=(projector,), point_args=(l, k))
+        cost["evaluations"] += info["n_points"]
+        cost["rounds"] += 1
+        cost["expm"] += int(round(out["expm"].sum()))
+        unstable.method = info["method"]
+        return out["log_rho"] > np.maximum(unstable_tol, np.sqrt(out["defect"]))
+
+    # 1. inside points
+    w_in = centre[..., None] + hw[..., None] * _INSIDE
+    u_in = unstable(w_in, E[..., None], L[..., None], K[..., None])
+    has_in = u_in.any(axis=-1)
+    inside = np.take_along_axis(w_in, np.argmax(u_in, axis=-1)[..., None], axis=-1)[..., 0]
+    # 2. outside probes, lower side (sign -1) and upper side (sign +1), stacked on a leading side axis
+    sign = np.array([-1.0, 1.0])[:, None, None]
+    w_out = centre + sign * hw
+    probes = w_out[..., None] + sign[..., None] * hw[..., None] * _OUTSIDE
+    probes = np.maximum(probes, 1e-3 * centre[..., None])  # omega_m stays positive
+    s_out = ~unstable(probes, E[..., None], L[..., None], K[..., None])
+    has_out = s_out.any(axis=-1)
+    outside = np.take_along_axis(probes, np.argmax(s_out, axis=-1)[..., None], axis=-1)[..., 0]
+    # 3. k-section on [unstable end a, stable end b]
+    a = np.broadcast_to(inside, outside.shape).copy()
+    b = outside.copy()
+    active = has_in & has_out
+    frac = np.arange(1, n_section + 1) / (n_section + 1)
+    for _ in range(max_rounds):
+        live = active & (np.abs(b - a) > rtol * centre)
+        if not np.any(live):
+            break
+        x = a[live][:, None] + (b[live] - a[live])[:, None] * frac  # from the unstable end outward
+        u = unstable(x, np.broadcast_to(E, a.shape)[live][:, None], np.broadcast_to(L, a.shape)[live][:, None],
+                     np.broadcast_to(K, a.shape)[live][:, None])
+        s = ~u
+        first_stable = np.where(s.any(axis=-1), np.argmax(s, axis=-1), n_section)
+        grid = np.concatenate([a[live][:, None], x, b[live][:, None]], axis=1)
+        rows = np.arange(grid.shape[0])
+        a[live], b[live] = grid[rows, first_stable], grid[rows, first_stable + 1]
+    bound = np.where(active, 0.5 * (a + b), np.nan)
+    status = np.where(active, FOUND, np.where(has_in, NOT_FOUND, CLOSED))
+    pred = centre + sign * hw
+    return TongueBoundaries(tongues=ts, eps=eps, lower=bound[0], upper=bound[1], predicted_lower=pred[0],
+                            predicted_upper=pred[1], status_lower=status[0].astype(str),
+                            status_upper=status[1].astype(str), rtol=float(rtol),
+                            method=getattr(unstable, "method", ""), cost=cost)
