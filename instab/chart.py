@@ -24,12 +24,14 @@ import numpy as np
 
 from .floquet import monodromy
 from .floquet.methods import StateScaling
-from .modal import Modes, modes as compute_modes
-from .perturbation import TongueTable, tongues as compute_tongues
+from .modal import Modes
+from .modal import modes as compute_modes
+from .perturbation import TongueTable
+from .perturbation import tongues as compute_tongues
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PiecewiseSystem
 
-__all__ = ["StabilityChart", "stability_chart", "ModalProjector", "read_chart_csv", "UNSTABLE_TOL"]
+__all__ = ["UNSTABLE_TOL", "ModalProjector", "StabilityChart", "read_chart_csv", "stability_chart"]
 
 #: Harmonics of the Fourier equivalent used to label the tongues of a :class:`PiecewiseSystem`.
 PIECEWISE_HARMONICS = 8
@@ -60,7 +62,7 @@ class ModalProjector:
     rows: np.ndarray
 
     @classmethod
-    def from_modes(cls, system, md: Modes) -> "ModalProjector":
+    def from_modes(cls, system, md: Modes) -> ModalProjector:
         idx = np.flatnonzero(~md.rigid & (md.krein != 0))
         U, w = md.shapes[:, idx], md.omega[idx]
         # phi^H A [q'; q] = conj(j w u)^T M q' + conj(u)^T K0 q  (M, K0 symmetric)
@@ -142,7 +144,7 @@ def label_points(table: TongueTable, omega_m, eps, top_modes, top_share):
             cands += [(l, k, "sum", wl + wk), (l, k, "difference", abs(wl - wk))]
         best, best_score, fallback = -1, np.inf, None
         for a, b, kind, comb in cands:
-            L = int(round(comb / omega_m[p]))
+            L = round(comb / omega_m[p])
             if fallback is None and kind == "sum" and (a != b or len(cands) == 1):
                 fallback = (a, b, max(L, 1))
             i = lookup.get((min(a, b), max(a, b), L, kind))
@@ -156,7 +158,7 @@ def label_points(table: TongueTable, omega_m, eps, top_modes, top_share):
             index[p] = best
             labels[p] = table[best].label + ("" if best_score <= _MAX_SCORE else " (off first-order bounds)")
         else:
-            a, b, L = fallback if fallback is not None else (l, l, max(int(round(2 * wl / omega_m[p])), 1))
+            a, b, L = fallback if fallback is not None else (l, l, max(round(2 * wl / omega_m[p]), 1))
             pair = f"2ω{a}" if a == b else f"ω{min(a, b)}+ω{max(a, b)}"
             labels[p] = f"{pair}, L={L} (order >= 2)"
     return index, labels
@@ -358,7 +360,7 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     if np.any(unstable):
         i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
         index[unstable], labels[unstable] = i, lab
-    cost = {"points": info["n_points"], "chunks": info["n_chunks"], "expm": int(round(out["expm"].sum())),
+    cost = {"points": info["n_points"], "chunks": info["n_chunks"], "expm": round(out["expm"].sum()),
             "seconds": seconds}
     return StabilityChart(eps=e_axis, omega_m=w_axis, growth_rate=out["growth_rate"],
                           spectral_radius=out["spectral_radius"], unstable=unstable, tolerance=tol,

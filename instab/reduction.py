@@ -15,9 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .modal import Modes, modes as compute_modes
+from .modal import Modes
+from .modal import modes as compute_modes
 
-__all__ = ["ModalReduction", "ReductionCheck", "reduce_to_modes", "check_reduction"]
+__all__ = ["ModalReduction", "ReductionCheck", "check_reduction", "reduce_to_modes"]
 
 #: Relative singular value below which a direction of [Re U, Im U] is dropped (real modes have Im u = 0).
 RANK_TOL = 1e-10

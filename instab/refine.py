@@ -25,11 +25,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .chart import ModalProjector, UNSTABLE_TOL, floquet_eigen
-from .modal import Modes, modes as compute_modes
+from .chart import UNSTABLE_TOL, ModalProjector, floquet_eigen
+from .modal import Modes
+from .modal import modes as compute_modes
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 
-__all__ = ["TongueBoundaries", "refine_boundaries", "FOUND", "CLOSED", "NOT_FOUND"]
+__all__ = ["CLOSED", "FOUND", "NOT_FOUND", "TongueBoundaries", "refine_boundaries"]
 
 FOUND, CLOSED, NOT_FOUND = "found", "tongue closed", "not found"
 
@@ -184,7 +185,7 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
                                progress=False, args=(projector,), point_args=(l, k))
         cost["evaluations"] += info["n_points"]
         cost["rounds"] += 1
-        cost["expm"] += int(round(out["expm"].sum()))
+        cost["expm"] += round(out["expm"].sum())
         unstable.method = info["method"]
         return out["log_rho"] > np.maximum(unstable_tol, np.sqrt(out["defect"]))
 

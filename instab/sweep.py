@@ -39,7 +39,7 @@ from tqdm.auto import tqdm
 from .floquet import Magnus
 from .floquet.methods import StateScaling, default_method
 
-__all__ = ["run_points", "step_groups", "process_pool", "BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE"]
+__all__ = ["BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE", "process_pool", "run_points", "step_groups"]
 
 #: Environment variables that cap the BLAS/OpenMP thread pools of a worker process.
 BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
