@@ -1,0 +1,202 @@
+"""Generic lumped assembly: labelled DOFs, diagonal masses, springs ``k (b.q)^2 / 2``, linear constraints.
+
+Every coupling of a lumped gear model is a spring acting on a linear deflection ``delta = b . q`` (mesh,
+bearing, support, inter-stage spring); its stiffness contributes ``k b b^T`` to K0 and, if it fluctuates,
+``kbar c_L e^{-j 2 pi L gamma} b b^T`` to K_L (Wang & Parker 2021 Eq. 27). Bodies translating in the carrier
+frame contribute ``Omega_c G`` and ``-Omega_c^2 K_Omega`` (physics.md §1.2; Zhang et al. 2016 Eq. 13,
+Appendix A): ``G = [[0, -2m], [2m, 0]]`` and ``K_Omega = diag(m, m)`` on (x, y) or (zeta, eta).
+
+Constraints ``q_dep = sum_i a_i q_i`` (a fixed coordinate has no terms; rigid connections; planets pinned to the
+carrier) are eliminated by ``q = T p``, ``p`` the independent DOFs, keeping their labels.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ModelError
+from ..system import PeriodicSystem
+
+__all__ = ["Builder", "LumpedModel"]
+
+
+@dataclass(frozen=True, eq=False)
+class LumpedModel:
+    """Assembled lumped model (full coordinates) and its constraint map; build systems with :meth:`system`.
+
+    Attributes
+    ----------
+    full_labels : tuple of str
+        Labels of the unconstrained coordinates.
+    mass : (n_full,) float
+        Diagonal mass matrix.
+    stiffness : (n_full, n_full)
+        Springs' mean stiffness (supports, bearings, mean meshes, couplings).
+    gyro, centripetal : (n_full, n_full)
+        G and K_Omega per unit carrier speed (rad/s) and per unit speed squared.
+    harmonics : (H, n_full, n_full) complex
+        Mesh stiffness harmonics K_L per unit eps.
+    transform : (n_full, n_dof)
+        ``q_full = T q``.
+    labels : tuple of str
+        Labels of the independent DOFs (``sun.x``, ``planet2.zeta``, ``carrier.u``...).
+    carrier_speed : float
+        Omega_c (rad/s) used by :meth:`system` unless overridden.
+    symmetry : (n_full, n_full) or None
+        Cyclic symmetry operator R of :mod:`instab.gears.cyclic` in full coordinates (equally spaced planets).
+    n_planets : int or None
+        N of the symmetry (single stage).
+    name : str
+    info : dict
+        Model facts for reports (tooth numbers, phases, rotation, mesh frequency per unit speed ...).
+    """
+
+    full_labels: tuple
+    mass: np.ndarray
+    stiffness: np.ndarray
+    gyro: np.ndarray
+    centripetal: np.ndarray
+    harmonics: np.ndarray
+    transform: np.ndarray
+    labels: tuple
+    carrier_speed: float = 0.0
+    symmetry: np.ndarray | None = None
+    n_planets: int | None = None
+    name: str = ""
+    info: dict | None = None
+
+    @property
+    def n_dof(self) -> int:
+        return self.transform.shape[1]
+
+    def matrices(self, carrier_speed: float | None = None):
+        """Reduced (M, G, K0, harmonics) at carrier speed Omega_c (default: the model's)."""
+        W = self.carrier_speed if carrier_speed is None else float(carrier_speed)
+        T = self.transform
+        M = T.T @ np.diag(self.mass) @ T
+        G = W * (T.T @ self.gyro @ T)
+        K0 = T.T @ (self.stiffness - W**2 * self.centripetal) @ T
+        H = np.einsum("ia,lij,jb->lab", T, self.harmonics, T) if self.harmonics.size else self.harmonics
+        return M, G, K0, H
+
+    def system(self, carrier_speed: float | None = None, n_harmonics: int | None = None) -> PeriodicSystem:
+        """The :class:`~instab.system.PeriodicSystem` ``M q'' + Omega_c G q' + [K0 - Omega_c^2 K_Omega + eps ...] q = 0``."""
+        M, G, K0, H = self.matrices(carrier_speed)
+        Hn = H.shape[0] if n_harmonics is None else int(n_harmonics)
+        if Hn > H.shape[0]:
+            raise ModelError(f"n_harmonics={Hn} requested but the model has {H.shape[0]} mesh harmonics "
+                             f"(give the meshes waveforms and the stage tooth numbers)")
+        return PeriodicSystem(M=M, K0=K0, G=G if np.any(G) else None, harmonics=tuple(H[:Hn]),
+                              labels=self.labels, name=self.name)
+
+    def symmetry_operator(self) -> np.ndarray:
+        """R in the independent DOFs: ``R_p = T^+ R T`` (checked: ``R T = T R_p``)."""
+        if self.symmetry is None:
+            raise ModelError(f"model {self.name!r} has no cyclic symmetry operator (unequal planet spacing or a "
+                             "multi-stage train)")
+        T = self.transform
+        Rp = np.linalg.pinv(T) @ self.symmetry @ T
+        if np.linalg.norm(self.symmetry @ T - T @ Rp) > 1e-10 * max(1.0, np.linalg.norm(T)):
+            raise ModelError("the constraints of this model break the cyclic symmetry (fixed coordinates on a "
+                             "rotating translation pair?): R does not map the constrained space to itself")
+        return Rp
+
+
+class Builder:
+    """Mutable collector used by the stage and train assemblers; :meth:`finish` returns a LumpedModel."""
+
+    def __init__(self):
+        self.labels: list[str] = []
+        self.mass: list[float] = []
+        self.index: dict[str, int] = {}
+        self.springs: list[tuple[float, dict]] = []
+        self.gyro_pairs: list[tuple[int, int, float]] = []
+        self.fluct: list[tuple] = []  # (kbar, [b_n dicts], coeffs (H,), phases (N,))
+        self.constraints: dict[str, dict] = {}
+
+    def add_dof(self, label: str, mass: float) -> int:
+        if label in self.index:
+            raise ModelError(f"duplicate coordinate label {label!r}")
+        self.index[label] = len(self.labels)
+        self.labels.append(label)
+        self.mass.append(float(mass))
+        return self.index[label]
+
+    def add_translating_pair(self, lx: str, ly: str, mass: float):
+        """Register (x, y) of a body of mass m for the carrier-frame gyroscopic/centripetal terms."""
+        self.gyro_pairs.append((self.index[lx], self.index[ly], float(mass)))
+
+    def add_spring(self, k: float, b: dict):
+        if k < 0:
+            raise ModelError(f"spring stiffness must be >= 0 N/m; got {k!r} on {sorted(b)}")
+        if k > 0:
+            self.springs.append((float(k), dict(b)))
+
+    def add_fluctuation(self, kbar: float, bs: list, coefficients, phases):
+        self.fluct.append((float(kbar), [dict(b) for b in bs], np.asarray(coefficients, complex),
+                           np.asarray(phases, float)))
+
+    def constrain(self, label: str, terms: dict):
+        """``q[label] = sum terms[l] q[l]`` (empty terms: fixed at zero)."""
+        if label not in self.index:
+            raise ModelError(f"cannot constrain unknown coordinate {label!r}")
+        if label in self.constraints:
+            raise ModelError(f"coordinate {label!r} is constrained twice")
+        self.constraints[label] = dict(terms)
+
+    def _vec(self, b: dict) -> np.ndarray:
+        v = np.zeros(len(self.labels))
+        for lab, c in b.items():
+            v[self.index[lab]] += c
+        return v
+
+    def _transform(self):
+        n = len(self.labels)
+        indep = [lab for lab in self.labels if lab not in self.constraints]
+        col = {lab: i for i, lab in enumerate(indep)}
+        rows: dict[str, np.ndarray] = {}
+
+        def row(lab, depth=0):
+            if lab in rows:
+                return rows[lab]
+            if depth > n:
+                raise ModelError(f"circular constraints involving {lab!r}")
+            r = np.zeros(len(indep))
+            if lab in col:
+                r[col[lab]] = 1.0
+            else:
+                for other, c in self.constraints[lab].items():
+                    if other not in self.index:
+                        raise ModelError(f"constraint on {lab!r} refers to unknown coordinate {other!r}")
+                    r += c * row(other, depth + 1)
+            rows[lab] = r
+            return r
+
+        return np.array([row(lab) for lab in self.labels]).reshape(n, len(indep)), tuple(indep)
+
+    def finish(self, name: str = "", carrier_speed: float = 0.0, symmetry=None, n_planets=None,
+               info=None) -> LumpedModel:
+        n = len(self.labels)
+        K = np.zeros((n, n))
+        for k, b in self.springs:
+            v = self._vec(b)
+            K += k * np.outer(v, v)
+        G = np.zeros((n, n))
+        KO = np.zeros((n, n))
+        for ix, iy, m in self.gyro_pairs:
+            G[ix, iy] -= 2 * m
+            G[iy, ix] += 2 * m
+            KO[ix, ix] += m
+            KO[iy, iy] += m
+        H = max((c.size for _, _, c, _ in self.fluct), default=0)
+        KL = np.zeros((H, n, n), complex)
+        from .waveforms import mesh_harmonic_matrices
+
+        for kbar, bs, coeffs, phases in self.fluct:
+            h = coeffs.size
+            KL[:h] += mesh_harmonic_matrices([self._vec(b) for b in bs], kbar, coeffs, phases, h)
+        T, indep = self._transform()
+        return LumpedModel(tuple(self.labels), np.array(self.mass), K, G, KO, KL, T, indep,
+                           float(carrier_speed), symmetry, n_planets, name, dict(info or {}))

@@ -1,0 +1,178 @@
+"""Mode categories (rigid-body / rotational / translational / planet), phase index d and multiplicities.
+
+Two sources of truth are combined:
+
+* **Phase index** (single stage with equally spaced planets): with the model's symmetry operator R
+  (:mod:`instab.gears.cyclic`), degenerate clusters are rotated into pure-d modes and ``R u = e^{j 2 pi d/N} u``
+  gives d; then d = 0 is rotational, d = +-1 translational, any other d a planet mode (Lin & Parker 1999;
+  Wang & Parker 2021 Table 4; physics.md §3).
+* **Participation** (any model, e.g. multi-stage trains): the share of the kinetic-energy-like weight
+  ``|Re(conj(u) (M u))|`` carried by central-member translations, central-member rotations and each stage's
+  planets, read from the DOF labels (``[stage.]sun|carrier|ring.x|y|u``, ``[stage.]planetN.*``). Rotational
+  modes have no central translation, translational modes no central rotation, planet modes neither (Zhang et
+  al. 2016 §3; Xiao et al. 2016 §5, where the non-planet modes are called "overall").
+
+For a single stage both are reported and ``defect`` measures their disagreement and the departure from a pure
+phase-index pattern.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..modal import Modes, modes as compute_modes
+from .cyclic import phase_indices, resolve_degenerate
+
+__all__ = ["ModeInfo", "Classification", "classify", "clusters"]
+
+_CENTRAL = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?(?:sun|carrier|ring)\.(?P<c>x|y|u)$")
+_PLANET = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?planet\d+\.")
+
+
+@dataclass(frozen=True)
+class ModeInfo:
+    """Classification of one mode (``index`` into the Modes object)."""
+
+    index: int
+    omega: float
+    category: str  # "rigid", "rotational", "translational", "planet", "overall" or "mixed"
+    phase_index: int | None
+    stage: str | None  # for planet modes of a train: the stage whose planets move
+    multiplicity: int
+    translation_share: float
+    rotation_share: float
+    defect: float
+
+    @property
+    def freq_hz(self) -> float:
+        return self.omega / (2 * np.pi)
+
+
+@dataclass(frozen=True, eq=False)
+class Classification:
+    """Per-mode classification (mode axis in the order of ``modes``) and a readable table."""
+
+    rows: tuple
+    modes: Modes
+
+    def __iter__(self):
+        return iter(self.rows)
+
+    def __len__(self):
+        return len(self.rows)
+
+    def categories(self) -> tuple:
+        return tuple(r.category for r in self.rows)
+
+    def indices(self, category: str, stage: str | None = None) -> np.ndarray:
+        return np.array([r.index for r in self.rows if r.category == category and (stage is None or r.stage == stage)],
+                        dtype=int)
+
+    def distinct(self, category: str, stage: str | None = None, rtol: float = 1e-7):
+        """(frequencies rad/s, multiplicities) of the distinct frequencies of one category."""
+        om = np.array([r.omega for r in self.rows if r.category == category and (stage is None or r.stage == stage)])
+        groups = clusters(om, rtol)
+        return np.array([om[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
+
+    def table(self) -> str:
+        head = f"{'#':>4} {'f [Hz]':>12} {'omega [rad/s]':>14} {'category':<14} {'d':>3} {'stage':<8} {'mult':>4} " \
+               f"{'transl.':>8} {'rot.':>8} {'defect':>8}"
+        out = [head]
+        for r in self.rows:
+            d = "-" if r.phase_index is None else str(r.phase_index)
+            out.append(f"{r.index:>4} {r.freq_hz:>12.6g} {r.omega:>14.8g} {r.category:<14} {d:>3} {r.stage or '-':<8} "
+                       f"{r.multiplicity:>4} {r.translation_share:>8.1e} {r.rotation_share:>8.1e} {r.defect:>8.1e}")
+        return "\n".join(out)
+
+
+def clusters(omega: np.ndarray, rtol: float = 1e-7) -> list:
+    """Index groups of (numerically) equal consecutive frequencies of a sorted array."""
+    groups, i = [], 0
+    omega = np.asarray(omega)
+    while i < omega.size:
+        j = i + 1
+        while j < omega.size and abs(omega[j] - omega[i]) <= rtol * max(abs(omega[i]), 1.0):
+            j += 1
+        groups.append(list(range(i, j)))
+        i = j
+    return groups
+
+
+def _shares(system, U: np.ndarray):
+    """Weight shares: central translations, central rotations, planets per stage (dict stage -> share)."""
+    W = np.abs(np.real(U.conj() * (system.M @ U)))
+    W = W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+    tr = np.zeros(len(system.labels), bool)
+    rot = np.zeros_like(tr)
+    planet: dict = {}
+    for i, lab in enumerate(system.labels):
+        m = _CENTRAL.match(lab)
+        if m:
+            (rot if m.group("c") == "u" else tr)[i] = True
+            continue
+        m = _PLANET.match(lab)
+        if m:
+            planet.setdefault(m.group("stage"), []).append(i)
+    return W[tr].sum(axis=0), W[rot].sum(axis=0), {k: W[v].sum(axis=0) for k, v in planet.items()}
+
+
+def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_planets: int | None = None,
+             rtol: float = 1e-7, tol: float = 1e-8) -> Classification:
+    """Classify the modes of a lumped gear system.
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+        With gear DOF labels (from :mod:`instab.gears.lumped` or :mod:`instab.gears.multistage`).
+    modes : Modes, optional
+        Computed if omitted.
+    R : (n_dof, n_dof) array, optional
+        Cyclic symmetry operator (``LumpedModel.symmetry_operator()``); with ``n_planets`` it enables phase
+        indices (degenerate clusters are first resolved into pure-d modes, so the returned ``modes`` may
+        differ from the input by a unitary change of basis within clusters).
+    rtol : float
+        Relative frequency tolerance for multiplicities.
+    tol : float
+        Share below which a group of coordinates counts as not moving.
+    """
+    md = compute_modes(system) if modes is None else modes
+    d = defect = None
+    if R is not None:
+        if n_planets is None:
+            raise ValueError("classify: n_planets is required with R")
+        md = resolve_degenerate(system, md, R, n_planets, rtol=rtol)
+        d, defect = phase_indices(md.shapes, R, n_planets)
+    ts, rs, ps = _shares(system, md.shapes)
+    mult = np.zeros(md.n_modes, int)
+    for g in clusters(md.omega, rtol):
+        mult[g] = len(g)
+    rows = []
+    for i in range(md.n_modes):
+        stage = None
+        if md.rigid[i]:
+            cat = "rigid"
+        elif d is not None:
+            di = int(d[i])
+            cat = "rotational" if di == 0 else "translational" if di in (1 % n_planets, n_planets - 1) else "planet"
+        elif ts[i] < tol and rs[i] < tol:
+            cat = "planet"
+        elif ts[i] < tol:
+            cat = "rotational"
+        elif rs[i] < tol:
+            cat = "translational"
+        else:
+            cat = "mixed"
+        if cat == "planet" and ps:
+            stage = max(ps, key=lambda k: ps[k][i])
+            stage = None if stage is None and len(ps) == 1 else stage
+        dfc = 0.0 if defect is None else float(defect[i])
+        if d is not None and not md.rigid[i]:
+            expect_t = cat == "translational"
+            expect_r = cat == "rotational"
+            dfc = max(dfc, float(ts[i]) if not expect_t else 0.0, float(rs[i]) if not expect_r else 0.0)
+        rows.append(ModeInfo(i, float(md.omega[i]), cat, None if d is None else int(d[i]), stage, int(mult[i]),
+                             float(ts[i]), float(rs[i]), dfc))
+    return Classification(tuple(rows), md)

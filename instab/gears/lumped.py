@@ -1,0 +1,163 @@
+"""Single-stage lumped planetary model (Lin & Parker 1999; Cooley & Parker 2012 speed terms; Xiao et al. 2016).
+
+Coordinates in the frame rotating with the carrier (physics.md §1.2), labels ``sun.x sun.y sun.u carrier.x ...
+ring.u planet1.zeta planet1.eta planet1.u ...`` (optionally prefixed ``stage1.`` in trains). Deflections are
+those of :mod:`instab.gears.geometry` (physics.md §1.3). Fidelities (:data:`~instab.gears.components.FIDELITIES`):
+
+* ``translational``: 3 DOF per body (Lin & Parker 1999).
+* ``planet-rotation`` (Xiao et al. 2016): planets keep only ``u``; their centres ride rigidly on the carrier,
+  i.e. the carrier-planet bearing deflections vanish: ``zeta_n = x_c cos psi_n + y_c sin psi_n``,
+  ``eta_n = -x_c sin psi_n + y_c cos psi_n + u_c`` (geometry.carrier_planet_deflections). The planet masses
+  thus load the carrier translation and rotation, as in Xiao et al. Eq. (1).
+* ``torsional``: the same, with every central translation held at zero (purely rotational model).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import ModelError
+from .assembly import Builder, LumpedModel
+from .components import Stage
+from .geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
+from .phasing import mesh_phases
+
+__all__ = ["stage_model", "add_stage", "symmetry_matrix", "rotation_sign", "CENTRAL"]
+
+CENTRAL = ("sun", "carrier", "ring")
+_C = ("x", "y", "u")
+_P = ("zeta", "eta", "u")
+
+
+def rotation_sign(carrier_speed: float, ring_speed: float) -> int:
+    """``sign(Omega_c - Omega_r)``: +1 when the carrier turns counter-clockwise relative to the ring (or at rest)."""
+    return -1 if carrier_speed < ring_speed else 1
+
+
+def _lab(prefix: str, body: str, coord: str) -> str:
+    return f"{prefix}{body}.{coord}"
+
+
+def add_stage(b: Builder, stage: Stage, prefix: str = "", n_harmonics: int = 0, rotation: int = +1) -> dict:
+    """Add one stage's bodies, springs, constraints and mesh fluctuations to a builder; returns model facts."""
+    psi = planet_angles(stage.planets.count, stage.planets.angles_deg)
+    N = psi.size
+    members = {"sun": stage.sun, "carrier": stage.carrier, "ring": stage.ring}
+    for name, mem in members.items():
+        for c, m in zip(_C, mem.mass_diagonal):
+            b.add_dof(_lab(prefix, name, c), m)
+        b.add_translating_pair(_lab(prefix, name, "x"), _lab(prefix, name, "y"), mem.mass)
+        for c, k in zip(_C, (mem.support.kx, mem.support.ky, mem.support.ku)):
+            b.add_spring(k, {_lab(prefix, name, c): 1.0})
+    for n in range(N):
+        body = f"planet{n + 1}"
+        for c, m in zip(_P, stage.planets.mass_diagonal):
+            b.add_dof(_lab(prefix, body, c), m)
+        b.add_translating_pair(_lab(prefix, body, "zeta"), _lab(prefix, body, "eta"), stage.planets.mass)
+
+    def dvec(central, a, bp, n):
+        d = {_lab(prefix, central, c): v for c, v in zip(_C, a) if v != 0}
+        for c, v in zip(_P, bp):
+            if v != 0:
+                key = _lab(prefix, f"planet{n + 1}", c)
+                d[key] = d.get(key, 0.0) + v
+        return d
+
+    a_s, a_r = stage.sun_mesh.pressure_angle, stage.ring_mesh.pressure_angle
+    sun_b, ring_b = [], []
+    for n, p in enumerate(psi):
+        sun_b.append(dvec("sun", *sun_planet_deflection(p, a_s), n))
+        ring_b.append(dvec("ring", *ring_planet_deflection(p, a_r), n))
+        b.add_spring(stage.sun_mesh.stiffness, sun_b[-1])
+        b.add_spring(stage.ring_mesh.stiffness, ring_b[-1])
+        (ax, bx), (ay, by) = carrier_planet_deflections(p)
+        b.add_spring(stage.planets.bearing_radial, dvec("carrier", ax, bx, n))
+        b.add_spring(stage.planets.bearing_tangential, dvec("carrier", ay, by, n))
+
+    # constraints: fixed coordinates, reduced fidelities
+    fixed = {(name, c) for name, mem in members.items() for c in mem.fixed}
+    if stage.fidelity == "torsional":
+        fixed |= {(name, c) for name in CENTRAL for c in ("x", "y")}
+    for name, c in sorted(fixed):
+        b.constrain(_lab(prefix, name, c), {})
+    if stage.fidelity in ("planet-rotation", "torsional"):
+        for n, p in enumerate(psi):
+            (ax, _), (ay, _) = carrier_planet_deflections(p)
+            for coord, a in (("zeta", ax), ("eta", ay)):
+                b.constrain(_lab(prefix, f"planet{n + 1}", coord),
+                            {_lab(prefix, "carrier", c): v for c, v in zip(_C, a) if v != 0})
+
+    info = {"n_planets": N, "fidelity": stage.fidelity, "rotation": rotation}
+    if stage.teeth is not None:
+        info.update(z_sun=stage.teeth.sun, z_ring=stage.teeth.ring, z_planet=stage.teeth.planet,
+                    gamma_rs=stage.gamma_rs)
+    if n_harmonics:
+        if stage.teeth is None:
+            raise ModelError(f"stage {stage.name or prefix!r}: time-varying mesh stiffness needs the tooth numbers "
+                             "(teeth.sun, teeth.ring) for the mesh phases")
+        if N >= 2:
+            g_s, g_r = mesh_phases(N, stage.teeth.sun, stage.teeth.ring, rotation, stage.planets.angles_deg)
+        else:
+            g_s = g_r = np.zeros(1)
+        L = np.arange(1, n_harmonics + 1)
+        for mesh, bs, g, ph1, tag in ((stage.sun_mesh, sun_b, g_s, 0.0, "sun"),
+                                      (stage.ring_mesh, ring_b, g_r, stage.gamma_rs, "ring")):
+            if mesh.waveform is None:
+                raise ModelError(f"stage {stage.name or prefix!r}: {tag}_mesh has no waveform but n_harmonics="
+                                 f"{n_harmonics} was requested")
+            b.add_fluctuation(mesh.stiffness, bs, mesh.waveform.coefficients(L, ph1), g)
+        info.update(gamma_s=g_s.tolist(), gamma_r=g_r.tolist())
+    return info
+
+
+def symmetry_matrix(labels, n_planets: int, prefix: str = "") -> np.ndarray:
+    """Cyclic symmetry operator R (module docstring of :mod:`instab.gears.cyclic`) on the full coordinates.
+
+    ``(R q)_planet n = q_planet (n+1)``; central translations rotated by ``-2 pi / N``; rotations unchanged.
+    """
+    idx = {lab: i for i, lab in enumerate(labels)}
+    R = np.eye(len(labels))
+    th = -2 * np.pi / n_planets
+    c, s = np.cos(th), np.sin(th)
+    for name in CENTRAL:
+        ix, iy = idx[_lab(prefix, name, "x")], idx[_lab(prefix, name, "y")]
+        R[np.ix_([ix, iy], [ix, iy])] = [[c, -s], [s, c]]
+    for n in range(n_planets):
+        for coord in _P:
+            i = idx[_lab(prefix, f"planet{n + 1}", coord)]
+            j = idx[_lab(prefix, f"planet{(n + 1) % n_planets + 1}", coord)]
+            R[i, :] = 0.0
+            R[i, j] = 1.0
+    return R
+
+
+def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.0, n_harmonics: int = 0,
+                rotation: int | None = None) -> LumpedModel:
+    """Assemble one stage.
+
+    Parameters
+    ----------
+    stage : Stage
+    carrier_speed, ring_speed : float
+        Absolute speeds Omega_c, Omega_r (rad/s, counter-clockwise positive). Omega_c sets the gyroscopic and
+        centripetal terms (physics.md §1.2); ``sign(Omega_c - Omega_r)`` the phasing direction.
+    n_harmonics : int
+        Number of mesh-stiffness harmonics K_L to build (needs waveforms and tooth numbers).
+    rotation : {+1, -1}, optional
+        Override of the phasing direction (Wang & Parker 2021 Eqs. 25/26).
+
+    Returns
+    -------
+    LumpedModel
+        ``.system()`` gives the PeriodicSystem; ``.symmetry_operator()`` the cyclic R (equal spacing).
+    """
+    rot = rotation_sign(carrier_speed, ring_speed) if rotation is None else rotation
+    b = Builder()
+    info = add_stage(b, stage, "", n_harmonics, rot)
+    info.update(carrier_speed=float(carrier_speed), ring_speed=float(ring_speed))
+    if stage.teeth is not None:
+        info["mesh_frequency"] = stage.teeth.ring * abs(ring_speed - carrier_speed)
+    N = stage.planets.count
+    R = symmetry_matrix(b.labels, N) if (stage.planets.equally_spaced and N >= 2) else None
+    return b.finish(name=stage.name or f"{N}-planet stage ({stage.fidelity})", carrier_speed=carrier_speed,
+                    symmetry=R, n_planets=N, info=info)

@@ -1,0 +1,191 @@
+"""Planet mesh phasing, the phase-index suppression rule, and the tooth-number scan.
+
+Mesh phases (Wang & Parker 2021 Eqs. 24-26; physics.md §4.3): ``k_sn(t) = k_s1(t - gamma_sn T_m)``,
+``k_rn(t) = k_r1(t - gamma_rn T_m)`` with
+
+* ``rotation=+1`` (carrier counter-clockwise relative to the ring, Omega_c > Omega_r), Eq. (25):
+  ``gamma_sn = Z_s psi_n / 2 pi``, ``gamma_rn = -Z_r psi_n / 2 pi``;
+* ``rotation=-1`` (Omega_c < Omega_r), Eq. (26): both signs flipped.
+
+Suppression rule (Wang & Parker 2021 Eqs. 42-46, with the "not equal" sign restored as in
+``reference/wang_parker_2021.toml [suppression_rule_note]``; physics.md §5): the first-order coupling of modes
+l and k (phase indices d_l, d_k in the sense of :mod:`instab.gears.cyclic`) at harmonic L carries the factor
+``sum_n exp(-j (d_l + d_k - rotation L Z_r) psi_n)``, which is N when ``(d_l + d_k - rotation L Z_r)/N`` is an
+integer and 0 otherwise. So the instability EXISTS only if that quantity is an integer. For a stationary
+system (real modes, d and N - d mixed) it exists if any of ``(d_l +- d_k +- L Z_r)/N`` is an integer
+(Wang & Parker 2021 Eq. 47, after Parker & Wu).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ModelError
+from .geometry import check_assembly, planet_angles
+
+__all__ = ["mesh_phases", "default_sun_ring_phase", "RuleVerdict", "rule_verdict", "pair_table",
+           "ScanCandidate", "scan_tooth_numbers", "category_phase_indices"]
+
+
+def _check_rotation(rotation) -> int:
+    if rotation not in (1, -1):
+        raise ModelError(f"rotation must be +1 (Omega_c > Omega_r) or -1 (Omega_c < Omega_r); got {rotation!r}")
+    return int(rotation)
+
+
+def _check_planets(n_planets) -> int:
+    if int(n_planets) != n_planets or n_planets < 2:
+        raise ModelError(f"n_planets must be an integer >= 2 for mesh phasing; got {n_planets!r}")
+    return int(n_planets)
+
+
+def mesh_phases(n_planets: int, z_sun: int, z_ring: int, rotation: int = +1, angles_deg=None):
+    """Sun-planet and ring-planet mesh phases of each planet relative to planet 1, in mesh periods, in [0, 1).
+
+    Wang & Parker 2021 Eq. (25) for ``rotation=+1`` and Eq. (26) for ``rotation=-1``. The assembly condition
+    is checked first (a ``ModelError`` names the violated ratio).
+
+    Returns
+    -------
+    gamma_s, gamma_r : (N,) float arrays
+    """
+    n = _check_planets(n_planets)
+    rot = _check_rotation(rotation)
+    check_assembly(n, z_sun, z_ring, angles_deg)
+    psi = planet_angles(n, angles_deg)
+    frac = lambda x: np.mod(np.round(x, 12), 1.0)  # noqa: E731  (round: exact fractions of N stay exact)
+    return frac(rot * z_sun * psi / (2 * np.pi)), frac(-rot * z_ring * psi / (2 * np.pi))
+
+
+def default_sun_ring_phase(z_planet: int | None) -> float:
+    """gamma_rs from the planet tooth-count parity: 0 (even), 0.5 (odd) (Xiao et al. 2016 Eq. 7)."""
+    if z_planet is None:
+        return 0.0
+    return 0.0 if int(z_planet) % 2 == 0 else 0.5
+
+
+@dataclass(frozen=True)
+class RuleVerdict:
+    """Verdict of the suppression rule for one (d_l, d_k, L).
+
+    ``values`` holds the evaluated quantity: one value ``(d_l + d_k - rotation L Z_r)/N`` (gyroscopic), or the
+    four ``(d_l + s1 d_k + s2 L Z_r)/N`` for s1, s2 = +-1 (stationary). ``exists`` is True when one is an integer.
+    """
+
+    d_l: int
+    d_k: int
+    harmonic: int
+    exists: bool
+    values: tuple
+    reason: str
+
+    @property
+    def suppressed(self) -> bool:
+        return not self.exists
+
+
+def rule_verdict(d_l: int, d_k: int, L: int, n_planets: int, z_ring: int, rotation: int = +1,
+                 gyroscopic: bool = True) -> RuleVerdict:
+    """Does the instability between phase indices d_l, d_k at harmonic L exist (module docstring)?"""
+    n = _check_planets(n_planets)
+    rot = _check_rotation(rotation)
+    if int(L) != L or L < 1:
+        raise ModelError(f"harmonic L must be an integer >= 1; got {L!r}")
+    sgn = "-" if rot > 0 else "+"
+    if gyroscopic:
+        num = d_l + d_k - rot * L * z_ring
+        vals = (num / n,)
+        ok = num % n == 0
+        expr = f"(d_l + d_k {sgn} L Z_r)/N = ({d_l} + {d_k} {sgn} {L}*{z_ring})/{n} = {vals[0]:.6g}"
+    else:
+        nums = [d_l + s1 * d_k + s2 * L * z_ring for s1 in (1, -1) for s2 in (-1, 1)]
+        vals = tuple(x / n for x in nums)
+        ok = any(x % n == 0 for x in nums)
+        expr = "(d_l +- d_k +- L Z_r)/N = " + ", ".join(f"{v:.6g}" for v in vals)
+    reason = f"{expr}: {'an integer' if ok else 'not an integer'}, so the instability " \
+             f"{'exists' if ok else 'is suppressed'}"
+    return RuleVerdict(int(d_l), int(d_k), int(L), bool(ok), vals, reason)
+
+
+def pair_table(n_planets: int, z_ring: int, harmonics=(1, 2), rotation: int = +1,
+               gyroscopic: bool = True) -> tuple:
+    """Verdicts for every phase-index pair ``0 <= d_l <= d_k < N`` and harmonic (harmonic axis first)."""
+    n = _check_planets(n_planets)
+    return tuple(rule_verdict(a, b, L, n, z_ring, rotation, gyroscopic)
+                 for L in harmonics for a in range(n) for b in range(a, n))
+
+
+def category_phase_indices(category: str, n_planets: int) -> tuple:
+    """Phase indices of a mode category: rotational {0}, translational {1, N-1}, planet {2..N-2}."""
+    n = _check_planets(n_planets)
+    if category == "rotational":
+        return (0,)
+    if category == "translational":
+        return tuple(sorted({1 % n, (n - 1) % n}))
+    if category == "planet":
+        return tuple(range(2, n - 1))
+    raise ModelError(f"category must be rotational, translational or planet; got {category!r}")
+
+
+@dataclass(frozen=True)
+class ScanCandidate:
+    """One tooth-number alternative of the scan; ``suppressed``/``existing`` list (d_l, d_k, L) targets."""
+
+    z_sun: int
+    z_ring: int
+    ratio: float
+    ratio_error: float
+    in_phase: bool
+    suppressed: tuple
+    existing: tuple
+
+    @property
+    def score(self) -> int:
+        return len(self.suppressed)
+
+
+def scan_tooth_numbers(n_planets: int, z_sun: int, z_ring: int, ratio_tol: float, targets, harmonics=(1, 2),
+                       rotation: int = +1, gyroscopic: bool = True, search: int = 10) -> tuple:
+    """Alternative (Z_s, Z_r) near the given ones, ranked by how many target instabilities they suppress.
+
+    Candidates keep the fixed-ring ratio ``1 + Z_r / Z_s`` within ``ratio_tol`` (relative) and satisfy the
+    equal-spacing assembly condition ``(Z_s + Z_r)/N`` integer.
+
+    Parameters
+    ----------
+    targets : sequence of (d_l, d_k)
+        Phase-index pairs whose instabilities should vanish (see :func:`category_phase_indices`).
+    harmonics : sequence of int
+        Harmonics L at which each target is checked.
+    search : int
+        Tooth numbers within +-search of the given ones are tried.
+
+    Returns
+    -------
+    tuple of ScanCandidate, best first (most suppressed targets, then smallest ratio error, then closest).
+    """
+    n = _check_planets(n_planets)
+    if not ratio_tol >= 0:
+        raise ModelError(f"ratio_tol must be >= 0 (relative); got {ratio_tol!r}")
+    targets = [tuple(int(x) for x in t) for t in targets]
+    if not targets:
+        raise ModelError("targets must list at least one (d_l, d_k) pair")
+    ratio0 = 1.0 + z_ring / z_sun
+    out = []
+    for zs, zr in itertools.product(range(max(3, z_sun - search), z_sun + search + 1),
+                                    range(z_ring - search, z_ring + search + 1)):
+        if zr <= zs + 2 or (zs + zr) % n:
+            continue
+        ratio = 1.0 + zr / zs
+        err = abs(ratio - ratio0) / ratio0
+        if err > ratio_tol:
+            continue
+        sup, ex = [], []
+        for (a, b), L in itertools.product(targets, harmonics):
+            (ex if rule_verdict(a, b, L, n, zr, rotation, gyroscopic).exists else sup).append((a, b, int(L)))
+        out.append(ScanCandidate(zs, zr, ratio, err, zs % n == 0, tuple(sup), tuple(ex)))
+    out.sort(key=lambda c: (-c.score, c.ratio_error, abs(c.z_sun - z_sun) + abs(c.z_ring - z_ring)))
+    return tuple(out)
