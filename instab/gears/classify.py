@@ -23,10 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..modal import Modes, modes as compute_modes
+from ..modal import Modes
+from ..modal import modes as compute_modes
 from .cyclic import phase_indices, resolve_degenerate
 
-__all__ = ["ModeInfo", "Classification", "classify", "clusters"]
+__all__ = ["Classification", "ModeInfo", "classify", "clusters"]
 
 _CENTRAL = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?(?:sun|carrier|ring)\.(?P<c>x|y|u)$")
 _PLANET = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?planet\d+\.")

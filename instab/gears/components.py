@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import ModelError
 
-__all__ = ["Support", "Member", "Planets", "Mesh", "Teeth", "Stage", "FIDELITIES"]
+__all__ = ["FIDELITIES", "Member", "Mesh", "Planets", "Stage", "Support", "Teeth"]
 
 #: Model fidelities: translational-rotational (3 DOF per body, Lin & Parker 1999), purely torsional
 #: (rotations only), and seed 001's reduced model (central members 3 DOF, planets rotation only, their centres

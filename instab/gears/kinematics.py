@@ -13,7 +13,7 @@ import numpy as np
 
 from ..errors import ModelError
 
-__all__ = ["StageSpeeds", "stage_speeds", "rpm_to_rad_s", "rad_s_to_rpm"]
+__all__ = ["StageSpeeds", "rad_s_to_rpm", "rpm_to_rad_s", "stage_speeds"]
 
 
 def rpm_to_rad_s(speed_rpm):

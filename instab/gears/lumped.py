@@ -22,7 +22,7 @@ from .components import Stage
 from .geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
 from .phasing import mesh_phases
 
-__all__ = ["stage_model", "add_stage", "symmetry_matrix", "rotation_sign", "CENTRAL"]
+__all__ = ["CENTRAL", "add_stage", "rotation_sign", "stage_model", "symmetry_matrix"]
 
 CENTRAL = ("sun", "carrier", "ring")
 _C = ("x", "y", "u")

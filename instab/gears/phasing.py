@@ -26,8 +26,16 @@ import numpy as np
 from ..errors import ModelError
 from .geometry import check_assembly, planet_angles
 
-__all__ = ["mesh_phases", "default_sun_ring_phase", "RuleVerdict", "rule_verdict", "pair_table",
-           "ScanCandidate", "scan_tooth_numbers", "category_phase_indices"]
+__all__ = [
+    "RuleVerdict",
+    "ScanCandidate",
+    "category_phase_indices",
+    "default_sun_ring_phase",
+    "mesh_phases",
+    "pair_table",
+    "rule_verdict",
+    "scan_tooth_numbers",
+]
 
 
 def _check_rotation(rotation) -> int:
@@ -56,7 +64,7 @@ def mesh_phases(n_planets: int, z_sun: int, z_ring: int, rotation: int = +1, ang
     rot = _check_rotation(rotation)
     check_assembly(n, z_sun, z_ring, angles_deg)
     psi = planet_angles(n, angles_deg)
-    frac = lambda x: np.mod(np.round(x, 12), 1.0)  # noqa: E731  (round: exact fractions of N stay exact)
+    frac = lambda x: np.mod(np.round(x, 12), 1.0)
     return frac(rot * z_sun * psi / (2 * np.pi)), frac(-rot * z_ring * psi / (2 * np.pi))
 
 

@@ -22,8 +22,14 @@ import numpy as np
 
 from ..errors import ModelError
 
-__all__ = ["rectangular_coefficients", "trapezoidal_coefficients", "RectangularWave", "TrapezoidalWave",
-           "FourierWave", "mesh_harmonic_matrices"]
+__all__ = [
+    "FourierWave",
+    "RectangularWave",
+    "TrapezoidalWave",
+    "mesh_harmonic_matrices",
+    "rectangular_coefficients",
+    "trapezoidal_coefficients",
+]
 
 
 def _harmonics(harmonics) -> np.ndarray:

@@ -37,7 +37,7 @@ def test_lin_parker_structure(N):
 
 @pytest.mark.parametrize("N", [4, 6])
 def test_eigenvector_relations(N):
-    m, s, c = _classified(N)
+    _m, s, c = _classified(N)
     U = c.modes.shapes
     lab = {x: i for i, x in enumerate(s.labels)}
     psi = 2 * np.pi * np.arange(N) / N
@@ -94,14 +94,14 @@ def test_blocks_reproduce_spectrum():
 
 
 def test_speed_splits_translational_pairs_and_keeps_structure():
-    m, s, c = _classified(5, carrier_speed=400.0)
+    _m, s, c = _classified(5, carrier_speed=400.0)
     assert s.is_gyroscopic
     w_tr, m_tr = c.distinct("translational")
     assert w_tr.size == 12 and np.all(m_tr == 1)  # forward / backward split (d = 1 vs d = N - 1)
-    w_pl, m_pl = c.distinct("planet")
+    _w_pl, m_pl = c.distinct("planet")
     assert np.all(m_pl == 2)  # planet modes d = 2, 3 stay degenerate (central members still)
     # spectrum symmetric under Omega -> -Omega (with d <-> N - d)
-    m2, _, c2 = _classified(5, carrier_speed=-400.0)
+    _m2, _, c2 = _classified(5, carrier_speed=-400.0)
     np.testing.assert_allclose(c2.modes.omega, c.modes.omega, rtol=1e-11)
     dpos = {round(r.omega, 3): r.phase_index for r in c if r.category == "translational"}
     dneg = {round(r.omega, 3): r.phase_index for r in c2 if r.category == "translational"}

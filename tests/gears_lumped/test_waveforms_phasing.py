@@ -5,8 +5,13 @@ import pytest
 
 from instab.errors import ModelError
 from instab.gears.phasing import mesh_phases, pair_table, rule_verdict, scan_tooth_numbers
-from instab.gears.waveforms import (FourierWave, RectangularWave, TrapezoidalWave, rectangular_coefficients,
-                                    trapezoidal_coefficients)
+from instab.gears.waveforms import (
+    FourierWave,
+    RectangularWave,
+    TrapezoidalWave,
+    rectangular_coefficients,
+    trapezoidal_coefficients,
+)
 
 
 def _quadrature(wave, L, phase, n=200_000):
@@ -62,7 +67,7 @@ def test_mesh_phases_eqs_25_26():
     np.testing.assert_allclose(gs, np.mod(29 * np.arange(5) / 5, 1))
     np.testing.assert_allclose(gr, np.mod(-101 * np.arange(5) / 5, 1))
     np.testing.assert_allclose(gs, gr)  # equal spacing: gamma_sn = gamma_rn
-    gs2, gr2 = mesh_phases(5, 29, 101, rotation=-1)
+    gs2, _gr2 = mesh_phases(5, 29, 101, rotation=-1)
     np.testing.assert_allclose(np.mod(gs + gs2, 1), 0, atol=1e-12)
     gs0, _ = mesh_phases(5, 30, 100)
     np.testing.assert_array_equal(gs0, 0)  # in-phase
