@@ -268,13 +268,15 @@ class StabilityChart:
                                                                             {"units": "rad/s"})}, attrs=attrs)
 
     def to_netcdf(self, path) -> None:
-        """Write the :meth:`to_xarray` dataset with the h5netcdf engine (``io`` extra)."""
-        try:
-            import h5netcdf  # noqa: F401
-        except ImportError as exc:  # pragma: no cover - depends on the installation
-            raise ImportError("StabilityChart.to_netcdf needs h5netcdf; install the io extra: "
-                              "pip install 'instab[io]'") from exc
-        self.to_xarray().to_netcdf(path, engine="h5netcdf")
+        """Write the :meth:`to_xarray` dataset to NetCDF (needs xarray, the ``io`` extra).
+
+        NetCDF-4 through h5netcdf when h5netcdf and its HDF5 backend (h5py) import; otherwise NetCDF-3
+        through scipy's writer (``engine="scipy"``), which holds the same variables.
+        """
+        import importlib.util
+
+        engine = "h5netcdf" if all(importlib.util.find_spec(m) for m in ("h5netcdf", "h5py")) else "scipy"
+        self.to_xarray().to_netcdf(path, engine=engine)
 
     def to_csv(self, path) -> None:
         """Long format, one row per point: eps, omega_m, growth_rate, spectral_radius, unstable, label."""

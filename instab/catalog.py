@@ -1,0 +1,120 @@
+"""Named built-in models for the CLI, and model files dispatched on their ``[model] type``.
+
+:func:`get` returns a :class:`ChartSpec` (the system plus the chart window it is meant for);
+:func:`load` accepts a catalog name or the path of a ``.toml`` model file. A model file names its kind
+in ``[model] type = "..."``; :data:`LOADERS` maps each kind to a lazy ``"module:function"`` reference
+to a loader ``f(data: dict, path: pathlib.Path) -> ChartSpec`` (imported only when used).
+"""
+
+from __future__ import annotations
+
+import importlib
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import ModelError
+from .system import mathieu_system, random_gyroscopic_system
+
+__all__ = ["DEFAULT", "LOADERS", "ChartSpec", "get", "load", "names"]
+
+#: Name of the model ``instab chart`` and ``instab modes`` use when none is given.
+DEFAULT = "gyro3"
+
+#: ``[model] type`` of a model file -> ``"module:function"`` of its loader (lazy string references).
+LOADERS: dict[str, str] = {}
+
+
+@dataclass(frozen=True, eq=False)
+class ChartSpec:
+    """A model ready to chart.
+
+    Attributes
+    ----------
+    name : str
+    system : PeriodicSystem or PiecewiseSystem
+    omega_window : (float, float)
+        Default omega_m range of the chart, rad/s.
+    eps_max : float
+        Default largest eps of the chart (the chart runs from 0).
+    freq_scale : float
+        omega_m is divided by this for display (1 for rad/s, 2 pi for Hz, a reference frequency ...).
+    freq_unit : str
+        Unit of the displayed frequency.
+    description : str
+    """
+
+    name: str
+    system: object
+    omega_window: tuple
+    eps_max: float
+    freq_scale: float = 1.0
+    freq_unit: str = "rad/s"
+    description: str = ""
+
+
+def _gyro3() -> ChartSpec:
+    system = random_gyroscopic_system(3, n_harmonics=2, seed=3)
+    return ChartSpec(
+        name="gyro3", system=system, omega_window=(1.5, 11.0), eps_max=0.3,
+        description="random_gyroscopic_system(3, n_harmonics=2, seed=3): 3 DOF, gyroscopic coupling 0.3, "
+                    "two stiffness harmonics; natural frequencies 1.737, 3.818, 5.273 rad/s, so the window "
+                    "holds every first-order tongue of L=1 and L=2 (physics.md §5)")
+
+
+def _mathieu() -> ChartSpec:
+    return ChartSpec(
+        name="mathieu", system=mathieu_system(1.0), omega_window=(0.3, 2.6), eps_max=0.5,
+        description="Mathieu oscillator x'' + (1 + 2 eps cos(w_m t)) x = 0 (w0 = 1 rad/s): principal tongue "
+                    "at w_m = 2, higher-order tongues at 2/n")
+
+
+_BUILTINS = {"gyro3": _gyro3, "mathieu": _mathieu}
+
+
+def names() -> list[str]:
+    """Names of the built-in models."""
+    return sorted(_BUILTINS)
+
+
+def get(name: str) -> ChartSpec:
+    """The built-in model ``name`` (see :func:`names`)."""
+    try:
+        factory = _BUILTINS[name]
+    except KeyError:
+        raise ValueError(f"model {name!r} is not in the catalog; built-in models: {', '.join(names())}; "
+                         "or give the path of a .toml model file") from None
+    return factory()
+
+
+def _resolve(ref: str):
+    module, _, func = ref.partition(":")
+    return getattr(importlib.import_module(module), func)
+
+
+def load(path_or_name) -> ChartSpec:
+    """A catalog name, or a ``.toml`` model file dispatched on its ``[model] type`` through :data:`LOADERS`."""
+    text = str(path_or_name)
+    if text in _BUILTINS:
+        return get(text)
+    path = Path(text)
+    if path.suffix != ".toml":
+        raise ValueError(f"model {text!r} is neither a built-in model ({', '.join(names())}) nor a .toml file")
+    if not path.is_file():
+        raise FileNotFoundError(f"model file {text!r} does not exist")
+    with open(path, "rb") as f:
+        try:
+            data = tomllib.load(f)
+        except tomllib.TOMLDecodeError as exc:
+            raise ModelError(f"model file {text!r} is not valid TOML: {exc}") from None
+    kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
+    if kind is None:
+        raise ModelError(f"model file {text!r} has no [model] type key (it names the kind of model)")
+    if kind not in LOADERS:
+        known = ", ".join(sorted(LOADERS)) or "none registered yet"
+        raise ModelError(f"model file {text!r}: [model] type = {kind!r} is unknown; known types: {known}")
+    spec = _resolve(LOADERS[kind])(data, path)
+    if not isinstance(spec, ChartSpec):
+        raise ModelError(f"loader {LOADERS[kind]!r} for type {kind!r} returned {type(spec).__name__}, "
+                         "expected a ChartSpec")
+    return spec

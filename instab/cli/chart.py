@@ -1,0 +1,108 @@
+"""``instab chart``: the main job -- a stability chart of a model, written as PNG, CSV (and NetCDF)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+_QUICK = {"n_omega": 80, "n_eps": 12}
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("chart", help="stability chart of a model (PNG, CSV, NetCDF)",
+                              description="Floquet stability chart over (omega_m, eps), every unstable "
+                                          "region labelled by its tongue; closed-form tongues overlaid.")
+    p.add_argument("model", nargs="?", default=None,
+                   help="catalog name or .toml model file (default: the catalog's default model)")
+    p.add_argument("--out", default="instab-chart", help="output directory (default: %(default)s)")
+    p.add_argument("--omega-min", type=float, help="lowest mesh frequency, rad/s (default: the model's window)")
+    p.add_argument("--omega-max", type=float, help="highest mesh frequency, rad/s (default: the model's window)")
+    p.add_argument("--n-omega", type=int, default=300, help="grid points in omega_m (default: %(default)s)")
+    p.add_argument("--eps-max", type=float, help="largest eps (default: the model's)")
+    p.add_argument("--n-eps", type=int, default=60, help="grid points in eps, from 0 (default: %(default)s)")
+    p.add_argument("--harmonics", type=int, nargs="+", metavar="L",
+                   help="keep only these stiffness harmonics (the others set to zero)")
+    p.add_argument("--quick", action="store_true",
+                   help=f"coarse grid ({_QUICK['n_omega']} x {_QUICK['n_eps']}) for a fast look")
+    p.add_argument("--workers", type=int, default=1, help="worker processes (default: %(default)s, serial)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=run)
+
+
+def _check(name: str, value, ok: bool, rule: str) -> None:
+    if not ok:
+        raise ValueError(f"{name}={value!r}: {rule}")
+
+
+def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from instab import catalog
+    from instab.chart import stability_chart
+    from instab.sweep import process_pool
+
+    spec = catalog.load(args.model or catalog.DEFAULT)
+    system = spec.system
+    lo = spec.omega_window[0] if args.omega_min is None else args.omega_min
+    hi = spec.omega_window[1] if args.omega_max is None else args.omega_max
+    eps_max = spec.eps_max if args.eps_max is None else args.eps_max
+    n_omega, n_eps = (_QUICK["n_omega"], _QUICK["n_eps"]) if args.quick else (args.n_omega, args.n_eps)
+    _check("--omega-min", lo, lo > 0, "must be positive (rad/s)")
+    _check("--omega-max", hi, hi > lo, f"must exceed --omega-min={lo!r}")
+    _check("--eps-max", eps_max, eps_max > 0, "must be positive")
+    _check("--n-omega", n_omega, n_omega >= 2, "needs at least 2 grid points")
+    _check("--n-eps", n_eps, n_eps >= 2, "needs at least 2 grid points")
+    _check("--workers", args.workers, args.workers >= 1, "must be at least 1")
+    if args.harmonics:
+        n_h = getattr(system, "n_harmonics", 0)
+        bad = [L for L in args.harmonics if not 1 <= L <= n_h]
+        _check("--harmonics", bad, not bad, f"harmonics must lie in 1..{n_h} for model {spec.name!r}")
+        system = system.with_harmonics([KL if L in args.harmonics else np.zeros_like(KL)
+                                        for L, KL in enumerate(system.harmonics, start=1)])
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    omega = np.linspace(lo, hi, n_omega)
+    eps = np.linspace(0.0, eps_max, n_eps)
+    # Worker processes even for --workers 1: they start with single-threaded BLAS (instab.sweep), which
+    # this process, having loaded numpy already, cannot get any more; small batched matrix products are
+    # far slower with competing BLAS threads on a shared machine.
+    with process_pool(args.workers) as ex:
+        chart = stability_chart(system, omega, eps, executor=ex, progress=not args.no_progress)
+    written = _write(chart, spec, out)
+    table = chart.tongues.in_window(lo, hi).existing()
+    print(f"{spec.name}: {spec.description}")
+    print(f"chart {n_eps} x {n_omega} (eps x omega_m), {chart.cost['seconds']:.1f} s, method {chart.method}, "
+          f"max Liouville defect {chart.max_liouville_defect:.1e}, max symplectic defect "
+          f"{chart.max_symplectic_defect:.1e}")
+    print(f"first-order tongues in [{lo:g}, {hi:g}] rad/s (bounds at eps={eps_max:g}):")
+    print(table.summary(eps=eps_max))
+    print("unstable regions found: " + (", ".join(chart.labels_present()) or "none"))
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+def _write(chart, spec, out: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")  # a command-line run draws to files only
+    import matplotlib.pyplot as plt
+
+    from instab.plot import plot_chart
+
+    paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv"]
+    fig, ax = plt.subplots(figsize=(10, 6), layout="constrained")
+    plot_chart(chart, ax=ax, omega_scale=spec.freq_scale, omega_unit=spec.freq_unit)
+    fig.savefig(paths[0], dpi=130)
+    plt.close(fig)
+    chart.to_csv(paths[1])
+    lo, hi = chart.omega_m.min(), chart.omega_m.max()
+    chart.tongues.in_window(lo, hi).to_csv(paths[2])
+    try:
+        import xarray  # noqa: F401
+    except ImportError:
+        print("xarray not installed: no chart.nc (pip install 'instab[io]')")
+    else:
+        paths.append(out / "chart.nc")
+        chart.to_netcdf(paths[-1])
+    return paths

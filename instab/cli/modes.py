@@ -1,0 +1,28 @@
+"""``instab modes``: the modes table of a model's mean system."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("modes", help="natural frequencies and modes of a model's mean system",
+                              description="Complex gyroscopic modes of the mean system: frequency, Krein sign, "
+                                          "growth (flutter/divergence) and residual.")
+    p.add_argument("model", nargs="?", default=None,
+                   help="catalog name or .toml model file (default: the catalog's default model)")
+    p.add_argument("-n", "--n-modes", type=int, default=None, help="show only the lowest N modes")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from instab import catalog, modes
+
+    if args.n_modes is not None and args.n_modes < 1:
+        raise ValueError(f"--n-modes={args.n_modes!r}: must be at least 1")
+    spec = catalog.load(args.model or catalog.DEFAULT)
+    md = modes(spec.system)
+    print(f"{spec.name}: {spec.system.name} ({spec.system.n_dof} DOF, method {md.method}, "
+          f"{'stable' if md.stable else 'UNSTABLE mean system'})")
+    print(md.summary(args.n_modes))
+    return 0

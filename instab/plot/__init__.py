@@ -1,0 +1,10 @@
+"""Plots of instab results (matplotlib is imported here only, never by ``import instab``).
+
+Every function takes a result object, draws into ``ax`` (a new figure's axes when ``ax`` is None),
+returns the artists it made and never calls ``show()``.
+"""
+
+from .chart import plot_boundaries, plot_chart
+from .loci import plot_loci
+
+__all__ = ["plot_boundaries", "plot_chart", "plot_loci"]
