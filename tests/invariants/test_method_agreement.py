@@ -12,8 +12,15 @@ import numpy as np
 import pytest
 from inv_systems import piecewise_gyroscopic, sample_points, smooth_gyroscopic
 
-from instab import Magnus, MpmathMagnus, PiecewiseExact, Reference, mathieu_system, monodromy, \
-    random_gyroscopic_system
+from instab import (
+    Magnus,
+    MpmathMagnus,
+    PiecewiseExact,
+    Reference,
+    mathieu_system,
+    monodromy,
+    random_gyroscopic_system,
+)
 from instab.floquet import multiplier_distance
 
 TIGHT = Reference(rtol=1e-13, atol=1e-15)
