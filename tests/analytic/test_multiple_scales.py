@@ -22,7 +22,7 @@ import pytest
 from instab import Magnus, mathieu_system, monodromy, random_gyroscopic_system, tongues
 
 DELTA = 1e-9
-EPS = np.array([0.002, 0.004, 0.008, 0.016])
+EPS = np.array([0.001, 0.002, 0.004, 0.008])
 # 2ω0 at L = 1 sits beside an internal resonance (3 ω0 = 5.21 ~ ω2 = 5.27, so its second-order terms have a
 # small divisor, and ω0+ω2 at L = 2 lies 0.9 % away): its eps^2 regime starts lower. Measured local orders
 # (successive eps doublings from 2.5e-4 to 1.6e-2): 2.15, 2.26, 2.41, 2.59, 2.79, 3.06. It is tested on its
