@@ -1,0 +1,75 @@
+"""Comparison of the FE/CM-mode model with Wang & Parker (2021) Table 2 (zero speed, three planets)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...errors import ModelError
+from .classify import classify, multiplicities, pure_modes
+from .paper import TABLE2
+
+__all__ = ["Table2Comparison", "table2_comparison"]
+
+_SHORT = {"rotational": "R", "translational": "T", "planet": "P"}
+
+
+@dataclass(frozen=True, eq=False)
+class Table2Comparison:
+    """Our frequencies paired with the paper's Table 2 rows (row axis last).
+
+    Pairing: within each category the k-th distinct frequency of the model (purely ring modes excluded, as in
+    the paper's impulse tests) is paired with the k-th row of that category in Table 2. ``multiplicity`` is the
+    model's own cluster size, compared with the paper's.
+    """
+
+    index: np.ndarray
+    category: np.ndarray
+    multiplicity: np.ndarray
+    paper_multiplicity: np.ndarray
+    frequency_hz: np.ndarray
+    paper_analytical_hz: np.ndarray
+    paper_fecm_hz: np.ndarray
+
+    @property
+    def deviation_pct(self) -> np.ndarray:
+        """``100 (f / f_analytical - 1)``."""
+        return 100.0 * (self.frequency_hz / self.paper_analytical_hz - 1.0)
+
+    @property
+    def rms_pct(self) -> float:
+        return float(np.sqrt(np.mean(self.deviation_pct**2)))
+
+    @property
+    def worst(self) -> int:
+        """Paper index of the mode with the largest |deviation|."""
+        return int(self.index[np.argmax(np.abs(self.deviation_pct))])
+
+
+def table2_comparison(model) -> Table2Comparison:
+    """Classify the zero-speed modes of ``model`` and pair them with Table 2 (see :class:`Table2Comparison`)."""
+    if model.n_planets != 3:
+        raise ModelError(f"Table 2 is for three planets; the model has {model.n_planets}")
+    md = pure_modes(model)
+    cls = classify(model, md)
+    mult = multiplicities(md.omega)
+    found: dict[str, list] = {"R": [], "T": []}
+    i = 0
+    while i < md.n_modes:
+        cat = _SHORT.get(cls.category[i])
+        if cat in found and not md.rigid[i]:
+            found[cat].append((md.freq_hz()[i], mult[i]))
+        i += mult[i]
+    freq, mul = [], []
+    count = {"R": 0, "T": 0}
+    for cat in TABLE2["category"]:
+        if count[cat] >= len(found[cat]):
+            raise ModelError(f"the model has only {len(found[cat])} modes of category {cat} below its truncation")
+        f, m = found[cat][count[cat]]
+        count[cat] += 1
+        freq.append(f)
+        mul.append(m)
+    return Table2Comparison(np.array(TABLE2["index"]), np.array(TABLE2["category"]), np.array(mul),
+                            np.array(TABLE2["multiplicity"]), np.array(freq), np.array(TABLE2["analytical_hz"], float),
+                            np.array(TABLE2["fecm_hz"], float))
