@@ -6,7 +6,11 @@ points of every bracket in one batched monodromy call and keeps the sub-interval
 transition). The instability indicator *follows the Floquet solution that lives on the tongue's modes*:
 at each point only the multipliers whose eigenvectors have at least half of their modal participation
 (:class:`instab.chart.ModalProjector`, A-inner product of Wang & Parker 2021 Eq. 34) on modes l and k
-count, so an overlapping tongue of another mode pair does not hide or fake the boundary.
+count, so an overlapping tongue of another mode pair does not hide or fake the boundary. For a
+combination tongue (l != k) both modes must take part in the ratio the amplitude equations give,
+``p_l / p_k = w_l / w_k`` (physics.md §5 step 5; ``|b_l|^2 (s^2 + sigma^2/4) = w_l^2 |chi|^2 |b_k|^2`` and
+the same with l, k swapped), within a factor 4; otherwise a ``2 w_l`` tongue overlapping the ``w_l + w_k``
+one would count as the latter.
 
 Procedure for each (tongue, eps), all of them batched together:
 
@@ -46,8 +50,12 @@ def _pair_kernel(system, omega_m, eps, method, mode_l, mode_k, projector: ModalP
     il = np.array([pos[int(m)] for m in mode_l])
     ik = np.array([pos[int(m)] for m in mode_k])
     rows = np.arange(omega_m.size)
-    share = p[rows, :, il] + np.where(il != ik, p[rows, :, ik].T, 0.0).T
-    on_pair = share >= 0.5
+    pl, pk = p[rows, :, il], p[rows, :, ik]  # (P, 2n): share of mode l / k in each eigenvector
+    pair = (il != ik)[:, None]
+    # a combination tongue's vector holds both modes in the ratio p_l / p_k = w_l / w_k (module docstring)
+    expected = (projector.omega[il] / projector.omega[ik])[:, None]
+    ratio = pl / np.maximum(pk, np.finfo(float).tiny) / expected
+    on_pair = np.where(pair, (pl + pk >= 0.5) & (ratio >= 0.25) & (ratio <= 4.0), pl >= 0.5)
     log_rho = np.where(on_pair, np.log(np.abs(mu)), -np.inf).max(axis=-1)
     symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
     return {"log_rho": log_rho, "defect": np.fmax(res.liouville_defect, symp),
