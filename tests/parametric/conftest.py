@@ -3,3 +3,20 @@ import sys
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 sys.path.insert(0, os.path.dirname(__file__))  # the stand-in model helper
+
+import functools
+
+import pytest
+
+
+@functools.lru_cache(maxsize=None)
+def _case(case: str, reverse: bool = False):
+    from instab.gears.parametric.cases import wang_parker_case
+
+    return wang_parker_case(case, reverse=reverse)
+
+
+@pytest.fixture(scope="session")
+def wp_case():
+    """``wp_case("I")`` / ``wp_case("II", reverse=True)``: Wang & Parker 2021 Sec. 3.3 setups, built once."""
+    return _case

@@ -1,0 +1,123 @@
+"""A spinning cyclic planetary with its mesh excitation: the setup every chart, table and study starts from.
+
+:func:`parametric_case` ties an elastic-ring model (:mod:`instab.gears.elastic`), the planet-1 mesh Fourier
+coefficients and the tooth numbers at one operating speed: the mean system with the mesh harmonics per unit
+eps (Eqs. 22-30), the modes named as in the paper (:mod:`.identify`) and the Eq. (36) tongue table
+(:mod:`.closed_form`). The relative rotation direction picks Eq. (25) (Omega_c > Omega_r) or Eq. (26).
+:func:`wang_parker_case` is Table 6 Case I or II with Table 7 coefficients (Sec. 3.3, Figs. 7-9).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...errors import ModelError
+from .closed_form import ClosedFormTable, closed_form_tongues
+from .harmonics import MeshFourier, wang_parker_2021_table7, with_mesh_harmonics
+from .identify import NamedModes, named_modes
+
+__all__ = ["ParametricCase", "parametric_case", "wang_parker_case", "PAPER_MODES", "rotation_of"]
+
+#: The five modes of Wang & Parker 2021 Figs. 7-9 (translational 29, 30; planet 31, 32; rotational 33).
+PAPER_MODES = ("w29", "w30", "w31", "w32", "w33")
+
+
+def rotation_of(omega_c: float, omega_r: float) -> int:
+    """+1 when Omega_c > Omega_r (Eq. 25), -1 when Omega_c < Omega_r (Eq. 26)."""
+    if omega_c == omega_r:
+        raise ModelError(f"omega_c = omega_r = {omega_c!r}: no relative rotation, so no mesh frequency")
+    return 1 if omega_c > omega_r else -1
+
+
+@dataclass(frozen=True, eq=False)
+class ParametricCase:
+    """Model, excitation and speed of one parametric-instability study (SI inside).
+
+    ``system`` has the mesh harmonics per unit eps; ``named`` holds its modes with paper names, phase
+    indices and categories; ``name`` labels outputs (e.g. "I").
+    """
+
+    name: str
+    model: object
+    fourier: MeshFourier
+    z_sun: int
+    z_ring: int
+    omega_c: float
+    omega_r: float
+    system: object
+    named: NamedModes
+
+    @property
+    def rotation(self) -> int:
+        return rotation_of(self.omega_c, self.omega_r)
+
+    @property
+    def n_planets(self) -> int:
+        return self.model.n_planets
+
+    @property
+    def eps0(self) -> float:
+        return self.fourier.eps0
+
+    @property
+    def mesh_frequency(self) -> float:
+        """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; physics.md §1.1)."""
+        return self.z_ring * abs(self.omega_r - self.omega_c)
+
+    def tongues(self, names=None, harmonics=None, window=None, fourier: MeshFourier | None = None,
+                include_vanishing: bool = True) -> ClosedFormTable:
+        """Eq. (36) tongues among the named modes (default all elastic ones) for the given harmonics."""
+        md = self.named.modes
+        cols = np.flatnonzero(~md.rigid) if names is None else self.named.select(names)
+        Bs, Br = self.model.mesh_rows()
+        return closed_form_tongues(md.omega[cols], md.shapes[:, cols], Bs, Br, fourier or self.fourier,
+                                   self.z_sun, self.z_ring, self.named.d[cols],
+                                   [self.named.category[i] for i in cols], [self.named.names[i] for i in cols],
+                                   rotation=self.rotation, harmonics=harmonics, window=window,
+                                   include_vanishing=include_vanishing)
+
+    def excited(self, fourier: MeshFourier):
+        """The mean system with another excitation (e.g. ``fourier.only([2])``)."""
+        Bs, Br = self.model.mesh_rows()
+        return with_mesh_harmonics(self.system, Bs, Br, fourier, self.z_sun, self.z_ring, self.rotation)
+
+
+def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, omega_c: float, omega_r: float,
+                    name: str = "", steps: int = 6) -> ParametricCase:
+    """Build a :class:`ParametricCase` (mesh phases from the relative rotation direction)."""
+    rot = rotation_of(omega_c, omega_r)
+    Bs, Br = model.mesh_rows()
+    system = with_mesh_harmonics(model.system(omega_c, omega_r), Bs, Br, fourier, z_sun, z_ring, rot)
+    return ParametricCase(name, model, fourier, int(z_sun), int(z_ring), float(omega_c), float(omega_r), system,
+                          named_modes(model, omega_c, omega_r, steps=steps))
+
+
+def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier_speed_dimless: float = 0.0,
+                     truncation=None, reverse: bool = False) -> ParametricCase:
+    """Wang & Parker 2021 Table 6 Case I (Z_s=30, Z_r=100) or II (29, 101), Table 3 model, Table 7 excitation.
+
+    Parameters
+    ----------
+    case : {"I", "II"}
+    ring_speed_dimless, carrier_speed_dimless : float
+        Speeds in units of ``sqrt(k_zeta/m_p)`` (the paper's Figs. 8-9: ring -0.05, carrier 0).
+    truncation : instab.gears.elastic.Truncation, optional
+        Ring Fourier truncation (default that of the model file).
+    reverse : bool
+        Run the gear backwards (paper §3.3): both speeds negated and the mesh waveform time-reversed.
+    """
+    from ..elastic.modelfile import load_builtin
+
+    if case not in ("I", "II"):
+        raise ModelError(f"case must be 'I' or 'II' (Wang & Parker 2021 Table 6); got {case!r}")
+    model = load_builtin(f"wang_parker_2021_case_{case}")
+    if truncation is not None:
+        model = model.with_(truncation=truncation)
+    zs, zr = (30, 100) if case == "I" else (29, 101)
+    sgn = -1.0 if reverse else 1.0
+    f = wang_parker_2021_table7()
+    return parametric_case(model, f.time_reversed() if reverse else f, zs, zr,
+                           float(model.speed_rad_s(sgn * carrier_speed_dimless)),
+                           float(model.speed_rad_s(sgn * ring_speed_dimless)), name=case)
