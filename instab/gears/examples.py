@@ -14,7 +14,7 @@ from .components import Member, Mesh, Planets, Stage, Support, Teeth
 from .multistage import Connection, Coupling, Train
 from .waveforms import RectangularWave, TrapezoidalWave
 
-__all__ = ["lin_parker_stage", "zhang_2016_train", "xiao_2016_train"]
+__all__ = ["lin_parker_stage", "xiao_2016_train", "zhang_2016_train"]
 
 
 def lin_parker_stage(n_planets: int = 4, fidelity: str = "translational", teeth: Teeth | None = None,

@@ -24,7 +24,7 @@ from .assembly import Builder, LumpedModel
 from .components import Stage
 from .lumped import CENTRAL, add_stage
 
-__all__ = ["Coupling", "Connection", "Train", "train_model"]
+__all__ = ["Connection", "Coupling", "Train", "train_model"]
 
 _MEMBER = re.compile(r"^(?P<stage>[A-Za-z_][\w-]*)\.(?P<member>sun|carrier|ring)$")
 

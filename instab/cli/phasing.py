@@ -1,0 +1,73 @@
+"""``instab phasing``: planet mesh phases and which phase-index instabilities exist or are suppressed.
+
+Example: ``instab phasing --planets 5 --sun 29 --ring 101 --harmonics 1 2`` prints the mesh phases
+(Wang & Parker 2021 Eqs. 25/26) and, per harmonic, the verdict of the suppression rule for every pair of
+phase indices; ``--scan --ratio-tol 0.03 --targets 0,0 1,1`` ranks alternative tooth numbers by how many target
+instabilities they suppress.
+"""
+
+from __future__ import annotations
+
+
+def _pair(text: str):
+    try:
+        a, b = (int(x) for x in text.split(","))
+    except ValueError:
+        raise ValueError(f"--targets: {text!r} is not a pair of phase indices like 0,0 or 1,4") from None
+    return a, b
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("phasing", help="mesh phases and the phase-index suppression rule",
+                              description=__doc__)
+    p.add_argument("--planets", type=int, required=True, help="number of equally spaced planets N (>= 2)")
+    p.add_argument("--sun", type=int, required=True, help="sun tooth number Z_s")
+    p.add_argument("--ring", type=int, required=True, help="ring tooth number Z_r")
+    p.add_argument("--harmonics", type=int, nargs="+", default=[1, 2], help="mesh harmonics L (default 1 2)")
+    p.add_argument("--rotation", type=int, choices=(1, -1), default=1,
+                   help="+1: carrier counter-clockwise relative to the ring (Omega_c > Omega_r); -1: opposite")
+    p.add_argument("--stationary", action="store_true",
+                   help="stationary system (real modes): rule (d_l +- d_k +- L Z_r)/N (Wang & Parker 2021 Eq. 47)")
+    p.add_argument("--all", action="store_true", help="list suppressed pairs too (default: only existing ones)")
+    p.add_argument("--scan", action="store_true", help="scan alternative tooth numbers")
+    p.add_argument("--ratio-tol", type=float, default=0.02, help="scan: relative tolerance on 1 + Z_r/Z_s")
+    p.add_argument("--targets", type=_pair, nargs="+", default=None,
+                   help="scan: phase-index pairs to suppress, e.g. 0,0 1,1 (default: all single-mode pairs d,d)")
+    p.add_argument("--top", type=int, default=10, help="scan: number of candidates shown")
+    p.set_defaults(func=run)
+
+
+def _category(d: int, n: int) -> str:
+    return "rot" if d == 0 else "trans" if d in (1, n - 1) else "planet"
+
+
+def run(args) -> int:
+    from instab.gears.phasing import mesh_phases, pair_table, scan_tooth_numbers
+
+    n, zs, zr = args.planets, args.sun, args.ring
+    gs, gr = mesh_phases(n, zs, zr, args.rotation)
+    kind = "in-phase" if zs % n == 0 else "sequentially phased"
+    print(f"N={n}, Z_s={zs}, Z_r={zr}: {kind}; rotation {args.rotation:+d} "
+          f"({'Omega_c > Omega_r, Eq. 25' if args.rotation > 0 else 'Omega_c < Omega_r, Eq. 26'})")
+    print("planet  gamma_s  gamma_r   (mesh periods)")
+    for i, (a, b) in enumerate(zip(gs, gr), start=1):
+        print(f"{i:>6}  {a:7.4f}  {b:7.4f}")
+    gyro = not args.stationary
+    for L in args.harmonics:
+        rows = [v for v in pair_table(n, zr, (L,), args.rotation, gyro) if args.all or v.exists]
+        print(f"\nL = {L}: {'pairs (d_l, d_k)' if args.all else 'instabilities that can exist (d_l, d_k)'}")
+        for v in rows:
+            tag = "exists    " if v.exists else "suppressed"
+            print(f"  ({v.d_l}, {v.d_k})  {_category(v.d_l, n):>6}-{_category(v.d_k, n):<6} {tag}  {v.reason}")
+    if args.scan:
+        targets = args.targets or [(d, d) for d in range(n)]
+        res = scan_tooth_numbers(n, zs, zr, args.ratio_tol, targets, args.harmonics, args.rotation, gyro)
+        print(f"\nscan: ratio 1 + Z_r/Z_s = {1 + zr / zs:.5g} within {args.ratio_tol:g}; targets {targets} at L in "
+              f"{args.harmonics}; best first")
+        print(f"{'Z_s':>5} {'Z_r':>5} {'ratio':>9} {'error':>8} {'phasing':>11}  suppressed / {len(targets) * len(args.harmonics)}")
+        for c in res[: args.top]:
+            print(f"{c.z_sun:>5} {c.z_ring:>5} {c.ratio:>9.5g} {c.ratio_error:>8.2e} "
+                  f"{'in-phase' if c.in_phase else 'sequential':>11}  {c.score}  {list(c.suppressed)}")
+        if not res:
+            print("  no tooth numbers satisfy the assembly condition within the ratio tolerance")
+    return 0

@@ -1,0 +1,427 @@
+"""TOML model files for lumped planetary stages and trains (SI units, unit-suffixed keys).
+
+Schema (every key is checked; an unknown key, a key without or with a wrong unit suffix, a wrong type or an
+out-of-range value raises :class:`~instab.errors.ModelError` naming the file, the table, the key and the rule)::
+
+    [model]
+    type = "lumped"              # or "lumped-train"
+    name = "..."                 # optional
+    fidelity = "translational"   # translational | torsional | planet-rotation (per stage in a train)
+    harmonics = 2                # mesh-stiffness harmonics K_L to build (0: none)
+    excited_stage = "stage1"     # trains only: the stage whose meshes fluctuate
+
+    [speed]                      # single stage only; absolute speeds, counter-clockwise positive
+    carrier_rad_s = 0.0          # or carrier_rpm
+    ring_rad_s = 0.0             # or ring_rpm
+    rotation = 1                 # optional override of sign(Omega_c - Omega_r) for the phasing
+
+    [chart]                      # optional defaults for `instab chart`
+    omega_min_rad_s = ...
+    omega_max_rad_s = ...
+    eps_max = 0.3
+
+    [sun]  /  [carrier]  /  [ring]
+    mass_kg, inertia_kg_m2, radius_m
+    support_x_n_per_m, support_y_n_per_m, support_u_n_per_m   # default 0
+    fixed = ["x", "y", "u"]                                     # default []
+
+    [planets]
+    count, mass_kg, inertia_kg_m2, radius_m, bearing_radial_n_per_m
+    bearing_tangential_n_per_m   # default = radial
+    angles_deg = [...]           # default equal spacing
+
+    [sun_mesh]  /  [ring_mesh]
+    stiffness_n_per_m, pressure_angle_deg
+    waveform = "none" | "rectangular" | "trapezoidal" | "fourier"
+    contact_ratio                # rectangular, trapezoidal
+    ramp_periods                 # trapezoidal
+    coefficients_re, coefficients_im   # fourier: relative to the mean, per unit eps
+
+    [teeth]
+    sun, ring, planet            # planet optional
+    sun_ring_phase_periods       # optional gamma_rs (default: planet parity, Xiao et al. 2016 Eq. 7)
+
+A train file has ``[[stage]]`` entries (``name``, ``fidelity`` and the member/mesh/teeth tables above as
+sub-tables), ``[[coupling]]`` (``a``, ``b``, ``kx_n_per_m``, ``ky_n_per_m``, ``ku_n_per_m``) and ``[[connection]]``
+(``a``, ``b``, ``coords``), see :mod:`instab.gears.multistage`.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+
+from ..errors import ModelError
+from .assembly import LumpedModel
+from .components import Member, Mesh, Planets, Stage, Support, Teeth
+from .kinematics import rpm_to_rad_s
+from .lumped import stage_model
+from .multistage import Connection, Coupling, Train, train_model
+from .waveforms import FourierWave, RectangularWave, TrapezoidalWave
+
+__all__ = ["chart_spec", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
+           "stage_to_dict", "train_to_dict"]
+
+_UNITS = ("_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
+          "_n_per_mm", "_kg_mm2")
+
+_NUM, _INT, _STR, _LIST = "number", "integer", "string", "list"
+
+_TABLES = {
+    "model": {"type": _STR, "name": _STR, "fidelity": _STR, "harmonics": _INT, "excited_stage": _STR,
+              "description": _STR},
+    "speed": {"carrier_rad_s": _NUM, "carrier_rpm": _NUM, "ring_rad_s": _NUM, "ring_rpm": _NUM, "rotation": _INT},
+    "chart": {"omega_min_rad_s": _NUM, "omega_max_rad_s": _NUM, "eps_max": _NUM},
+    "member": {"mass_kg": _NUM, "inertia_kg_m2": _NUM, "radius_m": _NUM, "support_x_n_per_m": _NUM,
+               "support_y_n_per_m": _NUM, "support_u_n_per_m": _NUM, "fixed": _LIST},
+    "planets": {"count": _INT, "mass_kg": _NUM, "inertia_kg_m2": _NUM, "radius_m": _NUM,
+                "bearing_radial_n_per_m": _NUM, "bearing_tangential_n_per_m": _NUM, "angles_deg": _LIST},
+    "mesh": {"stiffness_n_per_m": _NUM, "pressure_angle_deg": _NUM, "waveform": _STR, "contact_ratio": _NUM,
+             "ramp_periods": _NUM, "coefficients_re": _LIST, "coefficients_im": _LIST},
+    "teeth": {"sun": _INT, "ring": _INT, "planet": _INT, "sun_ring_phase_periods": _NUM},
+    "stage": {"name": _STR, "fidelity": _STR},
+    "coupling": {"a": _STR, "b": _STR, "kx_n_per_m": _NUM, "ky_n_per_m": _NUM, "ku_n_per_m": _NUM},
+    "connection": {"a": _STR, "b": _STR, "coords": _LIST},
+}
+_REQUIRED = {
+    "member": ("mass_kg", "inertia_kg_m2", "radius_m"),
+    "planets": ("count", "mass_kg", "inertia_kg_m2", "radius_m", "bearing_radial_n_per_m"),
+    "mesh": ("stiffness_n_per_m", "pressure_angle_deg"),
+    "teeth": ("sun", "ring"),
+    "coupling": ("a", "b"),
+    "connection": ("a", "b"),
+}
+_STAGE_TABLES = {"sun": "member", "carrier": "member", "ring": "member", "planets": "planets",
+                 "sun_mesh": "mesh", "ring_mesh": "mesh", "teeth": "teeth"}
+
+
+def _stem(key: str) -> str:
+    for u in sorted(_UNITS, key=len, reverse=True):
+        if key.endswith(u):
+            return key[: -len(u)]
+    return key
+
+
+def _check_table(where: str, kind: str, table, allowed_subtables=()) -> dict:
+    if not isinstance(table, dict):
+        raise ModelError(f"{where}: expected a table, got {type(table).__name__}")
+    spec = _TABLES[kind]
+    for key, val in table.items():
+        if key in allowed_subtables:
+            continue
+        if key not in spec:
+            near = [k for k in spec if _stem(k) == _stem(key)]
+            if near:
+                raise ModelError(f"{where}: key {key!r} has a missing or wrong unit; use {' or '.join(near)} "
+                                 "(SI units; the unit is part of the key name)")
+            raise ModelError(f"{where}: unknown key {key!r}; allowed keys: {', '.join(sorted(spec))}")
+        t = spec[key]
+        ok = {_NUM: isinstance(val, (int, float)) and not isinstance(val, bool),
+              _INT: isinstance(val, int) and not isinstance(val, bool),
+              _STR: isinstance(val, str), _LIST: isinstance(val, list)}[t]
+        if not ok:
+            raise ModelError(f"{where}.{key}: expected a {t}, got {val!r}")
+        if t == _NUM and not math.isfinite(val):
+            raise ModelError(f"{where}.{key}: must be finite; got {val!r}")
+    for key in _REQUIRED.get(kind, ()):
+        if key not in table:
+            raise ModelError(f"{where}: required key {key!r} is missing")
+    return table
+
+
+def _wrap(where: str, fn, *args, **kw):
+    try:
+        return fn(*args, **kw)
+    except ModelError as exc:
+        raise ModelError(f"{where}: {exc}") from None
+
+
+def _member(where, t) -> Member:
+    _check_table(where, "member", t)
+    sup = _wrap(where, Support, t.get("support_x_n_per_m", 0.0), t.get("support_y_n_per_m", 0.0),
+                t.get("support_u_n_per_m", 0.0))
+    return _wrap(where, Member, t["mass_kg"], t["inertia_kg_m2"], t["radius_m"], sup, tuple(t.get("fixed", ())))
+
+
+def _planets(where, t) -> Planets:
+    _check_table(where, "planets", t)
+    return _wrap(where, Planets, t["count"], t["mass_kg"], t["inertia_kg_m2"], t["radius_m"],
+                 t["bearing_radial_n_per_m"], t.get("bearing_tangential_n_per_m"),
+                 tuple(t["angles_deg"]) if "angles_deg" in t else None)
+
+
+def _mesh(where, t) -> Mesh:
+    _check_table(where, "mesh", t)
+    kind = t.get("waveform", "none")
+    need = {"none": (), "rectangular": ("contact_ratio",), "trapezoidal": ("contact_ratio", "ramp_periods"),
+            "fourier": ("coefficients_re",)}
+    if kind not in need:
+        raise ModelError(f"{where}.waveform: must be one of {sorted(need)}; got {kind!r}")
+    extra = {"contact_ratio", "ramp_periods", "coefficients_re", "coefficients_im"} & set(t) - set(need[kind])
+    extra -= {"coefficients_im"} if kind == "fourier" else set()
+    if extra:
+        raise ModelError(f"{where}: key(s) {sorted(extra)} do not apply to waveform {kind!r}")
+    for k in need[kind]:
+        if k not in t:
+            raise ModelError(f"{where}: waveform {kind!r} needs key {k!r}")
+    if kind == "rectangular":
+        wave = _wrap(where, RectangularWave, t["contact_ratio"])
+    elif kind == "trapezoidal":
+        wave = _wrap(where, TrapezoidalWave, t["contact_ratio"], t["ramp_periods"])
+    elif kind == "fourier":
+        re_, im_ = t["coefficients_re"], t.get("coefficients_im", [0.0] * len(t["coefficients_re"]))
+        if len(re_) != len(im_):
+            raise ModelError(f"{where}: coefficients_re and coefficients_im must have the same length")
+        wave = _wrap(where, FourierWave, [complex(a, b) for a, b in zip(re_, im_)])
+    else:
+        wave = None
+    return _wrap(where, Mesh, t["stiffness_n_per_m"], t["pressure_angle_deg"], wave)
+
+
+def _stage(where, t, fidelity, name="") -> Stage:
+    missing = [k for k in _STAGE_TABLES if k != "teeth" and k not in t]
+    if missing:
+        raise ModelError(f"{where}: missing table(s) {missing}")
+    parts = {k: {"member": _member, "planets": _planets, "mesh": _mesh}[kind](f"{where}[{k}]", t[k])
+             for k, kind in _STAGE_TABLES.items() if kind != "teeth" and k in t}
+    teeth, phase = None, None
+    if "teeth" in t:
+        tt = _check_table(f"{where}[teeth]", "teeth", t["teeth"])
+        teeth = _wrap(f"{where}[teeth]", Teeth, tt["sun"], tt["ring"], tt.get("planet"))
+        phase = tt.get("sun_ring_phase_periods")
+    return _wrap(where, Stage, teeth=teeth, fidelity=fidelity, sun_ring_phase=phase, name=name, **parts)
+
+
+def _speed(where, t):
+    _check_table(where, "speed", t)
+    out = {}
+    for m in ("carrier", "ring"):
+        if f"{m}_rad_s" in t and f"{m}_rpm" in t:
+            raise ModelError(f"{where}: give {m}_rad_s or {m}_rpm, not both")
+        out[m] = float(t[f"{m}_rad_s"]) if f"{m}_rad_s" in t else float(rpm_to_rad_s(t.get(f"{m}_rpm", 0.0)))
+    rot = t.get("rotation")
+    if rot not in (None, 1, -1):
+        raise ModelError(f"{where}.rotation: must be 1 or -1; got {rot!r}")
+    return out["carrier"], out["ring"], rot
+
+
+def model_from_dict(data: dict, source: str = "<dict>") -> LumpedModel:
+    """Build the LumpedModel a parsed model file describes (see the module docstring for the schema)."""
+    if not isinstance(data, dict) or "model" not in data:
+        raise ModelError(f"{source}: missing [model] table")
+    model = _check_table(f"{source} [model]", "model", data["model"])
+    kind = model.get("type")
+    n_h = model.get("harmonics", 0)
+    if n_h < 0:
+        raise ModelError(f"{source} [model].harmonics: must be >= 0; got {n_h}")
+    fidelity = model.get("fidelity", "translational")
+    if kind == "lumped":
+        allowed = {"model", "speed", "chart"} | set(_STAGE_TABLES)
+        unknown = set(data) - allowed
+        if unknown:
+            raise ModelError(f"{source}: unknown table(s) {sorted(unknown)}; allowed: {sorted(allowed)}")
+        if "excited_stage" in model:
+            raise ModelError(f"{source} [model].excited_stage applies to type 'lumped-train' only")
+        st = _stage(source, data, fidelity, model.get("name", ""))
+        wc, wr, rot = _speed(f"{source} [speed]", data.get("speed", {}))
+        return _wrap(source, stage_model, st, wc, wr, n_h, rot)
+    if kind == "lumped-train":
+        allowed = {"model", "chart", "stage", "coupling", "connection"}
+        unknown = set(data) - allowed
+        if unknown:
+            raise ModelError(f"{source}: unknown table(s) {sorted(unknown)}; allowed: {sorted(allowed)}")
+        stages, names = [], []
+        for i, t in enumerate(data.get("stage", [])):
+            where = f"{source} [[stage]] #{i + 1}"
+            _check_table(where, "stage", t, allowed_subtables=_STAGE_TABLES)
+            names.append(t.get("name", f"stage{i + 1}"))
+            stages.append(_stage(where, t, t.get("fidelity", fidelity), names[-1]))
+        cpl = []
+        for i, t in enumerate(data.get("coupling", [])):
+            w = f"{source} [[coupling]] #{i + 1}"
+            _check_table(w, "coupling", t)
+            cpl.append(_wrap(w, Coupling, t["a"], t["b"], t.get("kx_n_per_m", 0.0), t.get("ky_n_per_m", 0.0),
+                             t.get("ku_n_per_m", 0.0)))
+        con = []
+        for i, t in enumerate(data.get("connection", [])):
+            w = f"{source} [[connection]] #{i + 1}"
+            _check_table(w, "connection", t)
+            con.append(_wrap(w, Connection, t["a"], t["b"], tuple(t.get("coords", ("x", "y", "u")))))
+        train = _wrap(source, Train, stages=tuple(stages), couplings=tuple(cpl), connections=tuple(con),
+                      names=tuple(names), name=model.get("name", ""))
+        return _wrap(source, train_model, train, n_h, model.get("excited_stage"))
+    raise ModelError(f"{source} [model].type: must be 'lumped' or 'lumped-train'; got {kind!r}")
+
+
+def _read(path) -> dict:
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"model file {str(path)!r} does not exist")
+    with open(p, "rb") as f:
+        try:
+            return tomllib.load(f)
+        except tomllib.TOMLDecodeError as exc:
+            raise ModelError(f"model file {str(path)!r} is not valid TOML: {exc}") from None
+
+
+def load_model(path) -> LumpedModel:
+    """Load a lumped model file into a :class:`~instab.gears.assembly.LumpedModel`."""
+    return model_from_dict(_read(path), str(path))
+
+
+def load_system(path):
+    """Load a lumped model file and return its :class:`~instab.system.PeriodicSystem` (DOF labels included)."""
+    return load_model(path).system()
+
+
+def chart_spec(data: dict, path):
+    """Loader for :mod:`instab.catalog` (``f(data, path) -> ChartSpec``) for types ``lumped``/``lumped-train``.
+
+    Default chart window when ``[chart]`` does not give one: omega_m from half the lowest elastic frequency
+    to 2.2 times the sixth (covering the primary and first combination tongues of the lowest modes at L = 1),
+    eps up to 0.3.
+    """
+    from ..catalog import ChartSpec
+    from ..modal import modes
+
+    model = model_from_dict(data, str(path))
+    system = model.system()
+    chart = _check_table(f"{path} [chart]", "chart", data.get("chart", {}))
+    w = modes(system).omega
+    w = w[w > 0]
+    lo = chart.get("omega_min_rad_s", 0.5 * w[0] if w.size else 1.0)
+    hi = chart.get("omega_max_rad_s", 2.2 * w[min(5, w.size - 1)] if w.size else 10.0)
+    if not 0 < lo < hi:
+        raise ModelError(f"{path} [chart]: need 0 < omega_min_rad_s < omega_max_rad_s; got {lo}, {hi}")
+    return ChartSpec(name=model.name, system=system, omega_window=(float(lo), float(hi)),
+                     eps_max=float(chart.get("eps_max", 0.3)), description=data["model"].get("description", ""))
+
+
+# ------------------------------------------------------------------------------------------------------------
+# writing (round trip): objects -> dict -> TOML text
+
+
+def _member_dict(m: Member) -> dict:
+    d = {"mass_kg": m.mass, "inertia_kg_m2": m.inertia, "radius_m": m.radius,
+         "support_x_n_per_m": m.support.kx, "support_y_n_per_m": m.support.ky, "support_u_n_per_m": m.support.ku}
+    if m.fixed:
+        d["fixed"] = list(m.fixed)
+    return d
+
+
+def _mesh_dict(m: Mesh) -> dict:
+    d = {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": m.pressure_angle_deg}
+    w = m.waveform
+    if isinstance(w, TrapezoidalWave):
+        d.update(waveform="trapezoidal", contact_ratio=w.contact_ratio, ramp_periods=w.ramp)
+    elif isinstance(w, RectangularWave):
+        d.update(waveform="rectangular", contact_ratio=w.contact_ratio)
+    elif isinstance(w, FourierWave):
+        d.update(waveform="fourier", coefficients_re=[c.real for c in w.values],
+                 coefficients_im=[c.imag for c in w.values])
+    return d
+
+
+def stage_to_dict(stage: Stage) -> dict:
+    """Stage tables of the schema (without [model])."""
+    p = stage.planets
+    pd = {"count": p.count, "mass_kg": p.mass, "inertia_kg_m2": p.inertia, "radius_m": p.radius,
+          "bearing_radial_n_per_m": p.bearing_radial, "bearing_tangential_n_per_m": p.bearing_tangential}
+    if p.angles_deg is not None:
+        pd["angles_deg"] = list(p.angles_deg)
+    d = {"sun": _member_dict(stage.sun), "carrier": _member_dict(stage.carrier), "ring": _member_dict(stage.ring),
+         "planets": pd, "sun_mesh": _mesh_dict(stage.sun_mesh), "ring_mesh": _mesh_dict(stage.ring_mesh)}
+    if stage.teeth is not None:
+        t = {"sun": stage.teeth.sun, "ring": stage.teeth.ring}
+        if stage.teeth.planet is not None:
+            t["planet"] = stage.teeth.planet
+        if stage.sun_ring_phase is not None:
+            t["sun_ring_phase_periods"] = stage.sun_ring_phase
+        d["teeth"] = t
+    return d
+
+
+def train_to_dict(train: Train) -> dict:
+    """``[[stage]]``, ``[[coupling]]``, ``[[connection]]`` entries of a train (without [model])."""
+    stages = [{"name": n, "fidelity": s.fidelity, **stage_to_dict(s)} for n, s in zip(train.names, train.stages)]
+    cpl = [{"a": c.a, "b": c.b, "kx_n_per_m": c.kx, "ky_n_per_m": c.ky, "ku_n_per_m": c.ku} for c in train.couplings]
+    con = [{"a": c.a, "b": c.b, "coords": list(c.coords)} for c in train.connections]
+    out = {"stage": stages}
+    if cpl:
+        out["coupling"] = cpl
+    if con:
+        out["connection"] = con
+    return out
+
+
+def _value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, list):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    return str(v)
+
+
+def dumps(data: dict) -> str:
+    """TOML text of a model dict (scalars, lists, tables, arrays of tables, nested stage tables)."""
+    lines: list[str] = []
+
+    def table(prefix: str, header: str, d: dict):
+        scal = {k: v for k, v in d.items() if not isinstance(v, (dict, list)) or
+                (isinstance(v, list) and not (v and isinstance(v[0], dict)))}
+        lines.append(header)
+        lines.extend(f"{k} = {_value(v)}" for k, v in scal.items())
+        lines.append("")
+        for k, v in d.items():
+            if isinstance(v, dict):
+                table(f"{prefix}{k}.", f"[{prefix}{k}]", v)
+
+    for k, v in data.items():
+        if isinstance(v, dict):
+            table(f"{k}.", f"[{k}]", v)
+        elif isinstance(v, list) and v and isinstance(v[0], dict):
+            for item in v:
+                table(f"{k}.", f"[[{k}]]", item)
+    return "\n".join(lines)
+
+
+def regenerate_examples(directory=None) -> None:
+    """Write the shipped example model files (``instab/data/lumped/*.toml``) from :mod:`instab.gears.examples`."""
+    from .components import Teeth
+    from .examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
+
+    out = str(Path(__file__).resolve().parents[1] / "data" / "lumped") + "/" if directory is None else f"{directory}/"
+
+    def write(fn, head, model, body, extra=None):
+        d = {"model": model, **(extra or {}), **body}
+        with open(out + fn, "w") as f:
+            f.write("".join(f"# {h}\n" for h in head) + "\n" + dumps(d))
+
+    regen = "Regenerate: python -c \"from instab.gears.modelfile import regenerate_examples; regenerate_examples()\""
+    for fn, zs, zr, desc in (("lin_parker_n5_in_phase.toml", 30, 100, "in-phase (Z_s/N integer)"),
+                             ("lin_parker_n5_sequential.toml", 29, 101, "sequentially phased")):
+        st = lin_parker_stage(5, teeth=Teeth(zs, zr), ring_fixed=True)
+        write(fn, [f"Lin & Parker 1999-like stage, 5 planets, Z_s={zs}, Z_r={zr}: {desc}.",
+                   "Spinning carrier (300 rad/s), ring fixed: Omega_c > Omega_r (Wang & Parker 2021 Eq. 25).",
+                   "Used by tests/gears_lumped/test_suppression.py; SI units, see instab.gears.modelfile.", regen],
+              {"type": "lumped", "name": f"Lin-Parker-like N=5, Zs={zs}, Zr={zr}", "fidelity": "translational",
+               "harmonics": 2, "description": f"5-planet stage, {desc}, carrier at 300 rad/s"},
+              stage_to_dict(st), {"speed": {"carrier_rad_s": 300.0, "ring_rad_s": 0.0}})
+    write("zhang_2016_two_stage.toml",
+          ["Two-stage closed-form train after Zhang et al. 2016 (seed 000), N1=3, N2=4.",
+           "Stiffnesses from the legible entries of Table 1; masses from Table 2 tooth numbers (see",
+           "instab.gears.examples.zhang_2016_train).", regen],
+          {"type": "lumped-train", "name": "Zhang 2016 two-stage closed-form train", "harmonics": 0,
+           "description": "differential + quasi-planetary stage, coupled rings and carrier-sun"},
+          train_to_dict(zhang_2016_train()))
+    write("xiao_2016_three_stage.toml",
+          ["Three-stage serial train after Xiao et al. 2016 (seed 001): 26 DOF, planets rotation only.",
+           "See instab.gears.examples.xiao_2016_train for what is from the paper and what is assumed.", regen],
+          {"type": "lumped-train", "name": "Xiao 2016 three-stage train", "harmonics": 2, "excited_stage": "stage1",
+           "description": "trapezoidal mesh waves of stage 1 (contact ratios 1.5 / 1.63)"},
+          train_to_dict(xiao_2016_train()))
