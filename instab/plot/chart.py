@@ -94,10 +94,10 @@ def plot_boundaries(boundaries, ax=None, omega_scale: float = 1.0, omega_unit: s
     lines = []
     for i, t in enumerate(boundaries.tongues):
         c = f"C{i % 10}"
-        for num, pred in ((boundaries.lower[i], boundaries.predicted_lower[i]),
-                          (boundaries.upper[i], boundaries.predicted_upper[i])):
+        for side, (num, pred) in enumerate(((boundaries.lower[i], boundaries.predicted_lower[i]),
+                                            (boundaries.upper[i], boundaries.predicted_upper[i]))):
             lines += ax.plot(num / omega_scale, boundaries.eps, "o-", color=c, ms=3, lw=1,
-                             label=t.label if num is boundaries.lower[i] else None)
+                             label=t.label if side == 0 else None)
             lines += ax.plot(pred / omega_scale, boundaries.eps, "--", color=c, lw=0.8)
     ax.set_xlabel(f"mesh frequency ω_m [{omega_unit}]")
     ax.set_ylabel("ε")

@@ -1,0 +1,65 @@
+"""CLI smoke tests: ``instab chart --quick`` writes its files, ``instab modes`` prints, bad input exits 2."""
+
+import csv
+
+import numpy as np
+import pytest
+
+import instab
+from instab.cli.main import main
+
+
+def test_chart_quick_writes_files(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["chart", "--quick", "--out", str(out), "--no-progress"]) == 0
+    text = capsys.readouterr().out
+    for name in ("chart.png", "chart.csv", "tongues.csv", "chart.nc"):
+        assert (out / name).stat().st_size > 0
+        assert str(out / name) in text
+    assert "ω0+ω1, L=1" in text  # the tongue table of the window is printed
+    with open(out / "chart.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 80 * 12
+    assert any(r["unstable"] == "1" for r in rows) and any(r["unstable"] == "0" for r in rows)
+
+
+def test_chart_harmonics_option(tmp_path, capsys):
+    assert main(["chart", "mathieu", "--quick", "--out", str(tmp_path), "--no-progress",
+                 "--omega-min", "1.5", "--omega-max", "2.5", "--harmonics", "1"]) == 0
+    assert "2ω0, L=1" in capsys.readouterr().out
+
+
+def test_modes_prints_the_table(capsys):
+    assert main(["modes"]) == 0
+    text = capsys.readouterr().out
+    md = instab.modes(instab.random_gyroscopic_system(3, n_harmonics=2, seed=3))
+    for w in md.omega:
+        assert f"{w:.8g}" in text
+
+
+@pytest.mark.parametrize("argv, name", [
+    (["chart", "--quick", "--eps-max", "-1"], "--eps-max"),
+    (["chart", "--quick", "--omega-min", "5", "--omega-max", "2"], "--omega-max"),
+    (["chart", "--harmonics", "3"], "--harmonics"),
+    (["chart", "no-such-model"], "no-such-model"),
+    (["modes", "missing.toml"], "missing.toml"),
+])
+def test_bad_input_exits_2_naming_it(argv, name, capsys):
+    assert main(argv) == 2
+    assert name in capsys.readouterr().err
+
+
+def test_bad_type_exits_2_naming_the_flag(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["chart", "--n-omega", "many"])
+    assert exc.value.code == 2
+    assert "--n-omega" in capsys.readouterr().err
+
+
+def test_chart_png_is_an_image(tmp_path):
+    pytest.importorskip("matplotlib")
+    import matplotlib.image
+
+    main(["chart", "--quick", "--out", str(tmp_path), "--no-progress"])
+    img = matplotlib.image.imread(tmp_path / "chart.png")
+    assert img.ndim == 3 and img.shape[0] > 300 and np.ptp(img[..., :3]) > 0.5
