@@ -9,7 +9,7 @@ import functools
 import pytest
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _case(case: str, reverse: bool = False):
     from instab.gears.parametric.cases import wang_parker_case
 

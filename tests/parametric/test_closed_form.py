@@ -53,7 +53,7 @@ def test_rule_suppressed_couplings_vanish_and_eq44_gives_the_rest(case):
         n_exist += 1
         L, a, b = t.harmonic, t.l, t.k
         eq44 = 5 * (cs[L - 1] * np.conj(Ds[0, a] * Ds[0, b]) + cr[L - 1] * np.conj(Dr[0, a] * Dr[0, b]))  # Eq. 44
-        assert abs(abs(t.coupling) - abs(eq44)) <= 1e-12 * abs(eq44)
+        assert abs(abs(t.coupling) - abs(eq44)) <= 1e-10 * abs(eq44)  # modes pure in d to < 1e-10 (above)
         assert t.relative_coupling > 1e-6
     assert 0 < n_exist < len(tab)
 

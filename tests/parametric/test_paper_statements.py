@@ -55,10 +55,14 @@ def test_rule_and_coupling_agree_for_all_pairs(wp_case, case):
     tab = c.tongues(names, harmonics=(1, 2))
     sup = [t for t in tab if not t.rule_exists]
     ok = [t for t in tab if t.rule_exists]
-    # round-off here is the modes' own measured phase-index defect (up to 7e-10 for the close low modes
-    # w2, w3 at 0.21; 1e-12 typically): the suppressed coupling may not exceed it
-    defect = dict(zip(c.named.names, c.named.d_defect))
+    # round-off here is set by the modes' own measured phase-index defect (up to 7e-10 for the close low modes
+    # w2, w3 at 0.21; 1e-12 typically) amplified by |u| |b| / |Delta| (a mode with small mesh deflections)
+    Bs, Br = c.model.mesh_rows()
+    B = np.vstack([Bs, Br])
+    U = c.named.modes.shapes
+    amp = np.linalg.norm(U, axis=0) * np.linalg.norm(B, axis=1).max() / np.abs(B @ U).max(axis=0)
+    err = dict(zip(c.named.names, c.named.d_defect * amp))
     for t in sup:
-        assert t.relative_coupling <= 1e-11 + 3 * max(defect[t.mode_l], defect[t.mode_k]), t.label
+        assert t.relative_coupling <= 1e-11 + 2 * (err[t.mode_l] + err[t.mode_k]), t.label
     assert min(t.relative_coupling for t in ok) > 1e-8
     assert len(sup) > 3 * len(ok)

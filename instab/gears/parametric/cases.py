@@ -18,7 +18,7 @@ from .closed_form import ClosedFormTable, closed_form_tongues
 from .harmonics import MeshFourier, wang_parker_2021_table7, with_mesh_harmonics
 from .identify import NamedModes, named_modes
 
-__all__ = ["ParametricCase", "parametric_case", "wang_parker_case", "PAPER_MODES", "rotation_of"]
+__all__ = ["PAPER_MODES", "ParametricCase", "parametric_case", "rotation_of", "wang_parker_case"]
 
 #: The five modes of Wang & Parker 2021 Figs. 7-9 (translational 29, 30; planet 31, 32; rotational 33).
 PAPER_MODES = ("w29", "w30", "w31", "w32", "w33")

@@ -16,10 +16,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...modal import Modes, modes as compute_modes, track_modes
+from ...modal import Modes, track_modes
+from ...modal import modes as compute_modes
 from ..cyclic import phase_indices, resolve_degenerate
 
-__all__ = ["NamedModes", "named_modes", "category_of"]
+__all__ = ["NamedModes", "category_of", "named_modes"]
 
 
 @dataclass(frozen=True, eq=False)
