@@ -1,0 +1,106 @@
+"""Wang & Parker (2021) Fig. 3: natural-frequency loci of the six-planet Table 3 system versus ring speed.
+
+    python studies/wang_parker_2021_fig3.py --out DIR [--quick] [--truncation N] [--points P]
+
+Carrier stationary, dimensionless ring speed -0.05 ... 0.05 (paper's scaling sqrt(k_zeta/m_p)). Writes
+``DIR/fig3.csv`` (speed,mode_index,omega,category,phase_index; modes 1-30 numbered from their zero-speed ordering)
+and ``DIR/fig3.png``, and prints the Fig. 4 values at speed -0.05 and the Fig. 3 text checks.
+Defaults: truncation 30 (the paper's values are reproduced best there, docs/theory/elastic_ring.md), 41 speeds;
+``--quick``: truncation 20, 11 speeds.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
+
+import argparse  # noqa: E402
+import csv  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from instab.gears.elastic.loci import speed_loci  # noqa: E402
+from instab.gears.elastic.modelfile import load_builtin  # noqa: E402
+from instab.gears.elastic.paper import FIG4  # noqa: E402
+from instab.gears.elastic.plot import plot_loci  # noqa: E402
+
+
+def text_checks(loci) -> list[tuple[str, bool]]:
+    """The modal statements of the paper's Fig. 3 text (reference file), evaluated on the loci."""
+    neg, zero = loci.at(-0.05), loci.at(0.0)
+
+    def d(i):
+        return int(loci.phase_index[i - 1])
+
+    def cat(i, row):
+        return loci.category[row, i - 1]
+
+    def pair(i):
+        w = loci.omega[zero, i - 1:i + 1]
+        return abs(w[1] - w[0]) <= 1e-6 * w[0]
+
+    return [
+        ("omega7, omega10, omega11 planet modes of type 3, 2, 4", [d(7), d(10), d(11)] == [3, 2, 4]
+         and all(cat(i, neg) == "planet" for i in (7, 10, 11))),
+        ("omega8 type 1, omega9 type N-1 = 5 (translational)", [d(8), d(9)] == [1, 5]
+         and cat(8, neg) == cat(9, neg) == "translational"),
+        ("omega18 rotational (type 0)", d(18) == 0 and cat(18, neg) == "rotational"),
+        ("omega19,20 and omega24,25 degenerate translational pairs at zero speed",
+         pair(19) and pair(24) and all(cat(i, zero) == "translational" for i in (19, 20, 24, 25))),
+        ("omega5,6 and omega10,11 degenerate planet pairs at zero speed",
+         pair(5) and pair(10) and all(cat(i, zero) == "planet" for i in (5, 6, 10, 11))),
+        ("omega21 evolves from a type-0 purely ring mode", cat(21, zero) == "ring" and d(21) == 0
+         and cat(21, neg) == "rotational"),
+        ("omega4 evolves from a type-N/2 purely ring mode", cat(4, zero) == "ring" and d(4) == 3
+         and cat(4, neg) == "planet"),
+        ("spectrum symmetric in speed with d <-> N - d",
+         np.allclose(np.sort(loci.omega[0]), np.sort(loci.omega[-1]), rtol=1e-9)),
+    ]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--truncation", type=int, default=None)
+    ap.add_argument("--points", type=int, default=None, help="number of speeds (odd, includes 0)")
+    args = ap.parse_args(argv)
+    n = args.truncation or (20 if args.quick else 30)
+    pts = args.points or (11 if args.quick else 41)
+    model = load_builtin("wang_parker_2021_table3").with_(truncation=n)
+    speeds = np.linspace(-0.05, 0.05, pts)
+    loci = speed_loci(model, speeds, n_curves=30)
+    args.out.mkdir(parents=True, exist_ok=True)
+    with (args.out / "fig3.csv").open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["speed", "mode_index", "omega", "category", "phase_index"])
+        for s in range(speeds.size):
+            for c in range(loci.mode_index.size):
+                w.writerow([f"{speeds[s]:.6f}", loci.mode_index[c], f"{loci.omega[s, c]:.6f}", loci.category[s, c],
+                            loci.phase_index[c]])
+    fig, ax = plt.subplots(figsize=(6, 7))
+    plot_loci(loci, ax=ax)
+    ax.set_title(f"Wang & Parker 2021 Fig. 3 (Table 3, N = 6, truncation {n})", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(args.out / "fig3.png", dpi=130)
+    plt.close(fig)
+    row = loci.at(FIG4["speed_dimless"])
+    print(f"Fig. 4 values at speed {FIG4['speed_dimless']} (truncation {n}):")
+    for cat, idx, d, ref in FIG4["modes"]:
+        got = loci.omega[row, idx - 1]
+        print(f"  omega{idx}: {got:.4f} ({loci.category[row, idx - 1]}, d={loci.phase_index[idx - 1]}); paper {ref} "
+              f"({cat}, d={d}); {100 * (got / ref - 1):+.2f} %")
+    for text, ok in text_checks(loci):
+        print(f"  [{'ok' if ok else 'FAIL'}] {text}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

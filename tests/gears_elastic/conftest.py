@@ -1,0 +1,9 @@
+"""Single-threaded BLAS (multi-threaded OpenBLAS is ~40x slower for complex eigh on the shared 2-core machine,
+measured 7.4 s vs 0.17 s for n = 444 under load) and a non-interactive matplotlib backend. Effective only if numpy
+is not imported yet; a value set by the user is kept."""
+
+import os
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+os.environ.setdefault("MPLBACKEND", "Agg")
