@@ -5,12 +5,16 @@ Eqs. (31)-(34): with ``phi = [q'; q]``, ``A = diag(M, K0)`` and ``B = [[G, K0], 
 
     j w A phi + B phi = 0,        (phi_l, A phi_k) = delta_lk,   (phi_l, B phi_k) = -j w_l delta_lk.
 
-How it is solved (the accurate route when ``A > 0``): first the symmetric-definite pencil
-``K0 V = M V W`` (``V^T M V = I``), which stays accurate when stiffnesses span many decades; then in
-the coordinates ``q = V p`` and ``y = [p'; W^(1/2) p]`` the first-order matrix
-``H = [[-V^T G V, -W^(1/2)], [W^(1/2), 0]]`` is real skew-symmetric, so ``-jH`` is Hermitian and
-``eigh`` gives real frequencies and A-orthonormal modes to round-off (``y^H y = phi^H A phi``).
-Rigid-body modes (``W = 0``) stay exact in that form. When ``K0`` has negative eigenvalues ``A`` is
+How it is solved (the accurate route when ``A >= 0``): with Cholesky factors ``M = Lm Lm^T`` and
+``K0 = F F^T`` (pivoted when ``K0`` is singular; ``F`` is n x rank) and the energy coordinates
+``y = [Lm^T q'; F^T q]``, the first-order matrix
+``H = [[-Lm^-1 G Lm^-T, -Lm^-1 F], [F^T Lm^-T, 0]]`` is real skew-symmetric, so ``-jH`` is Hermitian
+and ``eigh`` gives real frequencies and A-orthonormal modes (``y^H y = phi^H A phi``). This is the
+Hermitian form of the gyroscopic pencil ``(jB, A)`` (physics.md §9). Working with square roots keeps the
+error of each frequency at about ``u * w_max`` (u the unit round-off), i.e. a relative error
+``u * w_max / w`` -- not ``u * w_max^2 / w^2`` as for an eigen-decomposition of ``(K0, M)`` -- which
+matters when 1e12 N/m supports sit beside 1e8 N/m meshes. Rigid-body modes (the null space of ``K0``,
+from ``eigh(K0, M)``) are returned exactly. When ``K0`` has negative eigenvalues ``A`` is
 indefinite: the general ``eig`` of the state matrix is used, Krein signatures come out as ``+1``/``-1``,
 and eigenvalues off the imaginary axis (flutter, divergence) are reported as such.
 """
@@ -69,10 +73,36 @@ class Modes:
     def n_rigid(self) -> int:
         return int(np.count_nonzero(self.rigid))
 
+    def _growth_tol(self) -> float:
+        return 1e-9 * max(1.0, float(np.max(np.abs(self.growth + 1j * self.omega), initial=1.0)))
+
     @property
     def stable(self) -> bool:
         """True when no eigenvalue has a positive real part (to round-off)."""
-        return bool(np.all(self.growth <= 1e-9 * max(1.0, float(np.max(self.omega, initial=1.0)))))
+        return bool(np.all(self.growth <= self._growth_tol()))
+
+    @property
+    def kinds(self) -> tuple:
+        """Per mode: ``"rigid"``, ``"oscillating"`` (eigenvalue on the imaginary axis), ``"divergence"``
+        (real positive eigenvalue: static buckling, e.g. above a critical speed) or ``"flutter"``
+        (complex eigenvalue off the imaginary axis: coalescence of modes of opposite Krein sign). A flutter
+        quadruple ``+-g +- j w`` appears as two modes of frequency ``w``, growth ``+g`` and ``-g``, both
+        ``"flutter"``."""
+        tol = self._growth_tol()
+        out = []
+        for om, g, rig in zip(self.omega, self.growth, self.rigid):
+            if rig:
+                out.append("rigid")
+            elif abs(g) <= tol:
+                out.append("oscillating")
+            else:
+                out.append("divergence" if om <= tol else "flutter")
+        return tuple(out)
+
+    @property
+    def n_unstable(self) -> int:
+        """Number of modes with a growing solution (positive real part)."""
+        return int(np.count_nonzero(self.growth > self._growth_tol()))
 
     @property
     def elastic(self) -> np.ndarray:
@@ -93,10 +123,18 @@ class Modes:
                      self.rigid[idx], self.residual[idx], self.method, self.labels)
 
     def summary(self, n: int | None = None) -> str:
-        rows = [f"{'#':>4} {'omega [rad/s]':>16} {'f [Hz]':>14} {'krein':>6} {'growth':>10} {'residual':>9}"]
+        """Text table of the first ``n`` modes, headed by the method and the stability verdict."""
+        kinds = self.kinds
+        grows = self.growth > self._growth_tol()
+        n_div = sum(g and k == "divergence" for g, k in zip(grows, kinds))
+        verdict = ("stable" if self.stable else
+                   f"UNSTABLE: {n_div} divergence, {self.n_unstable - n_div} flutter mode(s) growing")
+        counts = {"rigid": kinds.count("rigid")}
+        rows = [f"{self.n_modes} modes ({counts['rigid']} rigid-body), method {self.method!r}: {verdict}",
+                f"{'#':>4} {'omega [rad/s]':>16} {'f [Hz]':>14} {'krein':>6} {'growth':>10} {'residual':>9} kind"]
         for i in range(self.n_modes if n is None else min(n, self.n_modes)):
             rows.append(f"{i:>4} {self.omega[i]:>16.8g} {self.omega[i] / (2 * np.pi):>14.8g} "
-                        f"{self.krein[i]:>6d} {self.growth[i]:>10.3g} {self.residual[i]:>9.1e}")
+                        f"{self.krein[i]:>6d} {self.growth[i]:>10.3g} {self.residual[i]:>9.1e} {kinds[i]}")
         return "\n".join(rows)
 
 
@@ -139,19 +177,21 @@ def modes(system, rigid_tol: float = 1e-10) -> Modes:
     zero = np.abs(w2) <= rigid_tol * scale
     if np.any(w2[~zero] < 0):
         return _modes_general(system, rigid_tol)
-    w2 = np.where(zero, 0.0, w2)
-    Om = np.sqrt(w2)
-    H = np.zeros((2 * n, 2 * n))
-    H[:n, :n] = -(V.T @ G @ V)
-    H[:n, n:] = -np.diag(Om)
-    H[n:, :n] = np.diag(Om)
+    Lm = np.linalg.cholesky(M)
+    F = _stiffness_factor(K, n - int(np.count_nonzero(zero)))
+    X = sla.solve_triangular(Lm, F, lower=True)  # Lm^-1 F
+    r = F.shape[1]
+    H = np.zeros((n + r, n + r))
+    H[:n, :n] = -sla.solve_triangular(Lm, sla.solve_triangular(Lm, G, lower=True).T, lower=True).T
+    H[:n, n:] = -X
+    H[n:, :n] = X.T
     H = 0.5 * (H - H.T)
     om, Y = np.linalg.eigh(-1j * H)
     ftol = np.sqrt(rigid_tol) * np.sqrt(scale)
     pos = om > ftol
     om_p = om[pos]
-    P = Y[:n, pos] / (1j * om_p)[None, :]  # y1 = p' = j w p
-    U = _fix_phase(V @ P)
+    # y = [Lm^T q'; F^T q] and q' = j w u  =>  u = Lm^-T y_1 / (j w)
+    U = _fix_phase(sla.solve_triangular(Lm.T, Y[:n, pos], lower=False) / (1j * om_p)[None, :])
     Z = V[:, zero]  # rigid-body modes: null space of K0 (M-orthonormal)
     omega = np.concatenate([np.zeros(Z.shape[1]), om_p])
     shapes = np.concatenate([Z.astype(complex), U], axis=1)
@@ -160,6 +200,26 @@ def modes(system, rigid_tol: float = 1e-10) -> Modes:
     growth = np.zeros(omega.size)
     res = _residuals(system, 1j * omega, shapes)
     return Modes(omega, shapes, krein, growth, rigid, res, "hermitian", system.labels)
+
+
+def _stiffness_factor(K: np.ndarray, rank: int) -> np.ndarray:
+    """``F`` (n x rank) with ``K = F F^T`` for positive semi-definite ``K``.
+
+    Cholesky (pivoted, LAPACK ``dpstrf``, when ``K`` is singular) rather than an eigen-decomposition: its
+    backward error is bounded entry by entry, ``|dK_ij| <~ u sqrt(K_ii K_jj)`` (Higham, Accuracy and
+    Stability of Numerical Algorithms, 2nd ed., Thm. 10.3 and Sec. 10.3), so a 1e12 N/m support does not
+    perturb the modes that hardly move it; an eigen-decomposition would perturb every mode by
+    ``u |K|``.
+    """
+    if rank == K.shape[0]:
+        return np.linalg.cholesky(K)
+    if rank == 0:
+        return np.zeros((K.shape[0], 0))
+    c, piv, _, info = sla.lapack.dpstrf(K, lower=1, tol=-1.0)
+    L = np.tril(c)[:, :rank]
+    F = np.empty_like(L)
+    F[piv - 1] = L
+    return F
 
 
 def _modes_general(system, rigid_tol: float) -> Modes:
