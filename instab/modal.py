@@ -215,7 +215,7 @@ def _stiffness_factor(K: np.ndarray, rank: int) -> np.ndarray:
         return np.linalg.cholesky(K)
     if rank == 0:
         return np.zeros((K.shape[0], 0))
-    c, piv, _, info = sla.lapack.dpstrf(K, lower=1, tol=-1.0)
+    c, piv, _, _ = sla.lapack.dpstrf(K, lower=1, tol=-1.0)
     L = np.tril(c)[:, :rank]
     F = np.empty_like(L)
     F[piv - 1] = L
