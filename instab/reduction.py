@@ -18,7 +18,7 @@ import numpy as np
 from .modal import Modes
 from .modal import modes as compute_modes
 
-__all__ = ["ModalReduction", "ReductionCheck", "check_reduction", "reduce_to_modes"]
+__all__ = ["ModalReduction", "ReductionCheck", "check_reduction", "matching_tongue", "reduce_to_modes"]
 
 #: Relative singular value below which a direction of [Re U, Im U] is dropped (real modes have Im u = 0).
 RANK_TOL = 1e-10
@@ -152,14 +152,21 @@ class ReductionCheck:
         return s
 
 
-def _match(tongue, md: Modes):
-    """The tongue of a reduced system's table with the same frequencies, harmonic and kind."""
-    def idx(w):
-        i = int(np.argmin(np.abs(md.omega - w)))
-        if abs(md.omega[i] - w) > 1e-8 * max(w, 1.0):
-            raise ValueError(f"mode at {w:.10g} rad/s of tongue {tongue.label} is not in the wider band")
+def matching_tongue(tongue, table):
+    """The tongue of another system's table (e.g. a reduced one) with the same mode frequencies, L and kind.
+
+    Raises ValueError when a mode of ``tongue`` has no frequency match (to 1e-8 relative) in ``table.modes``.
+    """
+    omega = table.modes.omega
+
+    def index(w):
+        i = int(np.argmin(np.abs(omega - w)))
+        if abs(omega[i] - w) > 1e-8 * max(w, 1.0):
+            raise ValueError(f"mode at {w:.10g} rad/s of tongue {tongue.label} is not among the modes of the "
+                             "other system")
         return i
-    return idx(tongue.omega_l), idx(tongue.omega_k)
+
+    return table.find(index(tongue.omega_l), index(tongue.omega_k), tongue.harmonic, tongue.kind)
 
 
 def check_reduction(system, reduction: ModalReduction, omega_m, eps, wider: float = 1.5, method=None,
@@ -207,13 +214,9 @@ def check_reduction(system, reduction: ModalReduction, omega_m, eps, wider: floa
             raise ValueError("eps_levels is required when tongues are given")
         ts = tuple(tongues)
         b = refine_boundaries(reduction.system, ts, eps_levels, method=method, rtol=rtol)
-        wmd = compute_modes(wide.system)
-        wide_table = compute_tongues(wide.system, modes=wmd)
-        wts = []
-        for t in ts:
-            lw, kw = _match(t, wmd)
-            wts.append(wide_table.find(lw, kw, t.harmonic, t.kind))
-        bw = refine_boundaries(wide.system, wts, eps_levels, method=method, rtol=rtol, modes=wmd)
+        wide_table = compute_tongues(wide.system)
+        wts = [matching_tongue(t, wide_table) for t in ts]
+        bw = refine_boundaries(wide.system, wts, eps_levels, method=method, rtol=rtol, modes=wide_table.modes)
         centre = np.array([t.center for t in ts])[:, None]
         shift = np.fmax(np.abs(b.lower - bw.lower), np.abs(b.upper - bw.upper)) / centre
     return ReductionCheck(growth_rate=g, growth_rate_wider=gw, max_growth_change=float(np.max(np.abs(g - gw))),
