@@ -70,3 +70,11 @@ def test_mpmath_spot_check(make, w_factor, eps):
     assert hi.cost["richardson"] <= 1e-9
     err = rel_distance(hi, monodromy(sys, w, eps, method=Magnus(steps=512)))
     assert err <= 1e-12, f"mpmath vs double Magnus: {err:.2e}"
+
+
+def test_radau_reference_agrees():
+    """The implicit reference integrator (Radau, with the exact Jacobian) gives the same multipliers."""
+    sys = smooth_gyroscopic()
+    radau = monodromy(sys, 3.47, 0.1, method=Reference(integrator="Radau", rtol=1e-10, atol=1e-12))
+    err = rel_distance(radau, monodromy(sys, 3.47, 0.1, method=TIGHT))
+    assert err <= 1e-8, f"Radau vs DOP853: {err:.2e}"
