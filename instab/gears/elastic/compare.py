@@ -10,7 +10,7 @@ from ...errors import ModelError
 from .classify import classify, multiplicities, pure_modes
 from .paper import TABLE2
 
-__all__ = ["Table2Comparison", "table2_comparison"]
+__all__ = ["Table2Comparison", "table2_comparison", "fig3_statements"]
 
 _SHORT = {"rotational": "R", "translational": "T", "planet": "P"}
 
@@ -73,3 +73,39 @@ def table2_comparison(model) -> Table2Comparison:
     return Table2Comparison(np.array(TABLE2["index"]), np.array(TABLE2["category"]), np.array(mul),
                             np.array(TABLE2["multiplicity"]), np.array(freq), np.array(TABLE2["analytical_hz"], float),
                             np.array(TABLE2["fecm_hz"], float))
+
+
+def fig3_statements(loci) -> list[tuple[str, bool]]:
+    """The modal statements of the paper's Fig. 3 text (Sec. 2.4, 2.6) evaluated on six-planet loci.
+
+    ``loci`` must span speeds -0.05 ... 0.05 including 0 (:func:`~.loci.speed_loci`). Returns (statement, holds).
+    """
+    neg, zero = loci.at(-0.05), loci.at(0.0)
+
+    def d(i):
+        return int(loci.phase_index[i - 1])
+
+    def cat(i, row):
+        return loci.category[row, i - 1]
+
+    def pair(i):
+        w = loci.omega[zero, i - 1:i + 1]
+        return abs(w[1] - w[0]) <= 1e-6 * w[0]
+
+    return [
+        ("omega7, omega10, omega11 planet modes of type 3, 2, 4", [d(7), d(10), d(11)] == [3, 2, 4]
+         and all(cat(i, neg) == "planet" for i in (7, 10, 11))),
+        ("omega8 type 1, omega9 type N-1 = 5 (translational)", [d(8), d(9)] == [1, 5]
+         and cat(8, neg) == cat(9, neg) == "translational"),
+        ("omega18 rotational (type 0)", d(18) == 0 and cat(18, neg) == "rotational"),
+        ("omega19,20 and omega24,25 degenerate translational pairs at zero speed",
+         pair(19) and pair(24) and all(cat(i, zero) == "translational" for i in (19, 20, 24, 25))),
+        ("omega5,6 and omega10,11 degenerate planet pairs at zero speed",
+         pair(5) and pair(10) and all(cat(i, zero) == "planet" for i in (5, 6, 10, 11))),
+        ("omega21 evolves from a type-0 purely ring mode", cat(21, zero) == "ring" and d(21) == 0
+         and cat(21, neg) == "rotational"),
+        ("omega4 evolves from a type-N/2 purely ring mode", cat(4, zero) == "ring" and d(4) == 3
+         and cat(4, neg) == "planet"),
+        ("spectrum symmetric in speed with d <-> N - d",
+         np.allclose(np.sort(loci.omega[0]), np.sort(loci.omega[-1]), rtol=1e-9)),
+    ]
