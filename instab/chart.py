@@ -184,6 +184,9 @@ class StabilityChart:
         Instability threshold per point: ``max(unstable_tol, sqrt(max(liouville, symplectic defect)))``.
         The square root is the error of a multiplier at a collision (Jordan block) caused by a matrix
         error of the size of the defect, so points at round-off distance from a boundary are not flagged.
+        The Magnus and exact-exponential methods produce exact exponentials of Hamiltonian matrices, so
+        their step error moves boundaries slightly but does not push stable multipliers off the unit
+        circle; what can, is round-off, which the defects measure.
     tongue_index : (n_eps, n_omega) int
         Index into ``tongues`` of the tongue each unstable point belongs to; -1 for stable points and for
         instabilities not in the first-order table.
