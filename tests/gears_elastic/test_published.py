@@ -1,0 +1,52 @@
+"""Published tier: Wang & Parker (2021) Table 2 and the Fig. 3/4 values and statements."""
+
+import numpy as np
+import pytest
+
+from instab.gears.elastic.compare import fig3_statements, table2_comparison
+from instab.gears.elastic.loci import speed_loci
+from instab.gears.elastic.modelfile import load_builtin
+from instab.gears.elastic.paper import FIG4
+
+
+@pytest.fixture(scope="module")
+def table2():
+    # the model file's truncation (60): mode 18 converges from above (+2.50 % at 30, +2.29 % at 60)
+    return table2_comparison(load_builtin("wang_parker_2021_table1"))
+
+
+def test_table2_categories_and_multiplicities(table2):
+    assert (table2.multiplicity == table2.paper_multiplicity).all()
+
+
+def test_table2_deviation(table2):
+    """Issue 4 acceptance: RMS <= 1 %, every mode within 2.5 %.
+
+    Known misses over 1 % (docs/theory/elastic_ring.md, "Table 2"): translational modes 14 and 18 (+2.1 %,
+    +2.3 %), ring-dominated (nodal diameters 4 and 5); no modelling choice justified by the paper's text closes them.
+    """
+    dev = table2.deviation_pct
+    assert table2.rms_pct <= 1.0
+    assert np.max(np.abs(dev)) <= 2.5
+    within_half = np.flatnonzero(np.abs(dev) <= 0.5) + 1
+    assert set(range(1, 20)) - set(within_half.tolist()) == {12, 14, 16, 18}
+
+
+@pytest.fixture(scope="module")
+def fig3():
+    model = load_builtin("wang_parker_2021_table3").with_(truncation=30)
+    return speed_loci(model, [-0.05, -0.02, 0.0, 0.02, 0.05], n_curves=30)
+
+
+def test_fig4_values(fig3):
+    """omega18 = 0.990 (R), omega9 = 0.738 (T, d = 5), omega10 = 0.633 (P, d = 2) at speed -0.05, each within 1 %."""
+    row = fig3.at(FIG4["speed_dimless"])
+    for cat, idx, d, ref in FIG4["modes"]:
+        assert fig3.category[row, idx - 1] == cat
+        assert fig3.phase_index[idx - 1] == d
+        assert abs(fig3.omega[row, idx - 1] / ref - 1) < 0.01
+
+
+def test_fig3_statements(fig3):
+    failed = [text for text, ok in fig3_statements(fig3) if not ok]
+    assert not failed
