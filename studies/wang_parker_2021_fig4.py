@@ -1,0 +1,83 @@
+"""Wang & Parker (2021) Fig. 4: rotational, translational and planet mode shapes of the six-planet system at
+dimensionless ring speed -0.05 (Table 3, carrier stationary).
+
+    python studies/wang_parker_2021_fig4.py --out DIR [--quick] [--truncation N]
+
+Writes ``DIR/fig4a_rotational.png``, ``fig4b_translational.png``, ``fig4c_planet.png`` (real part, imaginary part,
+ring radial nodal-diameter amplitudes |a_l|), ``DIR/fig4_modes.csv`` (every DOF of the three modes, real and
+imaginary parts) and ``DIR/fig4_nodal.csv`` (|a_l|, |b_l|, |c_l| normalized by the max of |a_l|), and prints the
+three frequencies. Paper indices omega18, omega9, omega10 follow the curves from zero speed (instab.gears.elastic.loci).
+Default truncation 30; ``--quick`` 20.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
+
+import argparse  # noqa: E402
+import csv  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from instab.gears.elastic.classify import ring_spectrum  # noqa: E402
+from instab.gears.elastic.loci import curve_modes  # noqa: E402
+from instab.gears.elastic.modelfile import load_builtin  # noqa: E402
+from instab.gears.elastic.paper import FIG4  # noqa: E402
+from instab.gears.elastic.plot import plot_mode_shape, plot_nodal_bars  # noqa: E402
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--truncation", type=int, default=None)
+    args = ap.parse_args(argv)
+    n = args.truncation or (20 if args.quick else 30)
+    model = load_builtin("wang_parker_2021_table3").with_(truncation=n)
+    speed = FIG4["speed_dimless"]
+    idx = [i for _, i, _, _ in FIG4["modes"]]
+    md, cls = curve_modes(model, idx, 0.0, speed)
+    w = model.omega_dimless(md.omega)
+    args.out.mkdir(parents=True, exist_ok=True)
+    U = model.expand(md.shapes)
+    with (args.out / "fig4_modes.csv").open("w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(["dof"] + [f"omega{i}_{part}" for i in idx for part in ("re", "im")])
+        for r, lab in enumerate(model.full_labels):
+            wr.writerow([lab] + [f"{x:.9e}" for k in range(len(idx)) for x in (U[r, k].real, U[r, k].imag)])
+    spectra = {fld: ring_spectrum(model, md.shapes, fld) for fld in ("u", "v", "beta")}
+    with (args.out / "fig4_nodal.csv").open("w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(["mode_index", "l", "abs_a", "abs_b", "abs_c"])
+        for k, i in enumerate(idx):
+            norm = np.max(np.abs(spectra["u"][1][:, k]))
+            for j, l in enumerate(spectra["u"][0]):
+                wr.writerow([i, l] + [f"{abs(spectra[f][1][j, k]) / norm:.6e}" for f in ("u", "v", "beta")])
+    names = ("fig4a_rotational", "fig4b_translational", "fig4c_planet")
+    print(f"Fig. 4 modes at speed {speed} (truncation {n}):")
+    for k, (cat, i, d, ref) in enumerate(FIG4["modes"]):
+        fig, axs = plt.subplots(1, 3, figsize=(10, 3.4), gridspec_kw={"width_ratios": [1, 1, 1.2]})
+        plot_mode_shape(model, md.shapes[:, k], "real", ax=axs[0])
+        plot_mode_shape(model, md.shapes[:, k], "imag", ax=axs[1])
+        plot_nodal_bars(model, md.shapes[:, k], ax=axs[2])
+        axs[0].set_title("real part", fontsize=9)
+        axs[1].set_title("imaginary part", fontsize=9)
+        fig.suptitle(f"omega{i} = {w[k]:.4f} ({cls.category[k]}, type {cls.phase_index[k]}); paper {ref}", fontsize=10)
+        fig.tight_layout()
+        fig.savefig(args.out / f"{names[k]}.png", dpi=130)
+        plt.close(fig)
+        print(f"  omega{i} = {w[k]:.4f}  {cls.category[k]} d={cls.phase_index[k]}  (paper {ref} {cat} d={d}, "
+              f"{100 * (w[k] / ref - 1):+.2f} %)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,75 @@
+"""Wang & Parker (2021) Fig. 6: purely ring modes at zero speed and the gyroscopic modes they become at
+dimensionless ring speed -0.05 (six planets, Table 3): (a) omega21 (type 0 -> rotational), (b) omega4
+(type N/2 = 3 -> planet).
+
+    python studies/wang_parker_2021_fig6.py --out DIR [--quick] [--truncation N]
+
+Writes ``DIR/fig6.png`` (zero-speed mode solid, real part of the spinning mode dashed, discrete deflections x20 as
+in the paper) and ``DIR/fig6.csv`` (mode_index, speed, omega, category, phase_index, discrete_fraction).
+Default truncation 30; ``--quick`` 20.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
+
+import argparse  # noqa: E402
+import csv  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from instab.gears.elastic.loci import curve_modes  # noqa: E402
+from instab.gears.elastic.modelfile import load_builtin  # noqa: E402
+from instab.gears.elastic.plot import plot_mode_shape  # noqa: E402
+
+SPEED = -0.05
+MODES = (21, 4)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--truncation", type=int, default=None)
+    args = ap.parse_args(argv)
+    n = args.truncation or (20 if args.quick else 30)
+    model = load_builtin("wang_parker_2021_table3").with_(truncation=n)
+    args.out.mkdir(parents=True, exist_ok=True)
+    fig, axs = plt.subplots(1, 2, figsize=(8, 4))
+    rows = []
+    for ax, i, tag in zip(axs, MODES, "ab"):
+        m0, c0 = curve_modes(model, [i], 0.0, 0.0)
+        m1, c1 = curve_modes(model, [i], 0.0, SPEED)
+        u0 = m0.shapes[:, 0]
+        u1 = m1.shapes[:, 0]
+        u0 = u0 * np.exp(-1j * np.angle(u0[np.argmax(np.abs(u0))]))   # zero-speed mode: real
+        u1 = u1 * np.exp(-1j * np.angle(np.vdot(u1, u0)))             # spinning mode: phase aligned with it
+        plot_mode_shape(model, u0, "real", ax=ax, discrete_gain=20)
+        plot_mode_shape(model, u1, "real", ax=ax, discrete_gain=20, linestyle="--")
+        ax.set_title(f"({tag}) omega{i}: {c0.category[0]} type {c0.phase_index[0]} -> {c1.category[0]} "
+                     f"type {c1.phase_index[0]}", fontsize=9)
+        for sp, md, cl in ((0.0, m0, c0), (SPEED, m1, c1)):
+            rows.append([i, sp, float(model.omega_dimless(md.omega[0])), cl.category[0], cl.phase_index[0],
+                         float(cl.discrete_fraction[0])])
+    fig.tight_layout()
+    fig.savefig(args.out / "fig6.png", dpi=130)
+    plt.close(fig)
+    with (args.out / "fig6.csv").open("w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(["mode_index", "speed", "omega", "category", "phase_index", "discrete_fraction"])
+        for r in rows:
+            wr.writerow([r[0], r[1], f"{r[2]:.6f}", r[3], r[4], f"{r[5]:.3e}"])
+            print(f"  omega{r[0]} at speed {r[1]:+.2f}: {r[2]:.4f} {r[3]} d={r[4]} discrete fraction {r[5]:.2e}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
