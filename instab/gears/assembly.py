@@ -19,7 +19,34 @@ import numpy as np
 from ..errors import ModelError
 from ..system import PeriodicSystem
 
-__all__ = ["Builder", "LumpedModel"]
+__all__ = ["Builder", "LumpedModel", "MeshRecord"]
+
+
+@dataclass(frozen=True, eq=False)
+class MeshRecord:
+    """The N meshes of one kind in one stage, for time-domain use (:mod:`instab.gears.response`).
+
+    ``vectors`` (N, n_full): deflections ``delta_n = vectors[n] . q_full``; ``phases`` gamma_n (mesh periods,
+    Wang & Parker 2021 Eq. 24); ``first_phase``: the planet-1 phase of this mesh (gamma_rs for ring meshes).
+    ``phases_known`` is False when the stage has no tooth numbers (then the meshes are taken in phase).
+    """
+
+    stage: str
+    kind: str  # "sun" or "ring"
+    mean_stiffness: float
+    vectors: np.ndarray
+    waveform: object
+    phases: np.ndarray
+    first_phase: float
+    phases_known: bool
+
+    def stiffness_profile(self, tau, eps: float) -> np.ndarray:
+        """k_n(tau) = kbar (1 + eps w(tau - gamma_n - first_phase)), shape tau.shape + (N,), tau = t / T_m."""
+        tau = np.asarray(tau, float)[..., None]
+        if self.waveform is None or eps == 0:
+            return np.full(tau.shape[:-1] + (self.phases.size,), self.mean_stiffness)
+        w = self.waveform.profile(tau - self.phases - self.first_phase)
+        return self.mean_stiffness * (1.0 + eps * w)
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,6 +78,8 @@ class LumpedModel:
     name : str
     info : dict
         Model facts for reports (tooth numbers, phases, rotation, mesh frequency per unit speed ...).
+    meshes : tuple of MeshRecord
+        Every stage's sun-planet and ring-planet meshes (time-domain response).
     """
 
     full_labels: tuple
@@ -66,6 +95,7 @@ class LumpedModel:
     n_planets: int | None = None
     name: str = ""
     info: dict | None = None
+    meshes: tuple = ()
 
     @property
     def n_dof(self) -> int:
@@ -114,6 +144,7 @@ class Builder:
         self.springs: list[tuple[float, dict]] = []
         self.gyro_pairs: list[tuple[int, int, float]] = []
         self.fluct: list[tuple] = []  # (kbar, [b_n dicts], coeffs (H,), phases (N,))
+        self.meshes: list[tuple] = []  # MeshRecord fields with b_n dicts instead of vectors
         self.constraints: dict[str, dict] = {}
 
     def add_dof(self, label: str, mass: float) -> int:
@@ -137,6 +168,11 @@ class Builder:
     def add_fluctuation(self, kbar: float, bs: list, coefficients, phases):
         self.fluct.append((float(kbar), [dict(b) for b in bs], np.asarray(coefficients, complex),
                            np.asarray(phases, float)))
+
+    def add_mesh(self, stage: str, kind: str, kbar: float, bs: list, waveform, phases, first_phase: float,
+                 phases_known: bool):
+        self.meshes.append((stage, kind, float(kbar), [dict(b) for b in bs], waveform,
+                            np.asarray(phases, float), float(first_phase), bool(phases_known)))
 
     def constrain(self, label: str, terms: dict):
         """``q[label] = sum terms[l] q[l]`` (empty terms: fixed at zero)."""
@@ -198,5 +234,7 @@ class Builder:
             h = coeffs.size
             KL[:h] += mesh_harmonic_matrices([self._vec(b) for b in bs], kbar, coeffs, phases, h)
         T, indep = self._transform()
+        meshes = tuple(MeshRecord(st, kind, kbar, np.array([self._vec(b) for b in bs]), wave, ph, ph1, known)
+                       for st, kind, kbar, bs, wave, ph, ph1, known in self.meshes)
         return LumpedModel(tuple(self.labels), np.array(self.mass), K, G, KO, KL, T, indep,
-                           float(carrier_speed), symmetry, n_planets, name, dict(info or {}))
+                           float(carrier_speed), symmetry, n_planets, name, dict(info or {}), meshes)

@@ -88,25 +88,28 @@ def add_stage(b: Builder, stage: Stage, prefix: str = "", n_harmonics: int = 0, 
                             {_lab(prefix, "carrier", c): v for c, v in zip(_C, a) if v != 0})
 
     info = {"n_planets": N, "fidelity": stage.fidelity, "rotation": rotation}
-    if stage.teeth is not None:
+    known = stage.teeth is not None
+    if known:
         info.update(z_sun=stage.teeth.sun, z_ring=stage.teeth.ring, z_planet=stage.teeth.planet,
                     gamma_rs=stage.gamma_rs)
+    if known and N >= 2:
+        g_s, g_r = mesh_phases(N, stage.teeth.sun, stage.teeth.ring, rotation, stage.planets.angles_deg)
+    else:
+        g_s = g_r = np.zeros(N)
+    info.update(gamma_s=g_s.tolist(), gamma_r=g_r.tolist(), phases_known=known)
+    meshes = ((stage.sun_mesh, sun_b, g_s, 0.0, "sun"), (stage.ring_mesh, ring_b, g_r, stage.gamma_rs, "ring"))
+    for mesh, bs, g, ph1, tag in meshes:
+        b.add_mesh(prefix.rstrip("."), tag, mesh.stiffness, bs, mesh.waveform, g, ph1, known)
     if n_harmonics:
-        if stage.teeth is None:
+        if not known:
             raise ModelError(f"stage {stage.name or prefix!r}: time-varying mesh stiffness needs the tooth numbers "
                              "(teeth.sun, teeth.ring) for the mesh phases")
-        if N >= 2:
-            g_s, g_r = mesh_phases(N, stage.teeth.sun, stage.teeth.ring, rotation, stage.planets.angles_deg)
-        else:
-            g_s = g_r = np.zeros(1)
         L = np.arange(1, n_harmonics + 1)
-        for mesh, bs, g, ph1, tag in ((stage.sun_mesh, sun_b, g_s, 0.0, "sun"),
-                                      (stage.ring_mesh, ring_b, g_r, stage.gamma_rs, "ring")):
+        for mesh, bs, g, ph1, tag in meshes:
             if mesh.waveform is None:
                 raise ModelError(f"stage {stage.name or prefix!r}: {tag}_mesh has no waveform but n_harmonics="
                                  f"{n_harmonics} was requested")
             b.add_fluctuation(mesh.stiffness, bs, mesh.waveform.coefficients(L, ph1), g)
-        info.update(gamma_s=g_s.tolist(), gamma_r=g_r.tolist())
     return info
 
 
