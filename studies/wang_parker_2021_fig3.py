@@ -5,8 +5,7 @@
 Carrier stationary, dimensionless ring speed -0.05 ... 0.05 (paper's scaling sqrt(k_zeta/m_p)). Writes
 ``DIR/fig3.csv`` (speed,mode_index,omega,category,phase_index; modes 1-30 numbered from their zero-speed ordering)
 and ``DIR/fig3.png``, and prints the Fig. 4 values at speed -0.05 and the Fig. 3 text checks.
-Defaults: truncation 30 (the paper's values are reproduced best there, docs/theory/elastic_ring.md), 41 speeds;
-``--quick``: truncation 20, 11 speeds.
+Defaults: truncation 60 (the model default, converged to 0.2 %), 41 speeds; ``--quick``: truncation 20, 11 speeds.
 """
 
 from __future__ import annotations
@@ -16,21 +15,21 @@ import os
 for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
-import argparse  # noqa: E402
-import csv  # noqa: E402
-from pathlib import Path  # noqa: E402
+import argparse
+import csv
+from pathlib import Path
 
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from instab.gears.elastic.compare import fig3_statements  # noqa: E402
-from instab.gears.elastic.loci import speed_loci  # noqa: E402
-from instab.gears.elastic.modelfile import load_builtin  # noqa: E402
-from instab.gears.elastic.paper import FIG4  # noqa: E402
-from instab.gears.elastic.plot import plot_loci  # noqa: E402
+from instab.gears.elastic.compare import fig3_statements
+from instab.gears.elastic.loci import speed_loci
+from instab.gears.elastic.modelfile import load_builtin
+from instab.gears.elastic.paper import FIG4
+from instab.gears.elastic.plot import plot_loci
 
 
 def main(argv=None) -> int:
@@ -40,7 +39,7 @@ def main(argv=None) -> int:
     ap.add_argument("--truncation", type=int, default=None)
     ap.add_argument("--points", type=int, default=None, help="number of speeds (odd, includes 0)")
     args = ap.parse_args(argv)
-    n = args.truncation or (20 if args.quick else 30)
+    n = args.truncation or (20 if args.quick else 60)
     pts = args.points or (11 if args.quick else 41)
     model = load_builtin("wang_parker_2021_table3").with_(truncation=n)
     speeds = np.linspace(-0.05, 0.05, pts)

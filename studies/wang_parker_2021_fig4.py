@@ -7,7 +7,7 @@ Writes ``DIR/fig4a_rotational.png``, ``fig4b_translational.png``, ``fig4c_planet
 ring radial nodal-diameter amplitudes |a_l|), ``DIR/fig4_modes.csv`` (every DOF of the three modes, real and
 imaginary parts) and ``DIR/fig4_nodal.csv`` (|a_l|, |b_l|, |c_l| normalized by the max of |a_l|), and prints the
 three frequencies. Paper indices omega18, omega9, omega10 follow the curves from zero speed (instab.gears.elastic.loci).
-Default truncation 30; ``--quick`` 20.
+Default truncation 60 (the model default); ``--quick`` 20.
 """
 
 from __future__ import annotations
@@ -17,21 +17,21 @@ import os
 for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
-import argparse  # noqa: E402
-import csv  # noqa: E402
-from pathlib import Path  # noqa: E402
+import argparse
+import csv
+from pathlib import Path
 
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from instab.gears.elastic.classify import ring_spectrum  # noqa: E402
-from instab.gears.elastic.loci import curve_modes  # noqa: E402
-from instab.gears.elastic.modelfile import load_builtin  # noqa: E402
-from instab.gears.elastic.paper import FIG4  # noqa: E402
-from instab.gears.elastic.plot import plot_mode_shape, plot_nodal_bars  # noqa: E402
+from instab.gears.elastic.classify import ring_spectrum
+from instab.gears.elastic.loci import curve_modes
+from instab.gears.elastic.modelfile import load_builtin
+from instab.gears.elastic.paper import FIG4
+from instab.gears.elastic.plot import plot_mode_shape, plot_nodal_bars
 
 
 def main(argv=None) -> int:
@@ -40,7 +40,7 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--truncation", type=int, default=None)
     args = ap.parse_args(argv)
-    n = args.truncation or (20 if args.quick else 30)
+    n = args.truncation or (20 if args.quick else 60)
     model = load_builtin("wang_parker_2021_table3").with_(truncation=n)
     speed = FIG4["speed_dimless"]
     idx = [i for _, i, _, _ in FIG4["modes"]]

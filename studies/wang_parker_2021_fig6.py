@@ -6,7 +6,7 @@ dimensionless ring speed -0.05 (six planets, Table 3): (a) omega21 (type 0 -> ro
 
 Writes ``DIR/fig6.png`` (zero-speed mode solid, real part of the spinning mode dashed, discrete deflections x20 as
 in the paper) and ``DIR/fig6.csv`` (mode_index, speed, omega, category, phase_index, discrete_fraction).
-Default truncation 30; ``--quick`` 20.
+Default truncation 60 (the model default); ``--quick`` 20.
 """
 
 from __future__ import annotations
@@ -16,19 +16,19 @@ import os
 for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
-import argparse  # noqa: E402
-import csv  # noqa: E402
-from pathlib import Path  # noqa: E402
+import argparse
+import csv
+from pathlib import Path
 
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from instab.gears.elastic.loci import curve_modes  # noqa: E402
-from instab.gears.elastic.modelfile import load_builtin  # noqa: E402
-from instab.gears.elastic.plot import plot_mode_shape  # noqa: E402
+from instab.gears.elastic.loci import curve_modes
+from instab.gears.elastic.modelfile import load_builtin
+from instab.gears.elastic.plot import plot_mode_shape
 
 SPEED = -0.05
 MODES = (21, 4)
@@ -40,7 +40,7 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--truncation", type=int, default=None)
     args = ap.parse_args(argv)
-    n = args.truncation or (20 if args.quick else 30)
+    n = args.truncation or (20 if args.quick else 60)
     model = load_builtin("wang_parker_2021_table3").with_(truncation=n)
     args.out.mkdir(parents=True, exist_ok=True)
     fig, axs = plt.subplots(1, 2, figsize=(8, 4))

@@ -17,10 +17,10 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from instab.gears.elastic.compare import table2_comparison  # noqa: E402
-from instab.gears.elastic.modelfile import load_builtin  # noqa: E402
+from instab.gears.elastic.compare import table2_comparison
+from instab.gears.elastic.modelfile import load_builtin
 
 
 def main(argv=None) -> int:

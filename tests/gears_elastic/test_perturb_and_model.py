@@ -98,7 +98,7 @@ def test_model_files_and_errors():
     with pytest.raises(ModelError, match="k_radial"):
         replace(MODEL.planets, k_radial=-1.0)
     with pytest.raises(ModelError, match="n_u"):
-        MODEL.with_(truncation=0).fourier
+        _ = MODEL.with_(truncation=0).fourier
     with pytest.raises(ModelError, match="no built-in"):
         load_builtin("nope")
     with pytest.raises(ModelError, match="equally spaced"):

@@ -41,7 +41,7 @@ def test_code_aster_inextensible_limit():
     hz = []
     for p in (500.0, 1000.0):
         eb = replace(SEC, EA=SEC.EA * p, kGA=SEC.kGA * p, rhoI=SEC.rhoI / p)
-        f, M, _, K = _ring(eb, 4)
+        _, M, _, K = _ring(eb, 4)
         hz.append(np.sqrt(np.abs(sla.eigh(K, M, eigvals_only=True)))[[3, 5, 7]] / (2 * np.pi))
     limit = 2 * hz[1] - hz[0]
     np.testing.assert_allclose(limit, [211.65, 598.64, 1147.85], rtol=0, atol=6e-3)  # printed to 0.01 Hz
@@ -49,7 +49,7 @@ def test_code_aster_inextensible_limit():
 
 def test_timoshenko_table_and_rigid_null_space():
     """physics.md §7 item 2 (computed from §2.2, a cross-check): flexural, extensional, thickness-shear families."""
-    f, M, _, K = _ring(SEC, 4)
+    _, M, _, K = _ring(SEC, 4)
     hz = np.sqrt(np.abs(sla.eigh(K, M, eigvals_only=True))) / (2 * np.pi)
     assert np.all(hz[:3] < 1e-2)  # rigid rotation + two translations
     expected = [209.19, 583.43, 1098.00, 2100.55, 2968.5, 4694.85, 6640.83, 8659.43, 31691, 31783, 32056, 32503, 33111]

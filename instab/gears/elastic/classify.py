@@ -21,7 +21,7 @@ import numpy as np
 from ...modal import Modes, modes
 from ..cyclic import phase_indices, resolve_degenerate
 
-__all__ = ["ModeClasses", "pure_modes", "classify", "ring_spectrum", "wave_content", "multiplicities"]
+__all__ = ["ModeClasses", "classify", "multiplicities", "pure_modes", "ring_spectrum", "wave_content"]
 
 CATEGORIES = ("rotational", "translational", "planet", "ring")
 

@@ -10,7 +10,7 @@ from ...errors import ModelError
 from .classify import classify, multiplicities, pure_modes
 from .paper import TABLE2
 
-__all__ = ["Table2Comparison", "table2_comparison", "fig3_statements"]
+__all__ = ["Table2Comparison", "fig3_statements", "table2_comparison"]
 
 _SHORT = {"rotational": "R", "translational": "T", "planet": "P"}
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from .classify import classify, pure_modes
 
-__all__ = ["Loci", "speed_loci", "curve_modes"]
+__all__ = ["Loci", "curve_modes", "speed_loci"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,7 +82,7 @@ def curve_modes(model, mode_index, omega_c_dimless: float = 0.0, omega_r_dimless
     mode_index = np.atleast_1d(mode_index)
     start = (omega_c_dimless, -delta) if swept == "ring" else (-delta, omega_r_dimless)
     keys = _paper_keys(model, model.speed_rad_s(start[0]), model.speed_rad_s(start[1]), int(mode_index.max()))
-    _, cls, groups, md = _by_class(model, model.speed_rad_s(omega_c_dimless), model.speed_rad_s(omega_r_dimless))
+    _, _, groups, md = _by_class(model, model.speed_rad_s(omega_c_dimless), model.speed_rad_s(omega_r_dimless))
     idx = [groups[keys[i - 1][0]][keys[i - 1][1]] for i in mode_index]
     sub = classify(model, md.subset(idx))
     return md.subset(idx), sub

@@ -31,8 +31,16 @@ from ...system import PeriodicSystem
 from .. import geometry
 from .ring import FourierRing, RingSection, coefficient_index
 
-__all__ = ["CentralBody", "PlanetSet", "MeshSet", "Foundation", "Truncation", "ModelOptions",
-           "ElasticPlanetary", "kinetic_matrices"]
+__all__ = [
+    "CentralBody",
+    "ElasticPlanetary",
+    "Foundation",
+    "MeshSet",
+    "ModelOptions",
+    "PlanetSet",
+    "Truncation",
+    "kinetic_matrices",
+]
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])
 
@@ -139,14 +147,18 @@ class Foundation:
 
 @dataclass(frozen=True)
 class Truncation:
-    """Highest Fourier harmonics of u, v, beta (paper Eq. 4: L_b, M_b, P_b). Default 40 (see docs convergence)."""
+    """Highest Fourier harmonics of u, v, beta (paper Eq. 4: L_b, M_b, P_b).
 
-    n_u: int = 40
-    n_v: int = 40
-    n_beta: int = 40
+    Default 60: the lowest 30 frequencies of the Table 3 system are then within 0.17 % of truncation 90
+    (``instab convergence --modes 30``; docs/theory/elastic_ring.md).
+    """
+
+    n_u: int = 60
+    n_v: int = 60
+    n_beta: int = 60
 
     @classmethod
-    def uniform(cls, n: int) -> "Truncation":
+    def uniform(cls, n: int) -> Truncation:
         return cls(n, n, n)
 
 
@@ -225,7 +237,7 @@ class ElasticPlanetary:
             raise ModelError(f"tooth_offset={self.meshes.tooth_offset} m must be below the ring radius "
                              f"{self.ring.radius} m")
 
-    def with_(self, **changes) -> "ElasticPlanetary":
+    def with_(self, **changes) -> ElasticPlanetary:
         """Copy with fields replaced; ``truncation=int`` means a uniform truncation."""
         if isinstance(changes.get("truncation"), int):
             changes["truncation"] = Truncation.uniform(changes["truncation"])

@@ -33,7 +33,7 @@ from .ring import RingSection
 
 _DATA = Path(__file__).resolve().parents[2] / "data" / "elastic"
 
-__all__ = ["load_model", "load_builtin", "builtin_names", "read_model_dict"]
+__all__ = ["builtin_names", "load_builtin", "load_model", "read_model_dict"]
 
 
 def _get(tab: dict, key: str, where: str):

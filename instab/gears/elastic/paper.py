@@ -6,7 +6,7 @@ Transcribed from the paper (Tables 2, Sec. 2.4 text and Fig. 4 caption); see als
 
 from __future__ import annotations
 
-__all__ = ["TABLE2", "FIG4"]
+__all__ = ["FIG4", "TABLE2"]
 
 #: Table 2: index, category (R rotational / T translational), multiplicity, FE/CM Hz, analytical (case (a)) Hz.
 TABLE2 = {

@@ -20,7 +20,7 @@ import numpy as np
 
 from ...errors import ModelError
 
-__all__ = ["RingSection", "FourierRing", "coefficient_index"]
+__all__ = ["FourierRing", "RingSection", "coefficient_index"]
 
 
 @dataclass(frozen=True)
@@ -57,7 +57,7 @@ class RingSection:
 
     @classmethod
     def rectangular(cls, radius: float, thickness: float, width: float, youngs_modulus: float, density: float,
-                    kappa_G: float | None = None, poisson: float = 0.3, kappa: float = 5.0 / 6.0) -> "RingSection":
+                    kappa_G: float | None = None, poisson: float = 0.3, kappa: float = 5.0 / 6.0) -> RingSection:
         """Rectangular section H x B. ``kappa_G`` (kappa*G, Pa) if given, else ``kappa * E / (2 (1 + nu))``."""
         if kappa_G is None:
             kappa_G = kappa * youngs_modulus / (2.0 * (1.0 + poisson))

@@ -1,0 +1,46 @@
+"""``instab convergence``: natural frequencies of an elastic-ring model versus the Fourier truncation."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("convergence", help="truncation convergence table of an elastic-ring model",
+                              description="Frequencies of an elastic-ring planetary model (instab.gears.elastic) "
+                                          "for several Fourier truncations L_b = M_b = P_b, relative to the finest.")
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--model", default="wang_parker_2021_table3",
+                     help="built-in model name (default: %(default)s)")
+    src.add_argument("--file", help="TOML model file")
+    p.add_argument("--truncations", default="6,10,15,20,30,40,60", help="comma-separated (default: %(default)s)")
+    p.add_argument("--modes", type=int, default=20, help="number of modes (default: %(default)s)")
+    p.add_argument("--ring-speed", type=float, default=0.0, help="dimensionless ring speed (sqrt(k_zeta/m_p) units)")
+    p.add_argument("--carrier-speed", type=float, default=0.0, help="dimensionless carrier speed")
+    p.add_argument("--dimless", action="store_true", help="print dimensionless frequencies instead of Hz")
+    p.add_argument("--tol", type=float, default=0.002, help="tolerance for the converged truncation (default 0.2%%)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    import os
+
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+    from instab.gears.elastic.convergence import truncation_convergence
+    from instab.gears.elastic.modelfile import load_builtin, load_model
+
+    model = load_model(args.file) if args.file else load_builtin(args.model)
+    try:
+        truncs = [int(x) for x in args.truncations.split(",") if x.strip()]
+    except ValueError:
+        raise ValueError(f"--truncations must be comma-separated integers; got {args.truncations!r}") from None
+    tab = truncation_convergence(model, truncs, args.modes, model.speed_rad_s(args.carrier_speed),
+                                 model.speed_rad_s(args.ring_speed))
+    scale, unit = (model.omega_scale, "-") if args.dimless else (2 * np.pi, "Hz")
+    print(f"{model.name}: ring speed {args.ring_speed:g}, carrier speed {args.carrier_speed:g} (dimensionless)")
+    print(tab.format(scale, unit))
+    n = tab.converged_truncation(args.tol)
+    print(f"smallest truncation within {100 * args.tol:g} % of n={tab.truncation[-1]} for all {args.modes} modes: "
+          f"{n if n is not None else 'none'}")
+    return 0
