@@ -1,0 +1,202 @@
+"""Sphinx configuration for the instab documentation (myst-parser + numpydoc).
+
+Build: ``sphinx-build -W -b html docs docs/_build`` (warnings are errors; checked by tests/docs).
+
+Two things are generated at build time so that pages and modules can be added without editing this file
+or the index:
+
+* ``index.md`` contains the line ``<!-- section toctrees -->``; it is replaced by one ``:glob:`` toctree per
+  folder of :data:`SECTIONS` that holds at least one page (an empty glob would be a warning).
+* ``api.rst`` contains the directive ``instab-api``; it expands to one ``automodule`` per entry of
+  :data:`API_MODULES` that exists. Documenting a new module is one line in that list.
+"""
+
+import importlib.util
+import os
+import re
+import sys
+from pathlib import Path
+
+from docutils import nodes
+from docutils.parsers.rst import Directive
+from docutils.statemachine import StringList
+from sphinx.util.nodes import nested_parse_with_titles
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+project = "instab"
+author = "instab developers"
+copyright = "2026, instab developers"
+release = "0.1.0"
+
+extensions = [
+    "myst_parser",
+    "sphinx.ext.autodoc",
+    "sphinx.ext.mathjax",
+    "numpydoc",
+]
+source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
+master_doc = "index"
+exclude_patterns = ["_build", "**/.ipynb_checkpoints"]
+myst_enable_extensions = ["dollarmath", "amsmath", "deflist"]
+myst_heading_anchors = 3
+
+autodoc_default_options = {"members": True, "member-order": "bysource"}
+autodoc_typehints = "none"  # numpydoc sections carry the types
+numpydoc_show_class_members = False
+numpydoc_class_members_toctree = False
+numpydoc_validation_checks = set()
+
+html_theme = "alabaster"
+html_static_path = []
+
+#: Folders whose pages are picked up by a glob toctree in the index: (folder, caption).
+SECTIONS = [
+    ("theory", "Theory"),
+    ("gears", "Gear models"),
+    ("studies", "Studies"),
+]
+
+#: Public modules documented in the API reference, in order. Missing modules are skipped.
+API_MODULES = [
+    "instab",
+    "instab.system",
+    "instab.modal",
+    "instab.perturbation",
+    "instab.floquet.monodromy",
+    "instab.floquet.methods",
+    "instab.floquet.result",
+    "instab.reduction",
+    "instab.chart",
+    "instab.refine",
+    "instab.sweep",
+    "instab.catalog",
+    "instab.plot.chart",
+    "instab.plot.loci",
+    "instab.errors",
+    "instab.gears.geometry",
+    "instab.gears.phasing",
+    "instab.gears.waveforms",
+    "instab.gears.components",
+    "instab.gears.lumped",
+    "instab.gears.assembly",
+    "instab.gears.multistage",
+    "instab.gears.cyclic",
+    "instab.gears.classify",
+    "instab.gears.kinematics",
+    "instab.gears.modelfile",
+    "instab.gears.export",
+    "instab.gears.response",
+    "instab.gears.examples",
+    "instab.gears.elastic.ring",
+    "instab.gears.elastic.model",
+    "instab.gears.elastic.loci",
+    "instab.gears.elastic.classify",
+    "instab.gears.elastic.perturb",
+    "instab.gears.elastic.compare",
+    "instab.gears.elastic.modelfile",
+    "instab.gears.parametric.identify",
+    "instab.gears.parametric.cases",
+    "instab.gears.parametric.harmonics",
+    "instab.gears.parametric.closed_form",
+]
+
+SECTION_MARK = "<!-- section toctrees -->"
+
+_LITERAL = re.compile(r"(``.*?``|`[^`]*`)")
+
+
+def _indent(line: str) -> int:
+    return len(line) - len(line.lstrip())
+
+
+def _escape_bars(line: str) -> str:
+    """``|x|`` outside literals and roles would be a reST substitution reference: escape the bars."""
+    parts = _LITERAL.split(line)
+    return "".join(p if i % 2 else p.replace("|", "\\|") for i, p in enumerate(parts))
+
+
+def plain_text_formulas(lines: list[str]) -> list[str]:
+    """Make the docstrings' plain-text formulas valid reST without touching the source files.
+
+    The code's docstrings write formulas as plain text (``|chi|``, ``e^{j w t}``) and set displayed
+    formulas as an indented block after a blank line. Here (before numpydoc parses the docstring) such a
+    block becomes a literal block (the preceding paragraph gets ``::``) and bars outside literals are
+    escaped. Blocks already introduced by ``::`` are left alone.
+    """
+    out: list[str] = []
+    literal_indent = None
+    for i, line in enumerate(lines):
+        if literal_indent is not None:
+            if line.strip() and _indent(line) <= literal_indent:
+                literal_indent = None
+            else:
+                out.append(line)
+                continue
+        if line.strip():
+            out.append(_escape_bars(line))
+            continue
+        prev = next((j for j in range(len(out) - 1, -1, -1) if out[j].strip()), None)
+        nxt = next((ln for ln in lines[i + 1:] if ln.strip()), None)
+        if prev is not None and nxt is not None and _indent(nxt) > _indent(out[prev]):
+            text = out[prev].rstrip()
+            if not set(text.strip()) <= set("-=~"):  # not a section underline
+                if not text.endswith("::"):
+                    out[prev] = text + (":" if text.endswith(":") else "::")
+                literal_indent = _indent(out[prev])
+        out.append(line)
+    return out
+
+
+def _docstring_hook(app, what, name, obj, options, lines):
+    lines[:] = plain_text_formulas(lines)
+
+
+def existing_modules(names):
+    """The entries of ``names`` that can be found (their parent packages are imported to look)."""
+    out = []
+    for name in names:
+        try:
+            found = importlib.util.find_spec(name) is not None
+        except ModuleNotFoundError:
+            found = False
+        if found:
+            out.append(name)
+    return out
+
+
+def section_toctrees(srcdir: Path) -> str:
+    blocks = []
+    for folder, caption in SECTIONS:
+        if any((srcdir / folder).glob("*.md")):
+            blocks.append(f"```{{toctree}}\n:glob:\n:maxdepth: 1\n:caption: {caption}\n\n{folder}/*\n```\n")
+    return "\n".join(blocks)
+
+
+def _insert_sections(app, docname, source):
+    if docname == "index":
+        source[0] = source[0].replace(SECTION_MARK, section_toctrees(Path(app.srcdir)))
+
+
+class InstabApi(Directive):
+    """``.. instab-api::``: an ``automodule`` section for every existing module of :data:`API_MODULES`."""
+
+    has_content = False
+
+    def run(self):
+        lines = []
+        for name in existing_modules(API_MODULES):
+            lines += [f"``{name}``", "-" * (len(name) + 4), "", f".. automodule:: {name}", ""]
+        node = nodes.section()
+        node.document = self.state.document
+        nested_parse_with_titles(self.state, StringList(lines, source="instab-api"), node)
+        return node.children
+
+
+def setup(app):
+    app.connect("source-read", _insert_sections)
+    app.connect("autodoc-process-docstring", _docstring_hook, priority=400)  # before numpydoc (500)
+    app.add_directive("instab-api", InstabApi)
+    return {"parallel_read_safe": True}
