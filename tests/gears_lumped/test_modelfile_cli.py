@@ -114,3 +114,28 @@ def test_stage_assembly_errors():
         stage_model(lin_parker_stage(4), n_harmonics=1)
     with pytest.raises(ModelError, match=r"member.mass must be positive \(kg\); got 0.0"):
         Member(mass=0.0, inertia=1.0, radius=1.0)
+
+
+def test_catalog_dispatch_through_chart_spec(monkeypatch):
+    """How the lead registers the loader: LOADERS[type] = "instab.gears.modelfile:chart_spec"."""
+    from instab import catalog
+
+    monkeypatch.setitem(catalog.LOADERS, "lumped", "instab.gears.modelfile:chart_spec")
+    monkeypatch.setitem(catalog.LOADERS, "lumped-train", "instab.gears.modelfile:chart_spec")
+    spec = catalog.load(DATA / "zhang_2016_two_stage.toml")
+    assert spec.system.n_dof == 39 and spec.system.labels[0] == "stage1.sun.x"
+    assert catalog.load(DATA / "lin_parker_n5_sequential.toml").system.n_harmonics == 2
+
+
+def test_unequally_spaced_planets():
+    from dataclasses import replace
+
+    st = lin_parker_stage(4, teeth=Teeth(40, 104))  # Z_s + Z_r = 144: angles in steps of 2.5 deg assemble
+    mis = replace(st, planets=replace(st.planets, angles_deg=(0.0, 92.5, 180.0, 272.5)))
+    m = stage_model(mis, n_harmonics=1)
+    assert m.symmetry is None
+    with pytest.raises(ModelError, match="no cyclic symmetry operator"):
+        m.symmetry_operator()
+    assert m.system().n_dof == 21
+    with pytest.raises(ModelError, match=r"planet 2 at 91 deg.*is not an integer"):
+        replace(st, planets=replace(st.planets, angles_deg=(0.0, 91.0, 180.0, 270.0)))
