@@ -9,7 +9,7 @@ System: ``random_gyroscopic_system(30, n_harmonics=3, seed=7)`` (30 DOF, 60 stat
 the chart of a window of mesh frequencies holding the lowest L=2 tongues, plus both boundaries of the
 widest tongues in it at a few eps levels.
 
-* **fast engine**: batched order-6 Magnus (per-point step counts) for a coarse chart, then
+* **fast engine**: batched order-6 Magnus (per-point step counts, ``h_rho = 1``) for a coarse chart, then
   :func:`instab.refine.refine_boundaries` (k-section from the multiple-scales estimate, following each
   tongue's own Floquet solution). Modal reduction is tried and reported: for this gyroscopic system
   the retained band spans ``2 r`` real directions, which is not fewer than 30 DOF here, so it is not used.
@@ -46,6 +46,9 @@ from instab.reduction import matching_tongue, reduce_to_modes
 from instab.refine import _pair_kernel, refine_boundaries
 
 NAIVE = Reference(integrator="DOP853", rtol=1e-10, atol=1e-12)
+#: The map only needs the unstable region to pixel accuracy (boundaries come from the refinement):
+#: twice the default step (multipliers to ~3e-8 instead of ~3e-9 on this system; measured).
+CHART_METHOD = Magnus(h_rho=1.0)
 
 
 def _settings(quick: bool) -> dict:
@@ -94,13 +97,14 @@ def main(argv=None) -> None:
     # ---- fast engine
     n_w, n_e = cfg["grid"]
     t0 = time.perf_counter()
-    chart = stability_chart(fast_system, np.linspace(*window, n_w), np.linspace(0, eps.max(), n_e), progress=False)
+    chart = stability_chart(fast_system, np.linspace(*window, n_w), np.linspace(0, eps.max(), n_e),
+                            method=CHART_METHOD, progress=False)
     t_chart = time.perf_counter() - t0
     t0 = time.perf_counter()
     fast = refine_boundaries(fast_system, fast_selected, eps, rtol=cfg["rtol"])
     t_refine = time.perf_counter() - t0
     t_fast = t_chart + t_refine
-    print(f"fast chart {n_e}x{n_w}: {t_chart:.1f} s ({chart.cost['expm']} expm, "
+    print(f"fast chart {n_e}x{n_w} ({chart.method}): {t_chart:.1f} s ({chart.cost['expm']} expm, "
           f"{len(chart.labels_present())} labelled regions); refinement: {t_refine:.1f} s, "
           f"{fast.cost['evaluations']} evaluations in {fast.cost['rounds']} rounds")
 
@@ -123,7 +127,7 @@ def main(argv=None) -> None:
     t = selected[0]
     b = ref.lower[0, -1]
     check = Reference(integrator="DOP853", rtol=1e-12, atol=1e-14)
-    d = 1e-6 * b
+    d = 1e-8 * b
     sides = _pair_stable(system, projector, t, [b - d, b + d], eps[-1], check)
     print(f"spot check of the reference by DOP853 rtol 1e-12 at {t.label} lower boundary {b:.10f} +- {d:.1e}: "
           f"stable below {bool(sides[0])}, unstable above {not sides[1]}")

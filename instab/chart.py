@@ -18,10 +18,12 @@ solution is ``a_l phi_l e^{j w_l t} + conj(a_k phi_k) e^{-j w_k t}`` with ``|a_l
 from __future__ import annotations
 
 import csv
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from .errors import AccuracyWarning
 from .floquet import monodromy
 from .floquet.methods import StateScaling
 from .modal import Modes
@@ -38,6 +40,9 @@ PIECEWISE_HARMONICS = 8
 
 #: Floor of the instability threshold on ``spectral_radius - 1``.
 UNSTABLE_TOL = 1e-7
+
+#: Liouville / symplectic defect above which :func:`stability_chart` warns (AccuracyWarning).
+DEFECT_WARNING = 1e-6
 
 #: A labelled point farther than this many first-order half-widths from its tongue centre is flagged.
 _MAX_SCORE = 3.0
@@ -358,6 +363,10 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
                            chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
     seconds = time.perf_counter() - t0
     defect = np.fmax(out["liouville"], np.nan_to_num(out["symplectic"], nan=0.0))
+    if np.max(defect) > DEFECT_WARNING:
+        warnings.warn(f"stability_chart: monodromy self-check defect up to {np.max(defect):.2e} "
+                      f"(> {DEFECT_WARNING:g}); multipliers near 1 are not reliable there", AccuracyWarning,
+                      stacklevel=2)
     tol = np.maximum(unstable_tol, np.sqrt(defect))
     unstable = out["spectral_radius"] > 1.0 + tol
     index = np.full(E.shape, -1, dtype=int)
