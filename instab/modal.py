@@ -187,8 +187,11 @@ def modes(system, rigid_tol: float = 1e-10) -> Modes:
     H[n:, :n] = X.T
     H = 0.5 * (H - H.T)
     om, Y = np.linalg.eigh(-1j * H)
-    ftol = np.sqrt(rigid_tol) * np.sqrt(scale)
-    pos = om > ftol
+    if r == n:
+        # K0 > 0: H is nonsingular and its n positive eigenvalues are all modes, however slow
+        pos = np.arange(n + r) >= n
+    else:
+        pos = om > np.sqrt(rigid_tol) * np.sqrt(scale)
     om_p = om[pos]
     # y = [Lm^T q'; F^T q] and q' = j w u  =>  u = Lm^-T y_1 / (j w)
     U = _fix_phase(sla.solve_triangular(Lm.T, Y[:n, pos], lower=False) / (1j * om_p)[None, :])

@@ -182,3 +182,13 @@ def test_track_modes_follows_crossing_curves():
     assert np.all(track.mac[1:, [i_a, i_b]] > 0.99)
     # the ascending position of rotor A's forward mode changes along the sweep (so tracking did work)
     assert len(set(track.order[:, i_a].tolist())) > 1
+
+
+@pytest.mark.parametrize("g", [1e2, 1e4, 1e6])
+def test_slow_gyroscopic_mode_kept(g):
+    """Isotropic rotor, q'' + g J q' + q = 0: whirl frequencies (sqrt(g^2 + 4) -+ g) / 2. The backward one
+    (~1/g) is far below the rigid-body threshold 1e-5 w_max but K0 > 0, so it is a mode and must be kept."""
+    md = modes(rotor(1.0, 1.0, g))
+    exact = np.array([2 / (g + np.sqrt(g * g + 4)), (g + np.sqrt(g * g + 4)) / 2])
+    assert md.n_modes == 2 and md.n_rigid == 0
+    np.testing.assert_allclose(md.omega, exact, rtol=1e-13)
