@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError
-from ..system import PeriodicSystem
+from ..system import PeriodicSystem, PiecewiseSystem
 
 __all__ = ["Builder", "LumpedModel", "MeshRecord"]
 
@@ -120,6 +120,42 @@ class LumpedModel:
                              f"(give the meshes waveforms and the stage tooth numbers)")
         return PeriodicSystem(M=M, K0=K0, G=G if np.any(G) else None, harmonics=tuple(H[:Hn]),
                               labels=self.labels, name=self.name)
+
+    def piecewise_system(self, stage: str = "", carrier_speed: float | None = None) -> PiecewiseSystem:
+        """Exact rectangular-wave model of one stage's meshes as a :class:`~instab.system.PiecewiseSystem`.
+
+        The stiffness is constant between consecutive jumps of all the stage's meshes (two-pair intervals
+        ``[gamma_n + gamma_1, gamma_n + gamma_1 + c - 1)``, physics.md §4.1), so the exact-exponential Floquet
+        method applies. On each interval ``dK = sum_n kbar w_n b_n b_n^T`` per unit eps; its Fourier series is
+        the ``K_L`` of :meth:`system` (tested).
+        """
+        from .waveforms import RectangularWave
+
+        recs = [r for r in self.meshes if r.stage == stage]
+        if not recs:
+            raise ModelError(f"no meshes of stage {stage!r}; stages: {sorted({r.stage for r in self.meshes})}")
+        bad = [r.kind for r in recs if not isinstance(r.waveform, RectangularWave)]
+        if bad:
+            raise ModelError(f"piecewise_system needs rectangular waves; stage {stage!r} {bad} meshes are not")
+        if not all(r.phases_known for r in recs):
+            raise ModelError(f"stage {stage!r} has no tooth numbers: its mesh phases are unknown")
+        edges = [0.0, 1.0]
+        for r in recs:
+            start = np.mod(r.phases + r.first_phase, 1.0)
+            edges += list(start) + list(np.mod(start + r.waveform.contact_ratio - 1.0, 1.0))
+        edges = np.unique(np.round(np.asarray(edges), 12))
+        mids = 0.5 * (edges[:-1] + edges[1:])
+        T = self.transform
+        devs = []
+        for tau in mids:
+            dK = np.zeros_like(self.stiffness)
+            for r in recs:
+                w = r.waveform.profile(tau - r.phases - r.first_phase)
+                dK += r.mean_stiffness * (r.vectors.T * w) @ r.vectors
+            devs.append(T.T @ dK @ T)
+        M, G, K0, _ = self.matrices(carrier_speed)
+        return PiecewiseSystem(M=M, K0=K0, G=G if np.any(G) else None, labels=self.labels, name=self.name,
+                               durations=tuple(np.diff(edges)), deviations=tuple(devs))
 
     def symmetry_operator(self) -> np.ndarray:
         """R in the independent DOFs: ``R_p = T^+ R T`` (checked: ``R T = T R_p``)."""

@@ -54,13 +54,28 @@ def test_floquet_shows_no_tongue_where_suppressed(zs, zr):
         t = tongues(sL, modes=c.modes, harmonics=[L], include_difference=False).find(l, k, L)
         v = rule_verdict(d[l], d[k], L, 5, zr)
         assert v.exists == (not t.suppressed)
-        r = monodromy(sL, t.center, eps)
-        assert r.liouville_defect < 1e-10 and r.symplectic_defect < 1e-10
-        excess = float(r.spectral_radius - 1)
         if v.exists:
+            r = monodromy(sL, t.center, eps)
             predicted = np.exp(t.growth_per_eps * eps * 2 * np.pi / t.center) - 1
-            assert excess == pytest.approx(predicted, rel=0.02)  # O(eps) agreement with multiple scales
+            assert float(r.spectral_radius - 1) == pytest.approx(predicted, rel=0.02)  # O(eps) agreement with MMS
         else:
-            assert abs(excess) < 1e-12
+            # a chart line across where the tongue would be (+-1 % of the centre; the existing tongues of the
+            # other tooth numbers are 0.75 % (L = 1) and 0.01-0.05 % (L = 2) half-wide at these eps)
+            r = monodromy(sL, t.center * np.linspace(0.99, 1.01, 7), eps)
+            assert np.max(np.abs(r.spectral_radius - 1)) < 1e-11
+        assert np.max(r.liouville_defect) < 1e-10 and np.max(r.symplectic_defect) < 1e-10
         seen.add(v.exists)
     assert seen == {True, False}  # each case shows both an existing and a suppressed tongue
+
+
+@pytest.mark.parametrize("zs,zr", CASES)
+def test_piecewise_rectangular_model_has_the_same_harmonics(zs, zr):
+    m = stage_model(lin_parker_stage(5, teeth=Teeth(zs, zr), ring_fixed=True), carrier_speed=300.0, n_harmonics=4)
+    pw = m.piecewise_system()
+    fe = pw.fourier_equivalent(4)
+    s = m.system()
+    scale = np.abs(s.K0).max()
+    np.testing.assert_allclose(fe.K0, s.K0, atol=1e-12 * scale)
+    for a, b in zip(fe.harmonics, s.harmonics):
+        np.testing.assert_allclose(a, b, atol=1e-12 * scale)
+    assert pw.n_segments >= (3 if zs % 5 == 0 else 4)  # in-phase: jumps at 0, c_s - 1, c_r - 1 only
