@@ -120,8 +120,47 @@ def _shares(system, U: np.ndarray):
     return W[tr].sum(axis=0), W[rot].sum(axis=0), {k: W[v].sum(axis=0) for k, v in planet.items()}
 
 
+def label_symmetry(system, tol: float = 1e-10):
+    """``(R, N)`` read from a single stage's DOF labels, or None.
+
+    Works for the labels of :func:`instab.gears.lumped.stage_model` at any fidelity and with fixed coordinates
+    (the independent DOFs are coordinates themselves): planets ``planet1..N`` shift cyclically, central
+    ``x, y`` pairs rotate by ``-2 pi / N``, rotations stay. Returned only when it is a symmetry of M, G and K0
+    (relative defect below ``tol``): unequally spaced planets or a multi-stage train give None.
+    """
+    from .cyclic import symmetry_defect
+
+    labels = list(system.labels)
+    idx = {lab: i for i, lab in enumerate(labels)}
+    planets = sorted({int(m.group(1)) for lab in labels if (m := re.match(r"^planet(\d+)\.", lab))})
+    if len(planets) < 2 or planets != list(range(1, len(planets) + 1)):
+        return None
+    if any(not (_CENTRAL.match(lab) and _CENTRAL.match(lab).group("stage") is None) and not re.match(r"^planet\d+\.", lab)
+           for lab in labels):
+        return None
+    N = len(planets)
+    R = np.eye(len(labels))
+    c, s_ = np.cos(-2 * np.pi / N), np.sin(-2 * np.pi / N)
+    for body in ("sun", "carrier", "ring"):
+        ix, iy = idx.get(f"{body}.x"), idx.get(f"{body}.y")
+        if (ix is None) != (iy is None):
+            return None
+        if ix is not None:
+            R[np.ix_([ix, iy], [ix, iy])] = [[c, -s_], [s_, c]]
+    for lab in labels:
+        m = re.match(r"^planet(\d+)\.(\w+)$", lab)
+        if m:
+            target = f"planet{int(m.group(1)) % N + 1}.{m.group(2)}"
+            if target not in idx:
+                return None
+            i = idx[lab]
+            R[i, :] = 0.0
+            R[i, idx[target]] = 1.0
+    return (R, N) if symmetry_defect(system, R) < tol else None
+
+
 def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_planets: int | None = None,
-             rtol: float = 1e-7, tol: float = 1e-8) -> Classification:
+             rtol: float = 1e-7, tol: float = 1e-8, auto_symmetry: bool = True) -> Classification:
     """Classify the modes of a lumped gear system.
 
     Parameters
@@ -138,8 +177,14 @@ def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_
         Relative frequency tolerance for multiplicities.
     tol : float
         Share below which a group of coordinates counts as not moving.
+    auto_symmetry : bool
+        Without R, try :func:`label_symmetry` (a single stage with equally spaced planets) to get phase indices.
     """
     md = compute_modes(system) if modes is None else modes
+    if R is None and auto_symmetry:
+        found = label_symmetry(system)
+        if found is not None:
+            R, n_planets = found
     d = defect = None
     if R is not None:
         if n_planets is None:
@@ -158,6 +203,8 @@ def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_
         elif d is not None:
             di = int(d[i])
             cat = "rotational" if di == 0 else "translational" if di in (1 % n_planets, n_planets - 1) else "planet"
+            if cat == "translational" and ts[i] < tol:  # no central translation (torsional model): planet mode
+                cat = "planet"
         elif ts[i] < tol and rs[i] < tol:
             cat = "planet"
         elif ts[i] < tol:

@@ -114,3 +114,39 @@ def test_rigid_body_mode_when_free():
     c = classify(m.system(), R=m.symmetry_operator(), n_planets=4)
     assert c.categories().count("rigid") == 1
     assert c.distinct("rotational")[0].size == 5  # 6 rotational DOFs, one of them the rigid-body mode
+
+
+@pytest.mark.parametrize("fidelity", ["translational", "planet-rotation", "torsional"])
+@pytest.mark.parametrize("ring_fixed", [False, True])
+def test_symmetry_from_labels_equals_model_operator(fidelity, ring_fixed):
+    from instab.gears.classify import label_symmetry
+
+    m = stage_model(lin_parker_stage(5, fidelity=fidelity, ring_fixed=ring_fixed), carrier_speed=100.0)
+    R, N = label_symmetry(m.system())
+    assert N == 5
+    np.testing.assert_allclose(R, m.symmetry_operator(), atol=1e-14)
+
+
+def test_torsional_stage_structure():
+    """Purely torsional stage (Lin & Parker 1999 torsional model): N + 3 DOF, 4 rotational modes and one planet
+    frequency of multiplicity N - 1 (the planets' d = 1..N-1 motions, central members still)."""
+    for N in (3, 5, 6):
+        m = stage_model(lin_parker_stage(N, fidelity="torsional"))
+        c = classify(m.system())  # phase indices from the labels
+        assert m.n_dof == N + 3
+        assert c.distinct("rotational")[0].size == 4
+        w, mult = c.distinct("planet")
+        assert w.size == 1 and mult[0] == N - 1
+        assert {r.phase_index for r in c if r.category == "planet"} == set(range(1, N))
+
+
+def test_label_symmetry_rejects_unequal_spacing():
+    from dataclasses import replace
+
+    from instab.gears.classify import label_symmetry
+
+    st = lin_parker_stage(4)
+    mis = replace(st, planets=replace(st.planets, angles_deg=(0.0, 92.5, 180.0, 272.5)))
+    s = stage_model(mis).system()
+    assert label_symmetry(s) is None
+    assert all(r.phase_index is None for r in classify(s))
