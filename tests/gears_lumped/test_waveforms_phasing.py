@@ -104,3 +104,33 @@ def test_tooth_number_scan():
     assert [c.score for c in res] == sorted((c.score for c in res), reverse=True)
     with pytest.raises(ModelError, match="targets"):
         scan_tooth_numbers(5, 29, 101, 0.05, targets=[])
+
+
+def test_kinematics_willis_and_mesh_frequency():
+    from instab.gears.kinematics import rad_s_to_rpm, rpm_to_rad_s, stage_speeds
+
+    sp = stage_speeds(25, 65, sun=100.0, ring=0.0)
+    assert sp.carrier == pytest.approx(100.0 * 25 / 90)
+    assert sp.mesh_frequency == pytest.approx(25 * abs(sp.sun - sp.carrier))  # Z_r|W_r-W_c| = Z_s|W_s-W_c|
+    assert sp.rotation == 1 and sp.ratio == pytest.approx(3.6)
+    for given in ({"sun": sp.sun, "carrier": sp.carrier}, {"carrier": sp.carrier, "ring": sp.ring}):
+        again = stage_speeds(25, 65, **given)
+        assert (again.sun, again.carrier, again.ring) == pytest.approx((sp.sun, sp.carrier, sp.ring))
+    assert stage_speeds(25, 65, carrier=0.0, ring=5.0).rotation == -1
+    assert float(rad_s_to_rpm(rpm_to_rad_s(565.0))) == pytest.approx(565.0)
+    with pytest.raises(ModelError, match="exactly two"):
+        stage_speeds(25, 65, sun=1.0)
+
+
+def test_carrier_speed_terms():
+    """Omega_c G and -Omega_c^2 K_Omega (physics.md §1.2): G skew, per translating body [[0,-2m],[2m,0]]."""
+    from instab.gears.examples import lin_parker_stage
+    from instab.gears.lumped import stage_model
+
+    m = stage_model(lin_parker_stage(3), carrier_speed=50.0)
+    s, s0 = m.system(), m.system(carrier_speed=0.0)
+    i, j = s.labels.index("planet2.zeta"), s.labels.index("planet2.eta")
+    assert s.G[i, j] == pytest.approx(-2 * 50.0 * 0.66) and s.G[j, i] == pytest.approx(2 * 50.0 * 0.66)
+    assert s.K0[i, i] == pytest.approx(s0.K0[i, i] - 50.0**2 * 0.66)
+    k = s.labels.index("sun.u")
+    assert not np.any(s.G[k]) and s.K0[k, k] == s0.K0[k, k]  # rotations carry no speed terms
