@@ -14,7 +14,9 @@ Determinism. Each point's result depends on that point alone, never on its chunk
 * scipy's ``expm``, numpy's batched ``matmul`` and LAPACK ``eig`` treat each matrix of a stack on its
   own, so the numbers do not change with the chunk size (tested bit for bit).
 
-Executors. ``executor=None`` runs serially in this process (no pickling). :func:`process_pool` makes a
+Executors. ``executor=None`` runs serially in this process (no pickling), with the BLAS bundled in the
+numpy/scipy wheels limited to one thread for the duration of the sweep (:func:`blas_threads`, through
+OpenBLAS's own ``set_num_threads``; restored afterwards). :func:`process_pool` makes a
 :class:`~concurrent.futures.ProcessPoolExecutor` whose workers start with one BLAS thread
 (``OMP_NUM_THREADS=OPENBLAS_NUM_THREADS=MKL_NUM_THREADS=1``). Those variables are read only when the
 BLAS library is loaded, i.e. when the worker imports numpy -- which happens *before* any
@@ -39,7 +41,7 @@ from tqdm.auto import tqdm
 from .floquet import Magnus
 from .floquet.methods import StateScaling, default_method
 
-__all__ = ["BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE", "process_pool", "run_points", "step_groups"]
+__all__ = ["BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE", "blas_threads", "process_pool", "run_points", "step_groups"]
 
 #: Environment variables that cap the BLAS/OpenMP thread pools of a worker process.
 BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
@@ -64,7 +66,7 @@ def step_groups(system, omega_m, eps, method=None) -> np.ndarray:
 
 def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | None = None,
                chunk_size: int = DEFAULT_CHUNK_SIZE, progress: bool = True, desc: str = "points",
-               args: tuple = (), point_args: tuple = ()):
+               args: tuple = (), point_args: tuple = (), threads: int | None = 1):
     """Evaluate ``kernel`` on every (omega_m, eps) point, in chunks, through an executor.
 
     Parameters
@@ -91,6 +93,9 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
     point_args : tuple of array_like
         Per-point arguments (broadcast to the sweep shape), passed to the kernel chunk by chunk as 1-D
         arrays before ``args``.
+    threads : int or None
+        BLAS threads of this process during a serial sweep (:func:`blas_threads`; None leaves them).
+        Workers of :func:`process_pool` start with one thread.
 
     Returns
     -------
@@ -119,9 +124,10 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
     parts: list = [None] * len(tasks)
     with tqdm(total=w.size, disable=not progress, desc=desc, unit="pt") as bar:
         if executor is None:
-            for i, idx in enumerate(tasks):
-                parts[i] = kernel(system, w[idx], e[idx], method, *(a[idx] for a in pts), *args)
-                bar.update(idx.size)
+            with blas_threads(threads):
+                for i, idx in enumerate(tasks):
+                    parts[i] = kernel(system, w[idx], e[idx], method, *(a[idx] for a in pts), *args)
+                    bar.update(idx.size)
         else:
             futures = {executor.submit(kernel, system, w[idx], e[idx], method, *(a[idx] for a in pts), *args): i
                        for i, idx in enumerate(tasks)}
@@ -152,6 +158,55 @@ def _as_completed(futures):
 
 
 # ---------------------------------------------------------------------------------------------------
+# BLAS threads: in this process (serial sweeps) and in pool workers
+
+
+def _openblas_controls() -> list:
+    """(get, set) thread-count functions of the OpenBLAS copies bundled in the numpy and scipy wheels.
+
+    Empty when numpy/scipy use another BLAS (then :func:`blas_threads` does nothing).
+    """
+    import ctypes
+    import glob
+
+    import scipy
+
+    out = []
+    for mod in (np, scipy):
+        libdir = os.path.join(os.path.dirname(os.path.dirname(mod.__file__)), f"{mod.__name__}.libs")
+        for path in sorted(glob.glob(os.path.join(libdir, "*openblas*.so*"))):
+            try:
+                lib = ctypes.CDLL(path)  # already loaded by numpy/scipy: the same library, not a new copy
+            except OSError:
+                continue
+            for suffix in ("64_", ""):
+                get = getattr(lib, f"scipy_openblas_get_num_threads{suffix}", None)
+                put = getattr(lib, f"scipy_openblas_set_num_threads{suffix}", None)
+                if get is not None and put is not None:
+                    out.append((get, put))
+                    break
+    return out
+
+
+@contextmanager
+def blas_threads(n: int | None):
+    """Limit the wheels' bundled OpenBLAS to ``n`` threads inside the block, restoring it afterwards.
+
+    Best effort (a no-op for other BLAS builds, and for ``n=None``). Small batched matrix products, as in
+    the Magnus stepping of small systems, run many times faster on one thread than with BLAS threads
+    competing for shared cores; the environment variables cannot do this once numpy is loaded.
+    """
+    controls = _openblas_controls() if n is not None else []
+    before = [get() for get, _ in controls]
+    for _, put in controls:
+        put(int(n))
+    try:
+        yield
+    finally:
+        for (_, put), m in zip(controls, before):
+            put(m)
+
+
 # Process pool with single-threaded BLAS in the workers
 
 

@@ -63,11 +63,11 @@ def run(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
-    # Worker processes even for --workers 1: they start with single-threaded BLAS (instab.sweep), which
-    # this process, having loaded numpy already, cannot get any more; small batched matrix products are
-    # far slower with competing BLAS threads on a shared machine.
-    with process_pool(args.workers) as ex:
-        chart = stability_chart(system, omega, eps, executor=ex, progress=not args.no_progress)
+    if args.workers > 1:
+        with process_pool(args.workers) as ex:
+            chart = stability_chart(system, omega, eps, executor=ex, progress=not args.no_progress)
+    else:
+        chart = stability_chart(system, omega, eps, progress=not args.no_progress)
     written = _write(chart, spec, out)
     table = chart.tongues.in_window(lo, hi).existing()
     print(f"{spec.name}: {spec.description}")

@@ -69,3 +69,17 @@ def test_run_points_keeps_sweep_shape_and_point_args():
 def test_bad_chunk_size_is_named():
     with pytest.raises(ValueError, match="chunk_size"):
         run_points(_echo, SYSTEM, OMEGA, 0.1, chunk_size=0, progress=False, args=(1.0,), point_args=(0,))
+
+
+def test_blas_threads_is_restored():
+    from instab.sweep import _openblas_controls, blas_threads
+
+    controls = _openblas_controls()
+    if not controls:
+        pytest.skip("numpy/scipy do not use the bundled OpenBLAS")
+    get = controls[0][0]
+    before = get()
+    target = 2 if before == 1 else 1
+    with blas_threads(target):
+        assert [g() for g, _ in controls] == [target] * len(controls)
+    assert get() == before
