@@ -214,8 +214,7 @@ def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_
         else:
             cat = "mixed"
         if cat == "planet" and ps:
-            stage = max(ps, key=lambda k: ps[k][i])
-            stage = None if stage is None and len(ps) == 1 else stage
+            stage = max(ps, key=lambda k: ps[k][i])  # None for a single stage (labels without prefix)
         dfc = 0.0 if defect is None else float(defect[i])
         if d is not None and not md.rigid[i]:
             expect_t = cat == "translational"
