@@ -75,3 +75,17 @@ def test_plots(tmp_path):
     assert np.all(heights[np.mod(ls - cls.phase_index[0], 6) != 0] < 1e-8)
     fig.savefig(tmp_path / "x.png")
     plt.close(fig)
+
+
+def test_rigid_body_in_rotating_frame():
+    """A decoupled sun on isotropic supports seen from the carrier frame: w = sqrt(k/m) +- Omega_c (physics.md §1.2)."""
+    from dataclasses import replace
+
+    k, oc = 4e6, 150.0
+    m = MODEL.with_(meshes=replace(MODEL.meshes, k_sp=0.0, k_rp=0.0),
+                    sun=replace(MODEL.sun, k_translational=k, k_rotational=k))
+    md = pure_modes(m, oc, 0.0)
+    U = m.expand(md.shapes)
+    sun = np.linalg.norm(U[0:2], axis=0) / np.linalg.norm(U, axis=0) > 0.999
+    w0 = np.sqrt(k / m.sun.mass)
+    np.testing.assert_allclose(np.sort(md.omega[sun]), [w0 - oc, w0 + oc], rtol=1e-9)
