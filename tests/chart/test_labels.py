@@ -50,3 +50,22 @@ def test_mathieu_principal_and_second_order_tongues():
     assert chart.label[0, 2] == "2ω0, L=1"
     assert chart.label[0, 0] == "2ω0, L=2 (order >= 2)"
     assert chart.tongue_index[0, 0] == -1
+
+
+def test_labels_agree_with_the_table_where_one_tongue_covers_the_point():
+    # 30 DOF, 3 harmonics: 53 first-order tongues in the window; wherever exactly one covers an unstable
+    # point, the label found from the Floquet vector's participation must be that tongue.
+    from instab.floquet import Magnus
+
+    s = instab.random_gyroscopic_system(30, n_harmonics=3, seed=7)
+    w = np.linspace(4.6, 5.6, 150)
+    eps = 0.05
+    chart = stability_chart(s, w, [eps], method=Magnus(h_rho=1.0), progress=False)
+    existing = [t for t in chart.tongues if t.exists]
+    checked = 0
+    for j in np.flatnonzero(chart.unstable[0]):
+        covering = [t for t in existing if t.bounds(eps)[0] < w[j] < t.bounds(eps)[1]]
+        if len(covering) == 1:
+            assert chart.label[0, j] == covering[0].label, f"omega_m={w[j]:.5f}"
+            checked += 1
+    assert checked >= 15
