@@ -222,4 +222,46 @@ def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_
             dfc = max(dfc, float(ts[i]) if not expect_t else 0.0, float(rs[i]) if not expect_r else 0.0)
         rows.append(ModeInfo(i, float(md.omega[i]), cat, None if d is None else int(d[i]), stage, int(mult[i]),
                              float(ts[i]), float(rs[i]), dfc))
+    if d is None:
+        md, rows = _stage_planet_phase_indices(system, md, rows, rtol)
     return Classification(tuple(rows), md)
+
+
+def _planet_shift(labels, stage: str):
+    """Cyclic shift of one stage's planets (the symmetry operator restricted to planet-only motion) and N."""
+    pre = f"{stage}." if stage else ""
+    pat = re.compile(rf"^{re.escape(pre)}planet(\d+)\.(\w+)$")
+    idx = {lab: i for i, lab in enumerate(labels)}
+    found = [(int(m.group(1)), m.group(2), i) for i, lab in enumerate(labels) if (m := pat.match(lab))]
+    N = max(n for n, _, _ in found)
+    S = np.eye(len(labels))
+    for n, c, i in found:
+        S[i, :] = 0.0
+        S[i, idx[f"{pre}planet{n % N + 1}.{c}"]] = 1.0
+    return S, N
+
+
+def _stage_planet_phase_indices(system, md: Modes, rows: list, rtol: float):
+    """Phase indices of planet modes in trains: within each stage's degenerate cluster, rotate into eigenvectors
+    of that stage's planet shift (central members are still, so the shift maps the cluster to itself)."""
+    from dataclasses import replace
+
+    import scipy.linalg as sla
+
+    shapes = md.shapes.copy()
+    groups: dict = {}
+    for g in clusters(md.omega, rtol):
+        for i in g:
+            if rows[i].category == "planet" and rows[i].stage is not None:
+                groups.setdefault((g[0], rows[i].stage), []).append(i)
+    for (_, stage), cols in groups.items():
+        S, N = _planet_shift(system.labels, stage)
+        U = shapes[:, cols]
+        W = md.omega[cols[0]] ** 2 * system.M + system.K0
+        T, V = sla.schur(U.conj().T @ W @ S @ U, output="complex")
+        order = np.argsort(np.mod(np.angle(np.diag(T)), 2 * np.pi), kind="stable")
+        shapes[:, cols] = U @ V[:, order]
+        d, defect = phase_indices(shapes[:, cols], S, N)
+        for i, di, de in zip(cols, d, defect):
+            rows[i] = replace(rows[i], phase_index=int(di), defect=float(de))
+    return Modes(md.omega, shapes, md.krein, md.growth, md.rigid, md.residual, md.method, md.labels), rows

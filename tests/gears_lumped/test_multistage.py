@@ -105,3 +105,15 @@ def test_train_input_errors():
         Connection("stage1.planet1", "stage2.sun")
     with pytest.raises(ModelError, match="excited_stage"):
         train_model(tr, n_harmonics=1)
+
+
+def test_train_planet_modes_carry_per_stage_phase_indices():
+    c = _cls(zhang_2016_train(5, 6))
+    for stage, n in (("stage1", 5), ("stage2", 6)):
+        for w in c.distinct("planet", stage)[0]:
+            d = sorted(r.phase_index for r in c if r.category == "planet" and r.stage == stage and
+                       np.isclose(r.omega, w, rtol=1e-9))
+            assert d == list(range(2, n - 1))  # Lin & Parker planet modes: d = 2..N-2 within the stage
+    assert max(r.defect for r in c if r.category == "planet") < 1e-11
+    ct = _cls(xiao_2016_train(fidelity="torsional"))
+    assert sorted(r.phase_index for r in ct if r.stage == "stage1") == [1, 2]  # torsional: d = 1..N-1
