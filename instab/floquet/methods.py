@@ -15,6 +15,7 @@ spoil the eigenvalues of ``Phi``.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -255,15 +256,15 @@ class Reference:
         for p in range(omega_m.size):
             J, breaks = _rhs_matrix(system, scaling, float(omega_m[p]), float(eps[p]))
             y = np.eye(m).ravel()
-            for t0, t1 in zip(breaks[:-1], breaks[1:]):
+            for t0, t1 in itertools.pairwise(breaks):
                 tm = 0.5 * (t0 + t1)
                 if isinstance(system, PiecewiseSystem):
                     Jc = J(tm)
                     f = (lambda t, y, Jc=Jc: (Jc @ y.reshape(m, m)).ravel())
                     jac = (lambda t, y, Jc=Jc: np.kron(Jc, np.eye(m)))
                 else:
-                    f = (lambda t, y: (J(t) @ y.reshape(m, m)).ravel())
-                    jac = (lambda t, y: np.kron(J(t), np.eye(m)))
+                    f = (lambda t, y, J=J: (J(t) @ y.reshape(m, m)).ravel())
+                    jac = (lambda t, y, J=J: np.kron(J(t), np.eye(m)))
                 kw = {"jac": jac} if self.integrator in ("Radau", "BDF", "LSODA") else {}
                 sol = solve_ivp(f, (t0, t1), y, method=self.integrator, rtol=self.rtol, atol=self.atol, **kw)
                 if not sol.success:

@@ -67,7 +67,10 @@ def test_transition_curves_few_q(name):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", list(METHODS))
 def test_transition_curves_dense(name):
-    check_curves(METHODS[name], np.linspace(0.5, 10.0, 20))
+    """q = 1, 1.5, ..., 10. Below q = 1 the r = 5 tongue is thinner than the tolerance (a_5 - b_5 = 1e-7 at
+    q = 0.5, i.e. 4e-9 relative) and its interior, where |trace| - 2 ~ 1e-12, is below the trace accuracy
+    of the integrators, so its two boundaries cannot be told apart (and need not be at 1e-6)."""
+    check_curves(METHODS[name], np.linspace(1.0, 10.0, 19))
 
 
 def test_mathieu_system_convention():

@@ -28,7 +28,7 @@ def test_snippet_runs_and_matches_floquet():
     ns: dict = {}
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
-        exec(compile(snippet(), str(QUICKSTART), "exec"), ns)
+        exec(compile(snippet(), str(QUICKSTART), "exec"), ns)  # noqa: S102 -- running the documented example is the test
     printed = out.getvalue()
     assert "2ω0, L=1" in printed and "method 'hermitian': stable" in printed
     lo, hi, w_m, res = ns["lo"], ns["hi"], ns["w_m"], ns["res"]
