@@ -125,3 +125,18 @@ def test_difference_combinations_stable_for_positive_definite_system():
         assert grid.size >= 20, f"w{hi}-w{lo}: only {grid.size} grid points clear of the sum tongues"
         rho = monodromy(system, grid, eps).spectral_radius
         assert np.all(rho <= 1 + 1e-9), f"w{hi}-w{lo}: max |mu| - 1 = {rho.max() - 1:.2e}"
+
+
+@pytest.mark.parametrize("l, k", [(0, 1), (1, 2)])
+def test_single_harmonic_width_error_is_third_order(l, k):
+    """K_1 alone: the boundaries are even in eps (half-period shift), so the width error is O(eps^3) while
+    the centre still moves at O(eps^2). Measured slopes 2.95-3.00 (width) and 2.00 (centre)."""
+    system = gyroscopic_system().only_harmonic(1)
+    table = tongues(system)
+    t = table.find(l, k, 1)
+    eps = np.array([0.002, 0.004, 0.008, 0.016])
+    lo, hi = floquet_bounds(system, t.center, *outer_brackets(table, t, eps), eps)
+    width_slope = np.polyfit(np.log(eps), np.log(np.abs(hi - lo - 2 * t.half_width_per_eps * eps)), 1)[0]
+    centre_slope = np.polyfit(np.log(eps), np.log(np.abs(0.5 * (lo + hi) - t.center)), 1)[0]
+    assert 2.7 <= width_slope <= 3.3, f"width error order {width_slope:.3f}, expected ~3"
+    assert 1.8 <= centre_slope <= 2.2, f"centre error order {centre_slope:.3f}, expected ~2"
