@@ -1,9 +1,8 @@
 """Numerical tongue boundaries, refined from the multiple-scales estimate, tongue by tongue.
 
 For a tongue of modes (l, k) and harmonic L and an amplitude eps, the two boundary omega_m values are
-found by bracketing and k-section (a vectorized bisection: each round evaluates ``n_section`` interior
-points of every bracket in one batched monodromy call and keeps the sub-interval holding the
-transition). The instability indicator *follows the Floquet solution that lives on the tongue's modes*:
+found by bracketing and sectioning: each round evaluates 7 points of every bracket in one batched
+monodromy call and keeps the sub-interval holding the stable/unstable transition). The instability indicator *follows the Floquet solution that lives on the tongue's modes*:
 at each point only the multipliers whose eigenvectors have at least half of their modal participation
 (:class:`instab.chart.ModalProjector`, A-inner product of Wang & Parker 2021 Eq. 34) on modes l and k
 count, so an overlapping tongue of another mode pair does not hide or fake the boundary. For a
@@ -18,8 +17,12 @@ Procedure for each (tongue, eps), all of them batched together:
    (physics.md §5); the unstable one nearest the centre. None unstable: status ``"tongue closed"``.
 2. outside point, per side: probes at the first-order bound and 0.5, 1, 2, 4, 8 half-widths beyond it;
    the first stable probe going outward. None stable: status ``"not found"``.
-3. k-section of [inside, outside] until the bracket is shorter than ``rtol * centre``; the boundary is
-   the bracket midpoint (status ``"found"``).
+3. sectioning of [inside, outside] until the bracket is shorter than ``rtol * centre``; the boundary is
+   the bracket midpoint (status ``"found"``). The 7 points of a round cluster around the secant root
+   of ``g`` through the two unstable samples nearest the boundary, plus the bracket midpoint; ``g`` is
+   ``log|mu|^2`` for an undamped system (the growth rate of physics.md §5, ``s^2 = eps^2 w_l w_k |chi|^2
+   - delta^2/4``, vanishes linearly in ``s^2`` at a boundary) and ``log|mu|`` for a damped one (a simple
+   zero). Without a usable estimate the points are equally spaced (8-section).
 """
 
 from __future__ import annotations
@@ -60,6 +63,29 @@ def _pair_kernel(system, omega_m, eps, method, mode_l, mode_k, projector: ModalP
     symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
     return {"log_rho": log_rho, "defect": np.fmax(res.liouville_defect, symp),
             "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+
+
+#: Offsets of the section points around the secant estimate, in units of its distance to the bracket ends.
+_STENCIL = np.array([-1.0, -0.1, -0.01, 0.01, 0.1, 1.0])
+
+
+def _section_points(a, b, ga, p, gp) -> np.ndarray:
+    """Fractions t in (0, 1) of [a, b] to evaluate next, ascending (rows: brackets).
+
+    With two unstable samples (p, gp) and (a, ga) the secant root ``t*`` of g is the estimate; the points
+    are ``t*`` +- 1, 0.1, 0.01 times half its distance to the nearer end, plus the midpoint (so the
+    bracket at least halves). Without an estimate inside the bracket: 7 equally spaced points.
+    """
+    with np.errstate(divide="ignore", invalid="ignore"):
+        root = a - ga * (a - p) / (ga - gp)
+        ts = (root - a) / (b - a)
+    ok = np.isfinite(ts) & (ts > 0) & (ts < 1)
+    ts = np.where(ok, ts, 0.5)
+    r = 0.5 * np.minimum(ts, 1 - ts)
+    guided = np.sort(np.concatenate([ts[:, None] + r[:, None] * _STENCIL, np.full((ts.size, 1), 0.5)], axis=1),
+                     axis=1)
+    uniform = np.broadcast_to(np.arange(1, 8) / 8, guided.shape)
+    return np.where(ok[:, None], guided, uniform)
 
 
 @dataclass(frozen=True, eq=False)
@@ -140,7 +166,7 @@ def _check_tongues(tongues, md: Modes) -> tuple:
 
 
 def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e-9, modes: Modes | None = None,
-                      executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE, n_section: int = 7,
+                      executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
                       unstable_tol: float = UNSTABLE_TOL, max_rounds: int = 60) -> TongueBoundaries:
     """Both boundaries of each selected tongue at each eps, found numerically from the closed form.
 
@@ -159,12 +185,10 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         Modes of the mean system (the ones the tongues were computed from).
     executor, chunk_size
         As in :func:`instab.sweep.run_points` (each round is one sweep over all brackets).
-    n_section : int
-        Interior points per bracket per round (the bracket shrinks by ``n_section + 1`` per round).
     unstable_tol : float
         Floor of the threshold on ``log|mu|`` (raised to ``sqrt(defect)`` as in the chart).
     max_rounds : int
-        Safety cap on k-section rounds.
+        Safety cap on sectioning rounds.
 
     Returns
     -------
@@ -175,8 +199,6 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         raise ValueError(f"eps_levels must be a non-empty 1-D array of positive amplitudes; got {eps_levels!r}")
     if not rtol > 0:
         raise ValueError(f"rtol must be positive; got {rtol!r}")
-    if int(n_section) != n_section or n_section < 1:
-        raise ValueError(f"n_section must be a positive integer; got {n_section!r}")
     md = compute_modes(system) if modes is None else modes
     ts = _check_tongues(tongues, md)
     projector = ModalProjector.from_modes(system, md)
@@ -188,45 +210,61 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     E = np.broadcast_to(eps, (nt, ne))
     cost = {"evaluations": 0, "rounds": 0, "expm": 0}
 
+    square = not system.is_damped  # undamped: log|mu|^2 is linear in omega_m at a boundary, damped: log|mu|
+
     def unstable(w, e, l, k):
+        """Instability flags on the tongue's modes, and the secant function g (NaN at stable points)."""
         out, info = run_points(_pair_kernel, system, w, e, method=method, executor=executor, chunk_size=chunk_size,
                                progress=False, args=(projector,), point_args=(l, k))
         cost["evaluations"] += info["n_points"]
         cost["rounds"] += 1
         cost["expm"] += round(out["expm"].sum())
         unstable.method = info["method"]
-        return out["log_rho"] > np.maximum(unstable_tol, np.sqrt(out["defect"]))
+        flag = out["log_rho"] > np.maximum(unstable_tol, np.sqrt(out["defect"]))
+        g = np.where(flag, out["log_rho"] ** 2 if square else out["log_rho"], np.nan)
+        return flag, g
 
     # 1. inside points
     w_in = centre[..., None] + hw[..., None] * _INSIDE
-    u_in = unstable(w_in, E[..., None], L[..., None], K[..., None])
+    u_in, g_in = unstable(w_in, E[..., None], L[..., None], K[..., None])
     has_in = u_in.any(axis=-1)
-    inside = np.take_along_axis(w_in, np.argmax(u_in, axis=-1)[..., None], axis=-1)[..., 0]
+    first = np.argmax(u_in, axis=-1)[..., None]
+    inside = np.take_along_axis(w_in, first, axis=-1)[..., 0]
+    g_inside = np.take_along_axis(g_in, first, axis=-1)[..., 0]
     # 2. outside probes, lower side (sign -1) and upper side (sign +1), stacked on a leading side axis
     sign = np.array([-1.0, 1.0])[:, None, None]
     w_out = centre + sign * hw
     probes = w_out[..., None] + sign[..., None] * hw[..., None] * _OUTSIDE
     probes = np.maximum(probes, 1e-3 * centre[..., None])  # omega_m stays positive
-    s_out = ~unstable(probes, E[..., None], L[..., None], K[..., None])
+    s_out = ~unstable(probes, E[..., None], L[..., None], K[..., None])[0]
     has_out = s_out.any(axis=-1)
     outside = np.take_along_axis(probes, np.argmax(s_out, axis=-1)[..., None], axis=-1)[..., 0]
-    # 3. k-section on [unstable end a, stable end b]
+    # 3. sectioning of [unstable end a, stable end b], points placed around the secant root of g
     a = np.broadcast_to(inside, outside.shape).copy()
+    ga = np.broadcast_to(g_inside, outside.shape).copy()
     b = outside.copy()
+    p = np.full(a.shape, np.nan)  # the previous unstable point and its g
+    gp = np.full(a.shape, np.nan)
     active = has_in & has_out
-    frac = np.arange(1, n_section + 1) / (n_section + 1)
     for _ in range(max_rounds):
         live = active & (np.abs(b - a) > rtol * centre)
         if not np.any(live):
             break
-        x = a[live][:, None] + (b[live] - a[live])[:, None] * frac  # from the unstable end outward
-        u = unstable(x, np.broadcast_to(E, a.shape)[live][:, None], np.broadcast_to(L, a.shape)[live][:, None],
-                     np.broadcast_to(K, a.shape)[live][:, None])
-        s = ~u
-        first_stable = np.where(s.any(axis=-1), np.argmax(s, axis=-1), n_section)
-        grid = np.concatenate([a[live][:, None], x, b[live][:, None]], axis=1)
+        al, bl, gal, pl, gpl = a[live], b[live], ga[live], p[live], gp[live]
+        t = _section_points(al, bl, gal, pl, gpl)
+        x = al[:, None] + (bl - al)[:, None] * t  # ordered from the unstable end outward
+        u, g = unstable(x, np.broadcast_to(E, a.shape)[live][:, None], np.broadcast_to(L, a.shape)[live][:, None],
+                        np.broadcast_to(K, a.shape)[live][:, None])
+        n = t.shape[1]
+        first_stable = np.where((~u).any(axis=-1), np.argmax(~u, axis=-1), n)
+        grid = np.concatenate([al[:, None], x, bl[:, None]], axis=1)
+        gg = np.concatenate([gal[:, None], g, np.full((al.size, 1), np.nan)], axis=1)
         rows = np.arange(grid.shape[0])
-        a[live], b[live] = grid[rows, first_stable], grid[rows, first_stable + 1]
+        moved = first_stable > 0
+        p[live] = np.where(moved, grid[rows, np.maximum(first_stable - 1, 0)], pl)
+        gp[live] = np.where(moved, gg[rows, np.maximum(first_stable - 1, 0)], gpl)
+        a[live], ga[live] = grid[rows, first_stable], gg[rows, first_stable]
+        b[live] = grid[rows, first_stable + 1]
     bound = np.where(active, 0.5 * (a + b), np.nan)
     status = np.where(active, FOUND, np.where(has_in, NOT_FOUND, CLOSED))
     pred = centre + sign * hw
