@@ -64,6 +64,7 @@ def main(argv=None) -> int:
         got = loci.omega[row, idx - 1]
         print(f"  omega{idx}: {got:.4f} ({loci.category[row, idx - 1]}, d={loci.phase_index[idx - 1]}); paper {ref} "
               f"({cat}, d={d}); {100 * (got / ref - 1):+.2f} %")
+    print(f"  largest cyclic-structure defect over the sweep: {np.nanmax(loci.defect):.1e}")
     for text, ok in fig3_statements(loci):
         print(f"  [{'ok' if ok else 'FAIL'}] {text}")
     return 0

@@ -99,6 +99,8 @@ def test_model_files_and_errors():
         replace(MODEL.planets, k_radial=-1.0)
     with pytest.raises(ModelError, match="n_u"):
         _ = MODEL.with_(truncation=0).fourier
+    with pytest.raises(ModelError, match="without foundation"):
+        MODEL.with_(options={"ring_body_tie": "eq7"})
     with pytest.raises(ModelError, match="no built-in"):
         load_builtin("nope")
     with pytest.raises(ModelError, match="equally spaced"):

@@ -233,6 +233,9 @@ class ElasticPlanetary:
     def __post_init__(self):
         if self.ring_body.radius is None:
             raise ModelError("ring_body.radius (R_b of u_b = R_b theta_b) is required")
+        if self.options.ring_body_tie == "eq7" and (self.foundation.k_u or self.foundation.k_v):
+            raise ModelError(f"ring_body_tie='eq7' is the FE/CM comparison mode without foundation (paper Sec. 2.2);"
+                             f" got foundation k_u={self.foundation.k_u!r}, k_v={self.foundation.k_v!r}: set them to 0")
         if self.meshes.tooth_offset >= self.ring.radius:
             raise ModelError(f"tooth_offset={self.meshes.tooth_offset} m must be below the ring radius "
                              f"{self.ring.radius} m")
