@@ -1,0 +1,226 @@
+"""Fast Floquet multipliers of a cyclic planetary: modal form, split by phase index, over a fraction of the period.
+
+**Modal form.** With the retained modes' A-normalized state vectors ``phi_k = [j w_k u_k; u_k]`` and their
+conjugates (Wang & Parker 2021 Eqs. 31-34; ``(phi_l, A phi_k) = delta_lk``, ``(phi_l, B phi_k) = -j w_l delta_lk``),
+``x = sum_a y_a v_a`` over ``v = [phi_1..phi_r, conj(phi_1)..conj(phi_r)]`` turns Eq. (31) into
+
+    y_a' = j W_a y_a + eps j W_a sum_b conj(z_a)^T dK(t) z_b y_b,    W = (w, -w),  z = (u, conj u),
+
+exact when every mode is kept, a Galerkin truncation otherwise (the retained band; check it by widening).
+
+**Phase-index structure.** Column ``a`` has phase index ``delta_a`` (d of u_k, N - d of conj u_k; Eq. 39). With
+the mesh phases of Eqs. (25)-(26) the L-th harmonic couples ``delta_b`` only to ``delta_a = delta_b + s L (mod N)``
+with ``s = rotation * Z_r (mod N)`` (the planet sum of Eq. 42). So:
+
+* ``s = 0`` (in-phase, Z_r/N integer): the system splits into N independent blocks, one per delta; blocks delta and
+  N - delta are complex conjugates, so only ``delta <= N/2`` are integrated.
+* ``gcd(s, N) = 1`` (sequential phasing): rotating by one planet and shifting time by ``T/N`` is a symmetry,
+  ``J(t + T/N) = P J(t) P^-1`` with ``P = diag(e^{j 2 pi delta'_a / N})``, ``delta' = a delta`` (mod N), ``a s = 1``
+  (mod N) (an allowed entry of harmonic L gains ``e^{j 2 pi L / N} = e^{j 2 pi (delta'_a - delta'_b)/N}``). Hence
+  ``Phi(T) = (P^-1 Psi)^N`` with ``Psi = Phi(T/N)``: the multipliers are the N-th powers of the eigenvalues of
+  ``P^-1 Psi``, one integration over a fifth of the period for five planets.
+* otherwise the full modal system over T.
+
+The integrator is the core's Gauss-Legendre Magnus scheme (:class:`instab.floquet.Magnus`) applied to these
+complex first-order blocks.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...floquet.methods import Magnus
+
+__all__ = ["CyclicModalFloquet", "CyclicMultipliers", "cyclic_modal_floquet"]
+
+
+@dataclass(frozen=True, eq=False)
+class _Block:
+    """One first-order complex block ``y' = [J0 + eps D(phase)] y`` integrated over ``T / nu``.
+
+    The Magnus scheme sees the phase ``phase = nu w_m t`` running over ``[0, 2 pi]``; ``coeffs`` maps a rate
+    ``L / nu`` to the matrix of ``e^{j (L/nu) phase}`` (``L`` negative for the conjugate terms). The block's
+    multipliers are the eigenvalues of ``(P^-1 Psi)^nu`` with ``P = diag(phase_factor)``.
+    """
+
+    columns: np.ndarray
+    J0: np.ndarray
+    coeffs: dict
+    nu: int
+    phase_factor: np.ndarray
+    rho0: float
+    fluct_norm: float
+
+    def fluctuation(self, phase):
+        phase = np.asarray(phase, dtype=float)
+        D = np.zeros(phase.shape + self.J0.shape, dtype=complex)
+        for rate, C in self.coeffs.items():
+            D += C * np.exp(1j * rate * phase)[..., None, None]
+        return D
+
+    def spectral_bound(self, eps=0.0):
+        """Bound on ``|eig J(t)|`` (steps of :meth:`instab.floquet.Magnus.n_steps`)."""
+        return self.rho0 + np.asarray(eps, dtype=float) * self.fluct_norm
+
+
+def _make_block(cols, J0, coeffs, nu, phase_factor):
+    norm = float(sum(np.linalg.norm(C, 2) for C in coeffs.values()))
+    return _Block(np.asarray(cols), J0, coeffs, int(nu), np.asarray(phase_factor),
+                  float(np.max(np.abs(np.diag(J0)))), norm)
+
+
+@dataclass(frozen=True)
+class CyclicMultipliers:
+    """Multipliers of a batch of points; sweep axes first, multiplier axis last (``2 r`` entries).
+
+    ``block`` gives, per multiplier, the phase index delta of the block it came from (the shifted frame has a
+    single block, -1). ``participation`` (optional) is ``|y_a|^2`` of the dominant Floquet vector per column.
+    """
+
+    omega_m: np.ndarray
+    eps: np.ndarray
+    multipliers: np.ndarray
+    block: np.ndarray
+    cost: dict
+
+    @property
+    def spectral_radius(self) -> np.ndarray:
+        return np.max(np.abs(self.multipliers), axis=-1)
+
+    @property
+    def growth_rate(self) -> np.ndarray:
+        """``log(rho) w_m / 2 pi`` (1/s)."""
+        return np.log(self.spectral_radius) * self.omega_m / (2 * np.pi)
+
+
+@dataclass(frozen=True, eq=False)
+class CyclicModalFloquet:
+    """Modal, phase-index-split Floquet engine (module docstring). Build with :func:`cyclic_modal_floquet`.
+
+    Attributes
+    ----------
+    omega : (r,) float
+        Retained mode frequencies, rad/s.
+    delta : (2r,) int
+        Phase index of each modal column (modes, then conjugates).
+    shift : int
+        ``s`` of the module docstring.
+    strategy : str
+        ``"blocks"``, ``"shifted"`` or ``"full"``.
+    structure_defect : float
+        Largest coupling entry that the phase-index structure says is zero, relative to the largest entry.
+    """
+
+    omega: np.ndarray
+    delta: np.ndarray
+    n_planets: int
+    shift: int
+    strategy: str
+    blocks: tuple
+    structure_defect: float
+    method: Magnus
+    n_harmonics: int
+
+    def multipliers(self, omega_m, eps) -> CyclicMultipliers:
+        """Floquet multipliers at the points (broadcast), sorted by decreasing modulus."""
+        omega_m, eps = np.broadcast_arrays(np.asarray(omega_m, float), np.asarray(eps, float))
+        w, e = omega_m.ravel(), eps.ravel()
+        mus, tags, expm = [], [], 0
+        for blk in self.blocks:
+            S = self.method.n_steps(blk, blk.nu * w, max(1, self.n_harmonics // blk.nu), e)
+            Psi = np.empty((w.size,) + blk.J0.shape, dtype=complex)
+            for count in np.unique(S):
+                idx = np.flatnonzero(S == count)
+                Psi[idx] = self.method._product(blk, blk.nu * w[idx], e[idx], int(count))
+            expm += int(S.sum())
+            mu = np.linalg.eigvals(Psi / blk.phase_factor[:, None]) ** blk.nu  # (P^-1 Psi)^nu
+            if self.strategy == "blocks":
+                d = int(self.delta[blk.columns[0]])
+                partner = (self.n_planets - d) % self.n_planets
+                tag = [d] * mu.shape[-1]
+                if partner != d:  # the conjugate block: conjugate multipliers
+                    mu = np.concatenate([mu, mu.conj()], axis=-1)
+                    tag += [partner] * (mu.shape[-1] - len(tag))
+            else:
+                tag = [-1] * mu.shape[-1]
+            mus.append(mu)
+            tags += tag
+        mu = np.concatenate(mus, axis=-1)
+        order = np.argsort(-np.abs(mu), axis=-1, kind="stable")
+        mu = np.take_along_axis(mu, order, axis=-1)
+        tags = np.asarray(tags)[order]
+        shape = omega_m.shape
+        return CyclicMultipliers(omega_m.copy(), eps.copy(), mu.reshape(shape + mu.shape[-1:]),
+                                 tags.reshape(shape + mu.shape[-1:]), {"expm": expm, "strategy": self.strategy})
+
+    def spectral_radius(self, omega_m, eps) -> np.ndarray:
+        return self.multipliers(omega_m, eps).spectral_radius
+
+
+def _group_blocks(delta, N, strategy):
+    if strategy == "blocks":
+        return [np.flatnonzero(delta == d) for d in range(N // 2 + 1) if np.any(delta == d)]
+    return [np.arange(delta.size)]
+
+
+def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, method: Magnus | None = None,
+                         structure_tol: float = 1e-8) -> CyclicModalFloquet:
+    """Build the engine from a system's retained modes.
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+        Mean matrices and harmonics K_L per unit eps (only the harmonics are used beyond the modes).
+    omega, shapes, d : arrays
+        Retained modes: frequencies (r,), A-normalized shapes (n_dof, r) (:class:`instab.modal.Modes`), phase
+        indices (r,) (pure to ``structure_tol``).
+    n_planets : int
+    shift : int
+        ``rotation * Z_r`` (mod N is taken): how harmonic L moves the phase index (module docstring).
+    method : Magnus, optional
+        Step control (default order 6, ``h_rho = 0.5``, ``min_steps = 8``).
+    structure_tol : float
+        Largest relative coupling allowed outside the phase-index pattern (raises ``ValueError`` above it).
+    """
+    N = int(n_planets)
+    s = int(shift) % N
+    method = Magnus(order=6, min_steps=8) if method is None else method
+    w = np.asarray(omega, float)
+    U = np.asarray(shapes)
+    r = w.size
+    Z = np.concatenate([U, U.conj()], axis=1)
+    W = np.concatenate([w, -w])
+    delta = np.concatenate([np.mod(d, N), np.mod(-np.asarray(d), N)]).astype(int)
+    H = system.n_harmonics
+    # C_L[a, b] = j W_a conj(z_a)^T K_L z_b (coefficient of e^{+jL w_m t}); conj part: j W_a conj(z_a)^T conj(K_L) z_b
+    Cp = [1j * W[:, None] * (Z.conj().T @ KL @ Z) for KL in system.harmonics]
+    Cm = [1j * W[:, None] * (Z.conj().T @ KL.conj() @ Z) for KL in system.harmonics]
+    big = max(max(np.abs(C).max() for C in Cp), max(np.abs(C).max() for C in Cm), np.finfo(float).tiny)
+    allowed_p = [np.mod(delta[:, None] - delta[None, :] - s * L, N) == 0 for L in range(1, H + 1)]
+    allowed_m = [np.mod(delta[:, None] - delta[None, :] + s * L, N) == 0 for L in range(1, H + 1)]
+    defect = max(max(np.abs(np.where(a, 0, C)).max() for a, C in zip(allowed_p, Cp)),
+                 max(np.abs(np.where(a, 0, C)).max() for a, C in zip(allowed_m, Cm))) / big
+    if defect > structure_tol:
+        raise ValueError(f"couplings outside the phase-index pattern reach {defect:.3g} of the largest "
+                         f"(structure_tol={structure_tol:g}): shift={shift} or the phase indices d do not fit "
+                         "this system (mesh phases, rotation direction?)")
+    strategy = "blocks" if s == 0 else "shifted" if math.gcd(s, N) == 1 else "full"
+    J0 = np.diag(1j * W)
+    blocks = []
+    if strategy == "shifted":
+        dp = np.mod(pow(s, -1, N) * delta, N)  # delta' of each column
+        coeffs = {}
+        for L in range(1, H + 1):
+            coeffs[L / N], coeffs[-L / N] = Cp[L - 1], Cm[L - 1]
+        blocks.append(_make_block(np.arange(2 * r), J0, coeffs, N, np.exp(2j * np.pi * dp / N)))
+    else:
+        for cols in _group_blocks(delta, N, strategy):
+            coeffs = {}
+            for L in range(1, H + 1):
+                coeffs[float(L)] = Cp[L - 1][np.ix_(cols, cols)]
+                coeffs[-float(L)] = Cm[L - 1][np.ix_(cols, cols)]
+            blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size)))
+    return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H)

@@ -1,0 +1,43 @@
+"""Phase-index-split modal Floquet engine vs the core monodromy (invariants tier).
+
+With every mode retained the modal form is exact, so the multipliers must equal those of
+:func:`instab.monodromy` on the second-order system to integration accuracy: in-phase (Case I tooth numbers,
+N blocks) and sequentially phased (Case II, one integration over T/N).
+"""
+
+import numpy as np
+import pytest
+from standin import classified_modes, lumped_standin
+
+from instab import monodromy
+from instab.gears.parametric.closed_form import closed_form_tongues
+from instab.gears.parametric.cyclic_floquet import cyclic_modal_floquet
+from instab.gears.parametric.harmonics import wang_parker_2021_table7, with_mesh_harmonics
+
+
+@pytest.mark.parametrize("zs, zr, rotation, strategy", [(30, 100, 1, "blocks"), (29, 101, 1, "shifted"),
+                                                        (29, 101, -1, "shifted")])
+def test_engine_equals_core_monodromy(zs, zr, rotation, strategy):
+    st = lumped_standin(5, 300.0 * rotation)
+    md, d, cat, _ = classified_modes(st)
+    f = wang_parker_2021_table7()
+    s = with_mesh_harmonics(st.system, st.B_s, st.B_r, f, zs, zr, rotation)
+    eng = cyclic_modal_floquet(s, md.omega, md.shapes, d, 5, rotation * zr)
+    assert eng.strategy == strategy and eng.structure_defect < 1e-10
+    t = max(closed_form_tongues(md.omega, md.shapes, st.B_s, st.B_r, f, zs, zr, d, cat, rotation=rotation),
+            key=lambda t: t.half_width_per_eps)
+    w = t.center + np.linspace(-1.5, 1.5, 7) * 0.1 * t.half_width_per_eps
+    core = monodromy(s, w, 0.1)
+    fast = eng.multipliers(w, 0.1)
+    np.testing.assert_allclose(fast.spectral_radius, core.spectral_radius, rtol=1e-11)
+    assert np.any(fast.spectral_radius > 1.01)  # the points cross an unstable tongue
+    np.testing.assert_allclose(np.sort(np.abs(fast.multipliers), axis=-1), np.sort(np.abs(core.multipliers), axis=-1),
+                               rtol=1e-9)
+
+
+def test_wrong_shift_is_refused():
+    st = lumped_standin(5)
+    md, d, *_ = classified_modes(st)
+    s = with_mesh_harmonics(st.system, st.B_s, st.B_r, wang_parker_2021_table7(), 29, 101, 1)
+    with pytest.raises(ValueError, match="phase-index pattern"):
+        cyclic_modal_floquet(s, md.omega, md.shapes, d, 5, 100)
