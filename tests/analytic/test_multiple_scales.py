@@ -19,7 +19,7 @@ errors measured.
 import numpy as np
 import pytest
 
-from instab import Magnus, mathieu_system, monodromy, random_gyroscopic_system, tongues
+from instab import Magnus, PeriodicSystem, mathieu_system, monodromy, random_gyroscopic_system, tongues
 
 DELTA = 1e-9
 EPS = np.array([0.001, 0.002, 0.004, 0.008])
@@ -140,3 +140,26 @@ def test_single_harmonic_width_error_is_third_order(l, k):
     centre_slope = np.polyfit(np.log(eps), np.log(np.abs(0.5 * (lo + hi) - t.center)), 1)[0]
     assert 2.7 <= width_slope <= 3.3, f"width error order {width_slope:.3f}, expected ~3"
     assert 1.8 <= centre_slope <= 2.2, f"centre error order {centre_slope:.3f}, expected ~2"
+
+
+def test_krein_signs_with_indefinite_stiffness():
+    """Gyroscopically stabilized rotor (K0 = diag(-1, -2), g = 1.05 (1 + sqrt 2)): Krein signs -1, +1. Then the
+    difference tongue w1 - w0 exists and the sum tongue w0 + w1 does not (physics.md §5); Floquet agrees, and
+    its growth rate at each existing tongue's centre matches eps * sqrt(w_l w_k) |chi| to O(eps)."""
+    g = 1.05 * (1 + np.sqrt(2))
+    K1 = np.array([[0.3, 0.2], [0.2, -0.25]], dtype=complex)
+    system = PeriodicSystem(M=np.eye(2), K0=np.diag([-1.0, -2.0]), G=g * np.array([[0.0, -1.0], [1.0, 0.0]]),
+                            harmonics=(K1,))
+    table = tongues(system)
+    assert sorted(table.modes.krein.tolist()) == [-1, 1]
+    kinds = {t.label: (t.kind, t.exists) for t in table}
+    assert kinds["ω1-ω0, L=1"] == ("difference", True)
+    assert kinds["ω0+ω1, L=1"] == ("sum", False)
+    eps = 0.01
+    for t in table:
+        res = monodromy(system, t.center, eps)
+        if t.exists:
+            rel = abs(float(res.growth_rate) / (eps * t.growth_per_eps) - 1)
+            assert rel < 0.05, f"{t.label}: Floquet growth off the closed form by {rel:.3f}"
+        else:
+            assert float(res.spectral_radius) <= 1 + 1e-9, f"{t.label} should be stable"
