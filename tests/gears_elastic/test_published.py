@@ -50,3 +50,16 @@ def test_fig4_values(fig3):
 def test_fig3_statements(fig3):
     failed = [text for text, ok in fig3_statements(fig3) if not ok]
     assert not failed
+
+
+def test_fig7_mode_types_five_planets():
+    """Fig. 7 caption and Sec. 3.2 text (Cases I/II, five planets, speed -0.05): omega29, omega30 translational,
+    omega31, omega32 planet, omega33 rotational; the Case II single-mode tongues name omega32 type 3 (L = 1) and
+    omega29 type 1 (L = 2)."""
+    model = load_builtin("wang_parker_2021_case_II").with_(truncation=30)
+    loci = speed_loci(model, [-0.05, 0.0], n_curves=33)
+    cats = loci.category[0, 28:33].tolist()
+    assert cats == ["translational", "translational", "planet", "planet", "rotational"]
+    assert loci.phase_index[31] == 3 and loci.phase_index[28] == 1
+    w0 = loci.omega[1]
+    assert abs(w0[29] - w0[28]) < 1e-6 * w0[28] and abs(w0[31] - w0[30]) < 1e-6 * w0[30]  # degenerate at rest
