@@ -43,7 +43,7 @@ exclude_patterns = ["_build", "**/.ipynb_checkpoints"]
 myst_enable_extensions = ["dollarmath", "amsmath", "deflist"]
 myst_heading_anchors = 3
 
-autodoc_default_options = {"members": True, "member-order": "bysource"}
+autodoc_default_options = {"member-order": "bysource"}
 autodoc_typehints = "none"  # numpydoc sections carry the types
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
@@ -65,6 +65,7 @@ API_MODULES = [
     "instab.system",
     "instab.modal",
     "instab.perturbation",
+    "instab.floquet",
     "instab.floquet.monodromy",
     "instab.floquet.methods",
     "instab.floquet.result",
@@ -73,9 +74,11 @@ API_MODULES = [
     "instab.refine",
     "instab.sweep",
     "instab.catalog",
+    "instab.plot",
     "instab.plot.chart",
     "instab.plot.loci",
     "instab.errors",
+    "instab.gears",
     "instab.gears.geometry",
     "instab.gears.phasing",
     "instab.gears.waveforms",
@@ -90,6 +93,7 @@ API_MODULES = [
     "instab.gears.export",
     "instab.gears.response",
     "instab.gears.examples",
+    "instab.gears.elastic",
     "instab.gears.elastic.ring",
     "instab.gears.elastic.model",
     "instab.gears.elastic.loci",
@@ -98,6 +102,7 @@ API_MODULES = [
     "instab.gears.elastic.compare",
     "instab.gears.elastic.modelfile",
     "instab.gears.parametric.identify",
+    "instab.gears.parametric",
     "instab.gears.parametric.cases",
     "instab.gears.parametric.harmonics",
     "instab.gears.parametric.closed_form",
@@ -188,7 +193,10 @@ class InstabApi(Directive):
     def run(self):
         lines = []
         for name in existing_modules(API_MODULES):
-            lines += [f"``{name}``", "-" * (len(name) + 4), "", f".. automodule:: {name}", ""]
+            # a package's page is its docstring; its re-exported names are documented in their own modules
+            package = importlib.util.find_spec(name).submodule_search_locations is not None
+            lines += [f"``{name}``", "-" * (len(name) + 4), "", f".. automodule:: {name}"]
+            lines += ["", ""] if package else ["   :members:", ""]
         node = nodes.section()
         node.document = self.state.document
         nested_parse_with_titles(self.state, StringList(lines, source="instab-api"), node)
