@@ -28,7 +28,8 @@ import numpy as np
 
 from ...errors import ModelError
 from .. import geometry
-from .model import CentralBody, ElasticPlanetary, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation
+from .components import CentralBody, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation
+from .model import ElasticPlanetary
 from .ring import RingSection
 
 _DATA = Path(__file__).resolve().parents[2] / "data" / "elastic"
