@@ -45,3 +45,13 @@ def test_plot_boundaries_and_loci(system):
     with pytest.raises(ValueError, match="n_steps"):
         plot_loci(spins, track.omega[:-1], ax=a2)
     plt.close(fig)
+
+
+def test_chart_layer_imports_no_matplotlib():
+    import subprocess
+    import sys
+
+    code = ("import sys, instab, instab.chart, instab.refine, instab.sweep, instab.reduction, instab.catalog, "
+            "instab.plot; print('matplotlib' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
