@@ -63,3 +63,14 @@ def test_chart_png_is_an_image(tmp_path):
     main(["chart", "--quick", "--out", str(tmp_path), "--no-progress"])
     img = matplotlib.image.imread(tmp_path / "chart.png")
     assert img.ndim == 3 and img.shape[0] > 300 and np.ptp(img[..., :3]) > 0.5
+
+
+def test_chart_with_worker_processes_matches_serial(tmp_path):
+    from instab.chart import read_chart_csv
+
+    main(["chart", "--quick", "--out", str(tmp_path / "a"), "--no-progress"])
+    main(["chart", "--quick", "--out", str(tmp_path / "b"), "--no-progress", "--workers", "2"])
+    a, b = read_chart_csv(tmp_path / "a" / "chart.csv"), read_chart_csv(tmp_path / "b" / "chart.csv")
+    for key in ("growth_rate", "spectral_radius", "unstable"):
+        np.testing.assert_array_equal(a[key], b[key])
+    assert list(a["label"]) == list(b["label"])
