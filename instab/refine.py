@@ -18,11 +18,12 @@ Procedure for each (tongue, eps), all of them batched together:
 2. outside point, per side: probes at the first-order bound and 0.5, 1, 2, 4, 8 half-widths beyond it;
    the first stable probe going outward. None stable: status ``"not found"``.
 3. sectioning of [inside, outside] until the bracket is shorter than ``rtol * centre``; the boundary is
-   the bracket midpoint (status ``"found"``). The 7 points of a round cluster around the secant root
-   of ``g`` through the two unstable samples nearest the boundary, plus the bracket midpoint; ``g`` is
+   the bracket midpoint (status ``"found"``). The 7 points of a round cluster around the root of the
+   quadratic (or, with two samples, linear) interpolant of ``g`` through the unstable samples nearest
+   the boundary, plus the bracket midpoint; ``g`` is
    ``log|mu|^2`` for an undamped system (the growth rate of physics.md §5, ``s^2 = eps^2 w_l w_k |chi|^2
-   - delta^2/4``, vanishes linearly in ``s^2`` at a boundary) and ``log|mu|`` for a damped one (a simple
-   zero). Without a usable estimate the points are equally spaced (8-section).
+   - delta^2/4``, is quadratic in omega_m and vanishes linearly at a boundary) and ``log|mu|`` for a
+   damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section).
 """
 
 from __future__ import annotations
@@ -69,15 +70,31 @@ def _pair_kernel(system, omega_m, eps, method, mode_l, mode_k, projector: ModalP
 _STENCIL = np.array([-1.0, -0.1, -0.01, 0.01, 0.1, 1.0])
 
 
-def _section_points(a, b, ga, p, gp) -> np.ndarray:
+def _root_estimate(a, ga, p1, g1, p2, g2) -> np.ndarray:
+    """Root of g nearest ``a`` from the samples (p2, p1, a): quadratic (Newton form), else linear; NaN if none."""
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        d1 = (ga - g1) / (a - p1)
+        d2 = (d1 - (g1 - g2) / (p1 - p2)) / (a - p2)
+        B = d1 + d2 * (a - p1)
+        disc = B * B - 4 * d2 * ga
+        sq = np.sqrt(np.where(disc >= 0, disc, np.nan))
+        q = -0.5 * (B + np.copysign(sq, B))  # stable quadratic roots q / d2 and ga / q
+        y_quad = np.stack([q / d2, ga / q])
+        y_quad = np.where(np.isfinite(y_quad), y_quad, np.inf)
+        y = y_quad[np.argmin(np.abs(y_quad), axis=0), np.arange(a.size)]
+        y_lin = -ga / d1
+        y = np.where(np.isfinite(y), y, y_lin)
+    return a + y
+
+
+def _section_points(a, b, root) -> np.ndarray:
     """Fractions t in (0, 1) of [a, b] to evaluate next, ascending (rows: brackets).
 
-    With two unstable samples (p, gp) and (a, ga) the secant root ``t*`` of g is the estimate; the points
-    are ``t*`` +- 1, 0.1, 0.01 times half its distance to the nearer end, plus the midpoint (so the
-    bracket at least halves). Without an estimate inside the bracket: 7 equally spaced points.
+    With a root estimate inside the bracket the points are ``t*`` +- 1, 0.1, 0.01 times half its distance
+    to the nearer end, plus the midpoint (so the bracket at least halves); otherwise 7 equally spaced
+    points.
     """
     with np.errstate(divide="ignore", invalid="ignore"):
-        root = a - ga * (a - p) / (ga - gp)
         ts = (root - a) / (b - a)
     ok = np.isfinite(ts) & (ts > 0) & (ts < 1)
     ts = np.where(ok, ts, 0.5)
@@ -243,28 +260,29 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     a = np.broadcast_to(inside, outside.shape).copy()
     ga = np.broadcast_to(g_inside, outside.shape).copy()
     b = outside.copy()
-    p = np.full(a.shape, np.nan)  # the previous unstable point and its g
-    gp = np.full(a.shape, np.nan)
+    # the two unstable samples before a (nearest first) and their g
+    p1, g1, p2, g2 = (np.full(a.shape, np.nan) for _ in range(4))
     active = has_in & has_out
     for _ in range(max_rounds):
         live = active & (np.abs(b - a) > rtol * centre)
         if not np.any(live):
             break
-        al, bl, gal, pl, gpl = a[live], b[live], ga[live], p[live], gp[live]
-        t = _section_points(al, bl, gal, pl, gpl)
+        al, bl, gal = a[live], b[live], ga[live]
+        t = _section_points(al, bl, _root_estimate(al, gal, p1[live], g1[live], p2[live], g2[live]))
         x = al[:, None] + (bl - al)[:, None] * t  # ordered from the unstable end outward
         u, g = unstable(x, np.broadcast_to(E, a.shape)[live][:, None], np.broadcast_to(L, a.shape)[live][:, None],
                         np.broadcast_to(K, a.shape)[live][:, None])
         n = t.shape[1]
         first_stable = np.where((~u).any(axis=-1), np.argmax(~u, axis=-1), n)
-        grid = np.concatenate([al[:, None], x, bl[:, None]], axis=1)
-        gg = np.concatenate([gal[:, None], g, np.full((al.size, 1), np.nan)], axis=1)
-        rows = np.arange(grid.shape[0])
-        moved = first_stable > 0
-        p[live] = np.where(moved, grid[rows, np.maximum(first_stable - 1, 0)], pl)
-        gp[live] = np.where(moved, gg[rows, np.maximum(first_stable - 1, 0)], gpl)
-        a[live], ga[live] = grid[rows, first_stable], gg[rows, first_stable]
-        b[live] = grid[rows, first_stable + 1]
+        # history: p2, p1, a, section points, b; the new a is the last unstable point before first_stable
+        hist = np.concatenate([p2[live][:, None], p1[live][:, None], al[:, None], x, bl[:, None]], axis=1)
+        ghist = np.concatenate([g2[live][:, None], g1[live][:, None], gal[:, None], g,
+                                np.full((al.size, 1), np.nan)], axis=1)
+        rows, ia = np.arange(al.size), first_stable + 2
+        p2[live], g2[live] = hist[rows, ia - 2], ghist[rows, ia - 2]
+        p1[live], g1[live] = hist[rows, ia - 1], ghist[rows, ia - 1]
+        a[live], ga[live] = hist[rows, ia], ghist[rows, ia]
+        b[live] = hist[rows, ia + 1]
     bound = np.where(active, 0.5 * (a + b), np.nan)
     status = np.where(active, FOUND, np.where(has_in, NOT_FOUND, CLOSED))
     pred = centre + sign * hw
