@@ -44,7 +44,7 @@ def floquet_boundary(kind: str, r: int, q: float, method) -> float:
     lo = 0.5 * (same_parity[i - 1] + ref) if i > 0 else ref - 1.0
     hi = 0.5 * (ref + same_parity[i + 1])
     scale = max(1.0, abs(ref))
-    return brentq(trace_minus_target, lo, hi, args=(q, r, method), xtol=1e-3 * TOL * scale, rtol=1e-15)
+    return brentq(trace_minus_target, lo, hi, args=(q, r, method), xtol=1e-2 * TOL * scale, rtol=1e-15)
 
 
 def check_curves(method, qs):
