@@ -1,7 +1,0 @@
-"""Docs tests: non-interactive matplotlib, single-threaded BLAS (see tests/analytic/conftest.py)."""
-
-import os
-
-for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
-os.environ.setdefault("MPLBACKEND", "Agg")
