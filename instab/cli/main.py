@@ -3,12 +3,20 @@ adds one subcommand; ``register`` sets ``func`` on its parser to the function th
 
 from __future__ import annotations
 
-import argparse
-import importlib
-import pkgutil
-import sys
+import os
 
-import instab.cli as _pkg
+# The engine works on many small matrices, where competing BLAS threads cost far more than they give
+# (a batch of 6x6 expm ran ~200x slower with 2 OpenBLAS threads on a busy 2-core machine); parallelism comes
+# from --workers processes instead. Set before numpy loads; a user's own setting wins.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import importlib  # noqa: E402
+import pkgutil  # noqa: E402
+import sys  # noqa: E402
+
+import instab.cli as _pkg  # noqa: E402
 
 
 def build_parser() -> argparse.ArgumentParser:
