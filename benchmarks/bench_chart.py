@@ -20,8 +20,13 @@ widest tongues in it at a few eps levels.
   timed on a subsample of the window and extrapolated:
   (a) *grid* -- a uniform omega_m grid whose half-spacing equals the fast engine's measured boundary
   error (the matched accuracy), for every eps level;
+  (a') the same at the boundary accuracy ``solve_ivp`` at rtol 1e-10 reaches at all (measured by
+  running the refinement with it on one tongue), which is coarser than the fast engine's;
   (b) *same algorithm* -- the fast engine's refinement with ``solve_ivp`` as the evaluator (its
-  evaluation count times the naive cost per point); the naive accuracy is measured on one tongue.
+  evaluation count times the naive cost per point).
+
+Per-point costs are the minimum of 3 repeats, naive and fast back to back on the same points (the
+machine is shared; wall times of the whole run are printed as well).
 
 The script pins BLAS to one thread before numpy loads (small batched products are far slower with
 competing BLAS threads on a shared machine).
@@ -65,6 +70,16 @@ def _pair_stable(system, projector, tongue, w, eps, method) -> np.ndarray:
     out = _pair_kernel(system, w, np.full(w.size, eps), method, np.full(w.size, tongue.l),
                        np.full(w.size, tongue.k), projector)
     return out["log_rho"] <= np.maximum(1e-7, np.sqrt(out["defect"]))
+
+
+def _min_time(fn, repeats: int = 3) -> float:
+    """Smallest wall time of ``repeats`` calls (the least disturbed by other work on the machine)."""
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
 
 
 def main(argv=None) -> None:
@@ -132,24 +147,32 @@ def main(argv=None) -> None:
     print(f"spot check of the reference by DOP853 rtol 1e-12 at {t.label} lower boundary {b:.10f} +- {d:.1e}: "
           f"stable below {bool(sides[0])}, unstable above {not sides[1]}")
 
-    # ---- naive: per-point solve_ivp timed on a subsample
+    # ---- naive: per-point solve_ivp timed on a subsample; per-point costs as the minimum of 3 repeats,
+    # fast and naive back to back on the same points (the machine is shared: wall times fluctuate)
     sample = np.linspace(window[0], window[1], cfg["naive_samples"])
-    t0 = time.perf_counter()
     res = instab.monodromy(system, sample, eps[-1], method=NAIVE)
-    t_pt = (time.perf_counter() - t0) / sample.size
     mag = instab.monodromy(system, sample, eps[-1])
     agree = float(np.max(np.abs(res.spectral_radius - mag.spectral_radius)))
-    print(f"naive solve_ivp DOP853 rtol 1e-10: {t_pt * 1e3:.0f} ms per point (mean of {sample.size}, "
-          f"{res.cost['nfev'] // sample.size} RHS evaluations each); |rho_naive - rho_magnus| <= {agree:.1e}")
+    batch = np.linspace(window[0], window[1], 32)
+    t_pt = _min_time(lambda: instab.monodromy(system, sample, eps[-1], method=NAIVE)) / sample.size
+    t_chart_pt = _min_time(lambda: instab.monodromy(system, batch, eps[-1], method=CHART_METHOD)) / batch.size
+    t_ref_pt = _min_time(lambda: instab.monodromy(system, batch, eps[-1])) / batch.size
+    print(f"per point (min of 3): naive solve_ivp DOP853 rtol 1e-10 {t_pt * 1e3:.0f} ms "
+          f"({res.cost['nfev'] // sample.size} RHS evaluations), batched Magnus {t_chart_pt * 1e3:.1f} ms "
+          f"(chart step) / {t_ref_pt * 1e3:.1f} ms (refinement step); |rho_naive - rho_magnus| <= {agree:.1e}")
+    n_chart, n_ref = chart.cost["points"], fast.cost["evaluations"]
+    t_fast_min = n_chart * t_chart_pt + n_ref * t_ref_pt
+    print(f"fast engine: {t_fast:.1f} s wall (chart {t_chart:.1f} s + refinement {t_refine:.1f} s); "
+          f"{t_fast_min:.1f} s from the per-point minima")
     width = window[1] - window[0]
     n_grid = int(np.ceil(width / (2 * err_fast))) * eps.size
     t_grid = n_grid * t_pt
     print(f"(a) naive grid at matched accuracy: spacing {2 * err_fast:.2e} rad/s -> {n_grid:.3g} points -> "
-          f"{t_grid:.3g} s; ratio naive/fast = {t_grid / t_fast:.3g}")
-    n_same = fast.cost["evaluations"] + chart.cost["points"]
-    t_same = n_same * t_pt
-    print(f"(b) naive evaluator in the same algorithm: {n_same} points -> {t_same:.3g} s; ratio naive/fast = "
-          f"{t_same / t_fast:.3g}")
+          f"{t_grid:.3g} s; ratio naive/fast = {t_grid / t_fast_min:.3g} (per-point minima), "
+          f"{t_grid / t_fast:.3g} (fast wall time)")
+    t_same = (n_chart + n_ref) * t_pt
+    print(f"(b) naive evaluator in the same algorithm: {n_chart + n_ref} points -> {t_same:.3g} s; ratio "
+          f"naive/fast = {t_same / t_fast_min:.3g} (per-point minima), {t_same / t_fast:.3g} (fast wall time)")
     if cfg["naive_refine"]:
         t0 = time.perf_counter()
         nv = refine_boundaries(system, [t], eps[-1:], rtol=cfg["rtol"], method=NAIVE)
@@ -158,7 +181,10 @@ def main(argv=None) -> None:
         e_f = err[0, -1]
         print(f"    measured on {t.label}, eps={eps[-1]:g}: naive refinement {t_nv:.1f} s for "
               f"{nv.cost['evaluations']} points, error {e_nv:.2e} rad/s (fast: {e_f:.2e} rad/s)")
-    print(f"fast engine total {t_fast:.1f} s (chart {t_chart:.1f} s + refinement {t_refine:.1f} s)")
+        n_floor = int(np.ceil(width / (2 * e_nv))) * eps.size
+        print(f"(a') naive grid at the accuracy solve_ivp rtol 1e-10 itself reaches ({e_nv:.1e} rad/s): "
+              f"{n_floor:.3g} points -> {n_floor * t_pt:.3g} s; ratio naive/fast = {n_floor * t_pt / t_fast_min:.3g}"
+              f" (the fast engine is then also {e_nv / err_fast:.0f}x more accurate)")
 
 
 if __name__ == "__main__":

@@ -9,8 +9,16 @@ from ._axes import get_axes
 __all__ = ["plot_boundaries", "plot_chart"]
 
 
+#: Above this many first-order tongues in the window, only those labelling some unstable point are drawn.
+MAX_DEFAULT_TONGUES = 30
+
+
 def _default_tongues(chart):
-    """The tongues some unstable point of the chart is labelled with."""
+    """Every existing first-order tongue in the window, or (too many) those labelling an unstable point."""
+    lo, hi = float(chart.omega_m.min()), float(chart.omega_m.max())
+    window = [t for t in chart.tongues.in_window(lo, hi) if t.exists]
+    if len(window) <= MAX_DEFAULT_TONGUES:
+        return window
     used = np.unique(chart.tongue_index[chart.tongue_index >= 0])
     return [chart.tongues[int(i)] for i in used]
 
@@ -25,7 +33,8 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
     ax : matplotlib Axes, optional
     tongues : iterable of Tongue, optional
         Closed-form (multiple-scales) tongues drawn as boundary lines ``centre -+ eps * half_width``.
-        Default: the tongues that label at least one unstable point of the chart.
+        Default: every existing first-order tongue centred in the window, or, when there are more than
+        ``MAX_DEFAULT_TONGUES``, those that label at least one unstable point of the chart.
     label : bool
         Write each tongue's label (e.g. ``"ω3+ω5, L=1"``) at its centre, near the top of the chart.
     omega_scale : float
