@@ -77,7 +77,9 @@ class CyclicMultipliers:
     """Multipliers of a batch of points; sweep axes first, multiplier axis last (``2 r`` entries).
 
     ``block`` gives, per multiplier, the phase index delta of the block it came from (the shifted frame has a
-    single block, -1). ``participation`` (optional) is ``|y_a|^2`` of the dominant Floquet vector per column.
+    single block, -1). ``participation`` (when requested) is, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
+    dominant Floquet vector at t = 0 (A-norm shares, summing to 1; Eq. 34), shape ``sweep + (r,)``.
+    ``liouville_defect`` is ``|prod(mu) - 1|`` (the modal system is trace-free for an undamped gear).
     """
 
     omega_m: np.ndarray
@@ -85,6 +87,11 @@ class CyclicMultipliers:
     multipliers: np.ndarray
     block: np.ndarray
     cost: dict
+    participation: np.ndarray | None = None
+
+    @property
+    def liouville_defect(self) -> np.ndarray:
+        return np.abs(np.prod(self.multipliers, axis=-1) - 1.0)
 
     @property
     def spectral_radius(self) -> np.ndarray:
@@ -124,11 +131,21 @@ class CyclicModalFloquet:
     method: Magnus
     n_harmonics: int
 
-    def multipliers(self, omega_m, eps) -> CyclicMultipliers:
-        """Floquet multipliers at the points (broadcast), sorted by decreasing modulus."""
+    @property
+    def name(self) -> str:
+        return f"cyclic-modal[{self.strategy}, {self.omega.size} modes]({self.method.name})"
+
+    def multipliers(self, omega_m, eps, participation: bool = False) -> CyclicMultipliers:
+        """Floquet multipliers at the points (broadcast), sorted by decreasing modulus.
+
+        With ``participation`` also the modal shares of the dominant Floquet vector (:class:`CyclicMultipliers`).
+        """
         omega_m, eps = np.broadcast_arrays(np.asarray(omega_m, float), np.asarray(eps, float))
         w, e = omega_m.ravel(), eps.ravel()
+        r = self.omega.size
         mus, tags, expm = [], [], 0
+        best = np.full(w.size, -np.inf)
+        share = np.zeros((w.size, r)) if participation else None
         for blk in self.blocks:
             S = self.method.n_steps(blk, blk.nu * w, max(1, self.n_harmonics // blk.nu), e)
             Psi = np.empty((w.size,) + blk.J0.shape, dtype=complex)
@@ -136,7 +153,20 @@ class CyclicModalFloquet:
                 idx = np.flatnonzero(S == count)
                 Psi[idx] = self.method._product(blk, blk.nu * w[idx], e[idx], int(count))
             expm += int(S.sum())
-            mu = np.linalg.eigvals(Psi / blk.phase_factor[:, None]) ** blk.nu  # (P^-1 Psi)^nu
+            Q = Psi / blk.phase_factor[:, None]  # P^-1 Psi
+            if participation:
+                lam, V = np.linalg.eig(Q)
+                top = np.argmax(np.abs(lam), axis=-1)
+                mod = np.abs(lam[np.arange(w.size), top])
+                vec = np.abs(V[np.arange(w.size), :, top]) ** 2
+                p = np.zeros((w.size, r))
+                np.add.at(p.T, blk.columns % r, vec.T)
+                upd = mod > best
+                best = np.where(upd, mod, best)
+                share[upd] = p[upd] / p[upd].sum(axis=-1, keepdims=True)
+                mu = lam ** blk.nu
+            else:
+                mu = np.linalg.eigvals(Q) ** blk.nu  # (P^-1 Psi)^nu
             if self.strategy == "blocks":
                 d = int(self.delta[blk.columns[0]])
                 partner = (self.n_planets - d) % self.n_planets
@@ -154,7 +184,8 @@ class CyclicModalFloquet:
         tags = np.asarray(tags)[order]
         shape = omega_m.shape
         return CyclicMultipliers(omega_m.copy(), eps.copy(), mu.reshape(shape + mu.shape[-1:]),
-                                 tags.reshape(shape + mu.shape[-1:]), {"expm": expm, "strategy": self.strategy})
+                                 tags.reshape(shape + mu.shape[-1:]), {"expm": expm, "strategy": self.strategy},
+                                 None if share is None else share.reshape(shape + (r,)))
 
     def spectral_radius(self, omega_m, eps) -> np.ndarray:
         return self.multipliers(omega_m, eps).spectral_radius

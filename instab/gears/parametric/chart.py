@@ -1,0 +1,130 @@
+"""Floquet stability charts of a parametric case with the phase-index-split modal engine, and the catalog spec.
+
+:func:`case_chart` evaluates the spectral radius on an (eps, omega_m) grid with :mod:`.cyclic_floquet` on the
+modes up to a band ``omega_max`` (a Galerkin truncation: :func:`band_check` measures it by widening), labels
+every unstable point with :func:`instab.chart.label_points` from the dominant Floquet vector's modal shares,
+and returns an :class:`instab.chart.StabilityChart` (plots, CSV and NetCDF as for any chart).
+
+:func:`case_chart_spec` is what ``instab chart`` needs for Wang & Parker's Case I / II (:class:`instab.catalog.ChartSpec`):
+the mean system projected on the retained band (:func:`instab.reduction.reduce_to_modes`) with the Table 7
+excitation, the window holding the L = 1 and L = 2 tongues of the paper's modes, dimensionless display units.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from ...chart import UNSTABLE_TOL, StabilityChart, label_points
+from ...perturbation import tongues as compute_tongues
+from ...sweep import run_points
+from .cases import ParametricCase, wang_parker_case
+from .cyclic_floquet import CyclicModalFloquet, cyclic_modal_floquet
+
+__all__ = ["DEFAULT_BAND", "band_modes", "case_chart", "case_chart_spec", "case_engine"]
+
+#: Default retained band, in units of sqrt(k_zeta/m_p) (physics.md §9: L = 2 with all harmonics needs ~6-8).
+DEFAULT_BAND = 6.0
+
+
+def band_modes(case: ParametricCase, omega_max: float) -> np.ndarray:
+    """Indices (into ``case.named.modes``) of the elastic modes with ``omega <= omega_max`` (rad/s)."""
+    md = case.named.modes
+    cols = np.flatnonzero(~md.rigid & (md.omega <= omega_max))
+    if cols.size == 0:
+        raise ValueError(f"no mode below omega_max={omega_max:g} rad/s")
+    return cols
+
+
+def case_engine(case: ParametricCase, omega_max: float, system=None, method=None) -> CyclicModalFloquet:
+    """The modal engine on the band ``omega <= omega_max`` (rad/s); ``system`` overrides the excitation."""
+    md, cols = case.named.modes, band_modes(case, omega_max)
+    return cyclic_modal_floquet(case.system if system is None else system, md.omega[cols], md.shapes[:, cols],
+                                case.named.d[cols], case.n_planets, case.rotation * case.z_ring, method=method)
+
+
+def _kernel(engine, omega_m, eps, method):
+    m = engine.multipliers(omega_m, eps, participation=True)
+    order = np.argsort(-m.participation, axis=-1, kind="stable")[:, :2]
+    return {"spectral_radius": m.spectral_radius, "liouville": m.liouville_defect, "modes": order,
+            "share": np.take_along_axis(m.participation, order, axis=-1)}
+
+
+def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = None, system=None, method=None,
+               executor=None, progress: bool = False, unstable_tol: float = UNSTABLE_TOL) -> StabilityChart:
+    """Stability chart of a case on the grid ``eps x omega_m`` (rad/s), every unstable point labelled.
+
+    Parameters
+    ----------
+    case : ParametricCase
+    omega_m, eps : 1-D arrays
+    omega_max : float, optional
+        Retained band, rad/s (default ``DEFAULT_BAND`` in the model's dimensionless unit).
+    system : PeriodicSystem, optional
+        Another excitation of the same mean system (e.g. ``case.excited(case.fourier.only([2]))``).
+    method : Magnus, optional
+        Step control of the engine.
+    executor : concurrent.futures.Executor, optional
+        As in :func:`instab.sweep.run_points`.
+
+    Returns
+    -------
+    StabilityChart
+        ``dominant_modes`` and ``tongues`` index the retained band's modes (``chart.tongues.modes``); the point
+        labels name modes as the paper does (zero-speed index, :mod:`.identify`), e.g. "ω29+ω30, L=1".
+    """
+    import time
+
+    omega_max = DEFAULT_BAND * case.model.omega_scale if omega_max is None else float(omega_max)
+    sysm = case.system if system is None else system
+    engine = case_engine(case, omega_max, sysm, method)
+    md = case.named.modes.subset(band_modes(case, omega_max))
+    table = compute_tongues(sysm, modes=md, include_difference=False)
+    w_axis, e_axis = np.asarray(omega_m, float), np.asarray(eps, float)
+    E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
+    t0 = time.perf_counter()
+    out, info = run_points(_kernel, engine, W, E, method=engine, executor=executor, progress=progress, desc="chart")
+    seconds = time.perf_counter() - t0
+    tol = np.maximum(unstable_tol, np.sqrt(out["liouville"]))
+    unstable = out["spectral_radius"] > 1.0 + tol
+    index = np.full(E.shape, -1, dtype=int)
+    labels = np.full(E.shape, "", dtype=object)
+    if np.any(unstable):
+        i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
+        index[unstable], labels[unstable] = i, lab
+    names = [case.named.names[i] for i in band_modes(case, omega_max)]
+    paper = np.vectorize(lambda s: re.sub(r"ω(\d+)", lambda m: "ω" + names[int(m.group(1))][1:], s), otypes=[object])
+    labels = paper(labels) if labels.size else labels
+    rho = out["spectral_radius"]
+    return StabilityChart(eps=e_axis, omega_m=w_axis, growth_rate=np.log(rho) * W / (2 * np.pi),
+                          spectral_radius=rho, unstable=unstable, tolerance=tol, tongue_index=index,
+                          label=labels.astype(str), dominant_modes=out["modes"], participation=out["share"],
+                          liouville_defect=out["liouville"], symplectic_defect=np.full(E.shape, np.nan),
+                          tongues=table, method=engine.name,
+                          cost={"points": info["n_points"], "chunks": info["n_chunks"], "seconds": seconds},
+                          system_name=f"Wang & Parker 2021 Case {case.name}" if case.name else sysm.name)
+
+
+def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,
+                    window_dimless=(2.2, 5.6), eps_max: float | None = None):
+    """:class:`instab.catalog.ChartSpec` of Wang & Parker 2021 Case I / II (Table 6) at the given ring speed.
+
+    The system is the Table 3 model with the Table 7 excitation projected on its modes up to ``band_dimless``
+    (units of sqrt(k_zeta/m_p); 3.0 keeps every mode whose L = 1, 2 tongues fall in the default window, which
+    spans the L = 2 tongues of w29..w33 near 2.3-2.7 and their L = 1 tongues near 4.6-5.4). ``eps_max`` defaults
+    to 1.5 eps_0. Displayed frequencies are dimensionless.
+    """
+    from ...catalog import ChartSpec
+    from ...reduction import reduce_to_modes
+
+    c = wang_parker_case(case, ring_speed_dimless)
+    u = c.model.omega_scale
+    red = reduce_to_modes(c.system, omega_max=band_dimless * u, mean_modes=c.named.modes)
+    return ChartSpec(
+        name=f"wang_parker_2021_case_{case}", system=red.system,
+        omega_window=(window_dimless[0] * u, window_dimless[1] * u),
+        eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
+        description=(f"Wang & Parker 2021 Case {case} (N=5, Z_s={c.z_sun}, Z_r={c.z_ring}), Table 3 elastic ring, "
+                     f"Table 7 mesh harmonics (eps_0={c.eps0:.4f}), ring speed {ring_speed_dimless:g}, carrier fixed; "
+                     f"modes up to {band_dimless:g} sqrt(k_zeta/m_p) retained ({red.n_dof} DOF of {red.n_full})"))
