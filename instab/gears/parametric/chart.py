@@ -37,9 +37,10 @@ def band_modes(case: ParametricCase, omega_max: float) -> np.ndarray:
     return cols
 
 
-def case_engine(case: ParametricCase, omega_max: float, system=None, method=None) -> CyclicModalFloquet:
-    """The modal engine on the band ``omega <= omega_max`` (rad/s); ``system`` overrides the excitation."""
-    md, cols = case.named.modes, band_modes(case, omega_max)
+def case_engine(case: ParametricCase, cols, system=None, method=None) -> CyclicModalFloquet:
+    """The modal engine on the modes ``cols`` (indices into ``case.named.modes``); ``system`` overrides the
+    excitation."""
+    md = case.named.modes
     return cyclic_modal_floquet(case.system if system is None else system, md.omega[cols], md.shapes[:, cols],
                                 case.named.d[cols], case.n_planets, case.rotation * case.z_ring, method=method)
 
@@ -52,7 +53,8 @@ def _kernel(engine, omega_m, eps, method):
 
 
 def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = None, system=None, method=None,
-               executor=None, progress: bool = False, unstable_tol: float = UNSTABLE_TOL) -> StabilityChart:
+               executor=None, progress: bool = False, unstable_tol: float = UNSTABLE_TOL,
+               modes=None) -> StabilityChart:
     """Stability chart of a case on the grid ``eps x omega_m`` (rad/s), every unstable point labelled.
 
     Parameters
@@ -65,6 +67,9 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
         Another excitation of the same mean system (e.g. ``case.excited(case.fourier.only([2]))``).
     method : Magnus, optional
         Step control of the engine.
+    modes : sequence of str, optional
+        Keep only these named modes (e.g. :data:`.cases.PAPER_MODES`) instead of the band: a reduced model of
+        selected modes, the paper's per-tongue view (it hides every other mode pair's tongues; say so).
     executor : concurrent.futures.Executor, optional
         As in :func:`instab.sweep.run_points`.
 
@@ -78,8 +83,9 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
 
     omega_max = DEFAULT_BAND * case.model.omega_scale if omega_max is None else float(omega_max)
     sysm = case.system if system is None else system
-    engine = case_engine(case, omega_max, sysm, method)
-    md = case.named.modes.subset(band_modes(case, omega_max))
+    cols = band_modes(case, omega_max) if modes is None else case.named.select(modes)
+    engine = case_engine(case, cols, sysm, method)
+    md = case.named.modes.subset(cols)
     table = compute_tongues(sysm, modes=md, include_difference=False)
     w_axis, e_axis = np.asarray(omega_m, float), np.asarray(eps, float)
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
@@ -93,7 +99,7 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
     if np.any(unstable):
         i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
         index[unstable], labels[unstable] = i, lab
-    names = [case.named.names[i] for i in band_modes(case, omega_max)]
+    names = [case.named.names[i] for i in cols]
     paper = np.vectorize(lambda s: re.sub(r"ω(\d+)", lambda m: "ω" + names[int(m.group(1))][1:], s), otypes=[object])
     labels = paper(labels) if labels.size else labels
     rho = out["spectral_radius"]

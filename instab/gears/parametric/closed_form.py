@@ -66,6 +66,11 @@ class ClosedFormTongue:
         return f"{pair}, L={self.harmonic}"
 
     @property
+    def exists(self) -> bool:
+        """D_lk is above round-off (what plots and tables of existing tongues use)."""
+        return not self.vanishes
+
+    @property
     def vanishes(self) -> bool:
         """D_lk is zero to round-off."""
         return self.relative_coupling <= ROUNDOFF

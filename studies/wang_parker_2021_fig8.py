@@ -1,0 +1,34 @@
+"""Wang & Parker 2021 Fig. 8: instability regions of Case I (Table 6) at ring speed -0.05, L = 1 and 2.
+
+Writes ``fig8.png`` (full-truth Floquet charts and the paper's five-mode view with the Eq. (36) curves),
+``tongues.csv`` (closed-form tongues of w29..w33, frequencies in units of sqrt(k_zeta/m_p)) and the chart data
+(``chart_caseI_*.csv``). See :mod:`instab.gears.parametric.study`.
+
+Usage: python studies/wang_parker_2021_fig8.py --out DIR [--quick]
+"""
+
+import argparse
+import os
+
+for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):  # small batched products: one thread
+    os.environ.setdefault(_v, "1")
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--quick", action="store_true", help="coarse grids (about a minute)")
+    args = p.parse_args(argv)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from instab.gears.parametric.study import paper_figure
+
+    charts = paper_figure("I", args.out, quick=args.quick, progress=True)
+    for key, ch in charts.items():
+        print(f"{key}: {ch.shape}, {ch.cost['seconds']:.1f} s, unstable regions: {', '.join(ch.labels_present())}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
