@@ -65,11 +65,11 @@ def _panels(case, quick: bool):
     f = case.fourier
     for L, (lo, hi) in WINDOWS.items():
         w = np.linspace(lo, hi, n_w) * u
-        yield f"L{L}_full", L, dict(omega_m=w, eps=eps)
+        yield f"L{L}_full", L, {"omega_m": w, "eps": eps}
         if L > 1:
-            yield f"L{L}_alone", L, dict(omega_m=w, eps=eps, system=case.excited(f.only([L])))
+            yield f"L{L}_alone", L, {"omega_m": w, "eps": eps, "system": case.excited(f.only([L]))}
         paper_sys = case.excited(f.only([L])) if L > 1 else None
-        yield f"L{L}_paper", L, dict(omega_m=w, eps=eps, system=paper_sys, modes=PAPER_MODES)
+        yield f"L{L}_paper", L, {"omega_m": w, "eps": eps, "system": paper_sys, "modes": PAPER_MODES}
 
 
 def paper_figure(case_name: str, out, quick: bool = False, progress: bool = False) -> dict:
