@@ -6,10 +6,13 @@ The generic layer (:mod:`instab.system`, :mod:`instab.modal`, :mod:`instab.pertu
 (matplotlib is imported only by :mod:`instab.plot`).
 """
 
+from .chart import StabilityChart, stability_chart
 from .errors import AccuracyWarning, InstabError, ModelError, SystemDefinitionError
 from .floquet import FloquetResult, Magnus, MpmathMagnus, PiecewiseExact, Reference, monodromy
 from .modal import Modes, ModeTrack, mac_matrix, modes, track_modes
 from .perturbation import Tongue, TongueTable, tongues
+from .reduction import ModalReduction, check_reduction, reduce_to_modes
+from .refine import TongueBoundaries, refine_boundaries
 from .system import PeriodicSystem, PiecewiseSystem, mathieu_system, random_gyroscopic_system
 
 __version__ = "0.1.0"
@@ -18,6 +21,8 @@ __all__ = [
     "PeriodicSystem", "PiecewiseSystem", "mathieu_system", "random_gyroscopic_system",
     "Modes", "ModeTrack", "modes", "mac_matrix", "track_modes",
     "Tongue", "TongueTable", "tongues",
+    "stability_chart", "StabilityChart", "refine_boundaries", "TongueBoundaries",
+    "reduce_to_modes", "check_reduction", "ModalReduction",
     "monodromy", "FloquetResult", "Magnus", "PiecewiseExact", "Reference", "MpmathMagnus",
     "InstabError", "SystemDefinitionError", "ModelError", "AccuracyWarning",
 ]

@@ -22,7 +22,10 @@ __all__ = ["DEFAULT", "LOADERS", "ChartSpec", "get", "load", "names"]
 DEFAULT = "gyro3"
 
 #: ``[model] type`` of a model file -> ``"module:function"`` of its loader (lazy string references).
-LOADERS: dict[str, str] = {}
+LOADERS: dict[str, str] = {
+    "lumped": "instab.gears.modelfile:chart_spec",
+    "lumped-train": "instab.gears.modelfile:chart_spec",
+}
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,6 +45,9 @@ class ChartSpec:
     freq_unit : str
         Unit of the displayed frequency.
     description : str
+    mode_table : callable or None
+        ``f(modes) -> str``: a model-specific modes table (gear models: category, phase index,
+        multiplicity) printed by ``instab modes`` in addition to the generic one.
     """
 
     name: str
@@ -51,6 +57,7 @@ class ChartSpec:
     freq_scale: float = 1.0
     freq_unit: str = "rad/s"
     description: str = ""
+    mode_table: object = None
 
 
 def _gyro3() -> ChartSpec:

@@ -25,4 +25,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"{spec.name}: {spec.system.name} ({spec.system.n_dof} DOF, method {md.method}, "
           f"{'stable' if md.stable else 'UNSTABLE mean system'})")
     print(md.summary(args.n_modes))
+    if spec.mode_table is not None:
+        print()
+        print(spec.mode_table(md))
     return 0

@@ -294,8 +294,11 @@ def chart_spec(data: dict, path):
     hi = chart.get("omega_max_rad_s", 2.2 * w[min(5, w.size - 1)] if w.size else 10.0)
     if not 0 < lo < hi:
         raise ModelError(f"{path} [chart]: need 0 < omega_min_rad_s < omega_max_rad_s; got {lo}, {hi}")
+    from .classify import classify
+
     return ChartSpec(name=model.name, system=system, omega_window=(float(lo), float(hi)),
-                     eps_max=float(chart.get("eps_max", 0.3)), description=data["model"].get("description", ""))
+                     eps_max=float(chart.get("eps_max", 0.3)), description=data["model"].get("description", ""),
+                     mode_table=lambda md: classify(system, modes=md).table())
 
 
 # ------------------------------------------------------------------------------------------------------------
