@@ -1,6 +1,6 @@
 """Exceptions raised by instab. Each message names the parameter, the value and the rule broken."""
 
-__all__ = ["InstabError", "SystemDefinitionError", "ModelError", "AccuracyWarning"]
+__all__ = ["AccuracyWarning", "InstabError", "ModelError", "SystemDefinitionError"]
 
 
 class InstabError(Exception):

@@ -27,7 +27,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.optimize import linear_sum_assignment
 
-__all__ = ["Modes", "modes", "mac_matrix", "ModeTrack", "track_modes"]
+__all__ = ["ModeTrack", "Modes", "mac_matrix", "modes", "track_modes"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,7 +117,7 @@ class Modes:
     def freq_hz(self) -> np.ndarray:
         return self.omega / (2 * np.pi)
 
-    def subset(self, idx) -> "Modes":
+    def subset(self, idx) -> Modes:
         idx = np.atleast_1d(np.asarray(idx))
         return Modes(self.omega[idx], self.shapes[:, idx], self.krein[idx], self.growth[idx],
                      self.rigid[idx], self.residual[idx], self.method, self.labels)

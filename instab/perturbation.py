@@ -26,9 +26,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .modal import Modes, modes as compute_modes
+from .modal import Modes
+from .modal import modes as compute_modes
 
-__all__ = ["Tongue", "TongueTable", "tongues", "SUPPRESSED_TOL"]
+__all__ = ["SUPPRESSED_TOL", "Tongue", "TongueTable", "tongues"]
 
 #: Relative coupling |chi| / (|K_L| |u_l| |u_k|) below which a tongue counts as suppressed (round-off level).
 SUPPRESSED_TOL = 1e-10
@@ -103,11 +104,11 @@ class TongueTable:
     def __getitem__(self, i):
         return self.tongues[i]
 
-    def existing(self) -> "TongueTable":
+    def existing(self) -> TongueTable:
         """Only the tongues that exist at first order (allowed by Krein signs, non-zero coupling)."""
         return TongueTable(tuple(t for t in self.tongues if t.exists), self.modes)
 
-    def in_window(self, lo: float, hi: float) -> "TongueTable":
+    def in_window(self, lo: float, hi: float) -> TongueTable:
         return TongueTable(tuple(t for t in self.tongues if lo <= t.center <= hi), self.modes)
 
     def find(self, l: int, k: int, harmonic: int, kind: str = "sum") -> Tongue:

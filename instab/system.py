@@ -204,19 +204,19 @@ class PeriodicSystem(_MeanSystem):
             K += (2.0 * eps[..., None, None]) * (KL * e).real
         return K
 
-    def with_harmonics(self, harmonics) -> "PeriodicSystem":
+    def with_harmonics(self, harmonics) -> PeriodicSystem:
         """Same mean system, other harmonics (e.g. one harmonic alone)."""
         return PeriodicSystem(M=self.M, K0=self.K0, G=self.G, C=self.C, labels=self.labels,
                               name=self.name, harmonics=tuple(harmonics))
 
-    def only_harmonic(self, L: int) -> "PeriodicSystem":
+    def only_harmonic(self, L: int) -> PeriodicSystem:
         """Keep the L-th harmonic alone (the others set to zero, the numbering kept)."""
         if not 1 <= L <= self.n_harmonics:
             raise ValueError(f"L={L} is outside 1..{self.n_harmonics}")
         return self.with_harmonics([KL if i == L else np.zeros_like(KL)
                                     for i, KL in enumerate(self.harmonics, start=1)])
 
-    def project(self, T: np.ndarray, labels=None, name: str | None = None) -> "PeriodicSystem":
+    def project(self, T: np.ndarray, labels=None, name: str | None = None) -> PeriodicSystem:
         """Galerkin projection q = T p (T real, n x r): keeps symmetry, skewness and the eps convention."""
         T = np.asarray(T, dtype=float)
         proj = [T.T @ KL @ T for KL in self.harmonics]

@@ -11,12 +11,12 @@ import os
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-import argparse  # noqa: E402
-import importlib  # noqa: E402
-import pkgutil  # noqa: E402
-import sys  # noqa: E402
+import argparse
+import importlib
+import pkgutil
+import sys
 
-import instab.cli as _pkg  # noqa: E402
+import instab.cli as _pkg
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -4,5 +4,13 @@ from .methods import Magnus, MpmathMagnus, PiecewiseExact, Reference, StateScali
 from .monodromy import monodromy
 from .result import FloquetResult, multiplier_distance
 
-__all__ = ["monodromy", "FloquetResult", "Magnus", "PiecewiseExact", "Reference", "MpmathMagnus",
-           "StateScaling", "multiplier_distance"]
+__all__ = [
+           "FloquetResult",
+           "Magnus",
+           "MpmathMagnus",
+           "PiecewiseExact",
+           "Reference",
+           "StateScaling",
+           "monodromy",
+           "multiplier_distance",
+]

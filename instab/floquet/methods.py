@@ -24,7 +24,7 @@ from scipy.integrate import solve_ivp
 
 from ..system import PeriodicSystem, PiecewiseSystem
 
-__all__ = ["StateScaling", "Magnus", "PiecewiseExact", "Reference", "MpmathMagnus", "default_method"]
+__all__ = ["Magnus", "MpmathMagnus", "PiecewiseExact", "Reference", "StateScaling", "default_method"]
 
 
 class StateScaling:

@@ -24,7 +24,7 @@ import numpy as np
 
 from ..modal import Modes
 
-__all__ = ["symmetry_defect", "phase_indices", "resolve_degenerate", "PhaseBlock", "phase_index_blocks"]
+__all__ = ["PhaseBlock", "phase_index_blocks", "phase_indices", "resolve_degenerate", "symmetry_defect"]
 
 
 def symmetry_defect(system, R: np.ndarray) -> float:

@@ -12,8 +12,13 @@ import numpy as np
 
 from ..errors import ModelError
 
-__all__ = ["planet_angles", "check_assembly", "sun_planet_deflection", "ring_planet_deflection",
-           "carrier_planet_deflections"]
+__all__ = [
+    "carrier_planet_deflections",
+    "check_assembly",
+    "planet_angles",
+    "ring_planet_deflection",
+    "sun_planet_deflection",
+]
 
 
 def planet_angles(n_planets: int, angles_deg=None) -> np.ndarray:
