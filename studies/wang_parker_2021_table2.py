@@ -2,8 +2,10 @@
 
     python studies/wang_parker_2021_table2.py --out DIR [--quick] [--truncation N]
 
-Writes ``DIR/table2.csv`` (index,category,multiplicity,frequency_hz,paper_analytical_hz,paper_fecm_hz) and
-``DIR/table2.png``, and prints the RMS and worst deviation from the paper's analytical column. Model:
+Writes ``DIR/table2.csv`` (index,category,multiplicity,frequency_hz,paper_analytical_hz,paper_fecm_hz,
+m1_extension_fraction) and
+``DIR/table2.png``, and prints the RMS and worst deviation from the paper's analytical column and, per mode, the
+share of its potential energy in the ring's harmonic-1 extension (where the four misses live). Model:
 ``instab/data/elastic/wang_parker_2021_table1.toml`` (FE/CM mode: Eq. 7 tie, no foundation; see
 docs/theory/elastic_ring.md). ``--quick`` uses truncation 20 instead of the file's 60.
 """
@@ -37,10 +39,11 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     with (args.out / "table2.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["index", "category", "multiplicity", "frequency_hz", "paper_analytical_hz", "paper_fecm_hz"])
+        w.writerow(["index", "category", "multiplicity", "frequency_hz", "paper_analytical_hz", "paper_fecm_hz",
+                    "m1_extension_fraction"])
         for k in range(res.index.size):
             w.writerow([res.index[k], res.category[k], res.multiplicity[k], f"{res.frequency_hz[k]:.2f}",
-                        res.paper_analytical_hz[k], res.paper_fecm_hz[k]])
+                        res.paper_analytical_hz[k], res.paper_fecm_hz[k], f"{res.m1_extension_fraction[k]:.4f}"])
     fig, ax = plt.subplots(figsize=(7, 3.5))
     for cat, mk in (("R", "o"), ("T", "s")):
         sel = res.category == cat
@@ -59,7 +62,8 @@ def main(argv=None) -> int:
           f"({res.deviation_pct[res.worst - 1]:+.2f} %), multiplicities identical: {same}")
     for k in range(res.index.size):
         print(f"  {res.index[k]:2d} {res.category[k]} x{res.multiplicity[k]} {res.frequency_hz[k]:9.2f} Hz  "
-              f"paper {res.paper_analytical_hz[k]:7.1f}  {res.deviation_pct[k]:+6.2f} %")
+              f"paper {res.paper_analytical_hz[k]:7.1f}  {res.deviation_pct[k]:+6.2f} %  "
+              f"m=1 extension {100 * res.m1_extension_fraction[k]:5.1f} %")
     return 0
 
 

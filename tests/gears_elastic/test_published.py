@@ -32,6 +32,18 @@ def test_table2_deviation(table2):
     assert set(range(1, 20)) - set(within_half.tolist()) == {12, 14, 16, 18}
 
 
+def test_table2_misses_are_the_m1_extension_modes(table2):
+    """Where the misses live (docs/theory/elastic_ring.md, "Table 2"): the four translational modes over 0.5 % are
+    exactly those storing the most potential energy in the ring's harmonic-1 extension (8-57 %); every mode below
+    5 % matches within 0.5 %."""
+    share = table2.m1_extension_fraction
+    trans = table2.category == "T"
+    top4 = table2.index[trans][np.argsort(share[trans])[-4:]]
+    assert set(top4.tolist()) == {12, 14, 16, 18}
+    assert np.all(share[[11, 13, 15, 17]] > 0.05)
+    assert np.all(np.abs(table2.deviation_pct[share < 0.05]) <= 0.5)
+
+
 @pytest.fixture(scope="module")
 def fig3():
     model = load_builtin("wang_parker_2021_table3").with_(truncation=30)

@@ -110,3 +110,22 @@ def test_doppler_identity(omega_c):
     ring_frame = _wave_roots(*_ring(SEC, 3, omega_r=W, omega_rc=0.0), m)
     carrier = _wave_roots(*_ring(SEC, 3, omega_r=W, omega_rc=W - omega_c), m)
     np.testing.assert_allclose(np.sort(carrier), np.sort(ring_frame - m * (W - omega_c)), rtol=1e-9, atol=1e-6)
+
+
+def test_strain_energy_splits_by_harmonic_and_part():
+    """The strains are orthogonal between Fourier harmonics: the per-harmonic, per-part matrices sum to the whole;
+    harmonic-1 extension vanishes on a rigid translation (u = x cos, v = -x sin) but not on u = cos alone."""
+    f = FourierRing(SEC, 6, 6, 6, 0, 3 * 13)
+    whole = f.elastic_stiffness()
+    split = sum(f.elastic_stiffness(harmonic=m, parts=(p,)) for m in range(7) for p in ("extension", "bending", "shear"))
+    assert np.allclose(split, whole, rtol=1e-12, atol=1e-12 * np.abs(whole).max())
+    K1 = f.elastic_stiffness(harmonic=1, parts=("extension",))
+    x = np.zeros(f.n_dof)
+    x[f.field_slice("u").start + 1] = 1.0                 # a_1 of u
+    assert x @ K1 @ x > 0
+    x[f.field_slice("v").start + 2] = -1.0                # b_1 of v: rigid translation
+    assert abs(x @ K1 @ x) < 1e-12 * np.abs(K1).max()
+    with pytest.raises(ValueError, match="harmonic"):
+        f.elastic_stiffness(harmonic=7)
+    with pytest.raises(ValueError, match="parts"):
+        f.elastic_stiffness(parts=("torsion",))

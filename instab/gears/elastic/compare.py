@@ -31,6 +31,10 @@ class Table2Comparison:
     frequency_hz: np.ndarray
     paper_analytical_hz: np.ndarray
     paper_fecm_hz: np.ndarray
+    m1_extension_fraction: np.ndarray | None = None
+    """Share of each mode's potential energy stored in the ring's extension of Fourier harmonic 1 (the elastic,
+    non-rigid part of the m = 1 motion): the four Table 2 misses are the translational modes with the largest
+    shares (docs/theory/elastic_ring.md, "Table 2")."""
 
     @property
     def deviation_pct(self) -> np.ndarray:
@@ -59,20 +63,30 @@ def table2_comparison(model) -> Table2Comparison:
     while i < md.n_modes:
         cat = _SHORT.get(cls.category[i])
         if cat in found and not md.rigid[i]:
-            found[cat].append((md.freq_hz()[i], mult[i]))
+            found[cat].append((md.freq_hz()[i], mult[i], i))
         i += mult[i]
-    freq, mul = [], []
+    freq, mul, col = [], [], []
     count = {"R": 0, "T": 0}
     for cat in TABLE2["category"]:
         if count[cat] >= len(found[cat]):
             raise ModelError(f"the model has only {len(found[cat])} modes of category {cat} below its truncation")
-        f, m = found[cat][count[cat]]
+        f, m, k = found[cat][count[cat]]
         count[cat] += 1
         freq.append(f)
         mul.append(m)
+        col.append(k)
     return Table2Comparison(np.array(TABLE2["index"]), np.array(TABLE2["category"]), np.array(mul),
                             np.array(TABLE2["multiplicity"]), np.array(freq), np.array(TABLE2["analytical_hz"], float),
-                            np.array(TABLE2["fecm_hz"], float))
+                            np.array(TABLE2["fecm_hz"], float), _m1_extension_fraction(model, md.shapes[:, col]))
+
+
+def _m1_extension_fraction(model, shapes: np.ndarray) -> np.ndarray:
+    """``x^H K_ext,1 x / x^H K0 x`` per column: K_ext,1 the ring's harmonic-1 extension energy (zero speed)."""
+    T = model.constraint
+    K1 = T.T @ model.fourier.elastic_stiffness(harmonic=1, parts=("extension",)) @ T
+    K0 = model.system().K0
+    num = np.einsum("ik,ij,jk->k", shapes.conj(), K1, shapes).real
+    return num / np.einsum("ik,ij,jk->k", shapes.conj(), K0, shapes).real
 
 
 def fig3_statements(loci) -> list[tuple[str, bool]]:

@@ -203,16 +203,33 @@ class FourierRing:
         s = self.section
         return self.quadratic(self.Su, s.rhoA) + self.quadratic(self.Sv, s.rhoA) + self.quadratic(self.Sb, s.rhoI)
 
-    def elastic_stiffness(self) -> np.ndarray:
+    def elastic_stiffness(self, harmonic: int | None = None, parts=("extension", "bending", "shear")) -> np.ndarray:
         """Timoshenko strain energy ``(1/2) int [EA eps^2 + EI kappa^2 + kGA gamma^2] R dtheta`` (physics.md §1.4).
 
         ``eps = (u + v')/R``, ``kappa = beta'/R``, ``gamma = (u' - v)/R + beta``.
+
+        Parameters
+        ----------
+        harmonic : int or None
+            If given, only the strain energy of that Fourier harmonic ``m`` (the strains are orthogonal between
+            harmonics, so the full matrix is the sum over ``m``). Used to locate where a mode stores its energy.
+        parts : iterable of {"extension", "bending", "shear"}
+            Terms to include (default all).
         """
         s, R, D = self.section, self.section.radius, self.D
-        eps = (self.Su + D @ self.Sv) / R
-        kap = D @ self.Sb / R
-        gam = (D @ self.Su - self.Sv) / R + self.Sb
-        return self.quadratic(eps, s.EA) + self.quadratic(kap, s.EI) + self.quadratic(gam, s.kGA)
+        P = np.eye(2 * self.n_common + 1)
+        if harmonic is not None:
+            if int(harmonic) != harmonic or not 0 <= harmonic <= self.n_common:
+                raise ModelError(f"harmonic must be an integer in [0, {self.n_common}]; got {harmonic!r}")
+            keep = [0] if harmonic == 0 else [2 * harmonic - 1, 2 * harmonic]
+            P = np.diag(np.isin(np.arange(P.shape[0]), keep).astype(float))
+        terms = {"extension": (P @ (self.Su + D @ self.Sv) / R, s.EA),
+                 "bending": (P @ D @ self.Sb / R, s.EI),
+                 "shear": (P @ ((D @ self.Su - self.Sv) / R + self.Sb), s.kGA)}
+        unknown = set(parts) - set(terms)
+        if unknown:
+            raise ModelError(f"parts must be among {tuple(terms)}; got {sorted(unknown)}")
+        return sum(self.quadratic(*terms[name]) for name in parts)
 
     def velocity_operators(self, omega_r: float, omega_rc: float):
         """``(P, A, density)`` triples of the absolute velocity ``P q' + A q`` (physics.md §2.1).
