@@ -79,6 +79,7 @@ class CyclicMultipliers:
     ``block`` gives, per multiplier, the phase index delta of the block it came from (the shifted frame has a
     single block, -1). ``participation`` (when requested) is, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
     dominant Floquet vector at t = 0 (A-norm shares, summing to 1; Eq. 34), shape ``sweep + (r,)``.
+    ``shares`` (when requested) holds those modal shares for every multiplier, shape ``sweep + (2r, r)``.
     ``liouville_defect`` is ``|prod(mu) - 1|`` (the modal system is trace-free for an undamped gear).
     """
 
@@ -88,6 +89,7 @@ class CyclicMultipliers:
     block: np.ndarray
     cost: dict
     participation: np.ndarray | None = None
+    shares: np.ndarray | None = None
 
     @property
     def liouville_defect(self) -> np.ndarray:
@@ -135,10 +137,11 @@ class CyclicModalFloquet:
     def name(self) -> str:
         return f"cyclic-modal[{self.strategy}, {self.omega.size} modes]({self.method.name})"
 
-    def multipliers(self, omega_m, eps, participation: bool = False) -> CyclicMultipliers:
+    def multipliers(self, omega_m, eps, participation: bool = False, shares: bool = False) -> CyclicMultipliers:
         """Floquet multipliers at the points (broadcast), sorted by decreasing modulus.
 
-        With ``participation`` also the modal shares of the dominant Floquet vector (:class:`CyclicMultipliers`).
+        With ``participation`` also the modal shares of the dominant Floquet vector, with ``shares`` those of
+        every Floquet vector (:class:`CyclicMultipliers`).
         """
         omega_m, eps = np.broadcast_arrays(np.asarray(omega_m, float), np.asarray(eps, float))
         w, e = omega_m.ravel(), eps.ravel()
@@ -146,6 +149,7 @@ class CyclicModalFloquet:
         mus, tags, expm = [], [], 0
         best = np.full(w.size, -np.inf)
         share = np.zeros((w.size, r)) if participation else None
+        all_shares = []
         for blk in self.blocks:
             S = self.method.n_steps(blk, blk.nu * w, max(1, self.n_harmonics // blk.nu), e)
             Psi = np.empty((w.size,) + blk.J0.shape, dtype=complex)
@@ -154,16 +158,21 @@ class CyclicModalFloquet:
                 Psi[idx] = self.method._product(blk, blk.nu * w[idx], e[idx], int(count))
             expm += int(S.sum())
             Q = Psi / blk.phase_factor[:, None]  # P^-1 Psi
-            if participation:
+            if participation or shares:
                 lam, V = np.linalg.eig(Q)
-                top = np.argmax(np.abs(lam), axis=-1)
-                mod = np.abs(lam[np.arange(w.size), top])
-                vec = np.abs(V[np.arange(w.size), :, top]) ** 2
-                p = np.zeros((w.size, r))
-                np.add.at(p.T, blk.columns % r, vec.T)
-                upd = mod > best
-                best = np.where(upd, mod, best)
-                share[upd] = p[upd] / p[upd].sum(axis=-1, keepdims=True)
+                pv = np.zeros((w.size, lam.shape[-1], r))  # modal shares of every Floquet vector
+                for j, col in enumerate(blk.columns % r):
+                    pv[:, :, col] += np.abs(V[:, j, :]) ** 2
+                pv /= pv.sum(axis=-1, keepdims=True)
+                d0 = self.delta[blk.columns[0]]
+                paired = self.strategy == "blocks" and (self.n_planets - d0) % self.n_planets != d0
+                all_shares += [pv, pv] if paired else [pv]  # the conjugate block has the same shares
+                if participation:
+                    top = np.argmax(np.abs(lam), axis=-1)
+                    mod = np.abs(lam[np.arange(w.size), top])
+                    upd = mod > best
+                    best = np.where(upd, mod, best)
+                    share[upd] = pv[np.arange(w.size), top][upd]
                 mu = lam ** blk.nu
             else:
                 mu = np.linalg.eigvals(Q) ** blk.nu  # (P^-1 Psi)^nu
@@ -182,10 +191,14 @@ class CyclicModalFloquet:
         order = np.argsort(-np.abs(mu), axis=-1, kind="stable")
         mu = np.take_along_axis(mu, order, axis=-1)
         tags = np.asarray(tags)[order]
+        sh = None
+        if shares:
+            sh = np.take_along_axis(np.concatenate(all_shares, axis=1), order[..., None], axis=1)
+            sh = sh.reshape(omega_m.shape + sh.shape[1:])
         shape = omega_m.shape
         return CyclicMultipliers(omega_m.copy(), eps.copy(), mu.reshape(shape + mu.shape[-1:]),
                                  tags.reshape(shape + mu.shape[-1:]), {"expm": expm, "strategy": self.strategy},
-                                 None if share is None else share.reshape(shape + (r,)))
+                                 None if share is None else share.reshape(shape + (r,)), sh)
 
     def spectral_radius(self, omega_m, eps) -> np.ndarray:
         return self.multipliers(omega_m, eps).spectral_radius
