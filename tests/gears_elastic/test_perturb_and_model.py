@@ -105,3 +105,27 @@ def test_model_files_and_errors():
         load_builtin("nope")
     with pytest.raises(ModelError, match="equally spaced"):
         MODEL.with_(planets=replace(MODEL.planets, angles_deg=(0, 50, 120, 180, 240, 300))).symmetry_operator()
+
+
+def test_relative_ring_inertia_separates_rigid_and_elastic_kinetic_energy():
+    """ring_inertia="relative" (FE/CM comparison): a rigid motion of ring gear and body has the body's inertia only,
+    a motion with no Eq. (7) rigid components (harmonic 2) has the ring's own, and the option is refused outside the
+    zero-speed Eq. (7) mode."""
+    table1 = load_builtin("wang_parker_2021_table1").with_(truncation=6)
+    assert table1.options.ring_inertia == "relative"
+    M = table1.system().M
+    absolute = table1.with_(options={"ring_inertia": "absolute"}).system().M
+    lab = {name: i for i, name in enumerate(table1.labels)}
+    x = np.zeros(len(lab))                                  # rigid translation x = 1 of ring gear and body
+    x[lab["ring.a1.u"]], x[lab["ring.b1.v"]] = 1.0, -1.0
+    assert x @ M @ x == pytest.approx(table1.ring_body.mass, rel=1e-12)
+    assert x @ absolute @ x == pytest.approx(table1.ring_body.mass + table1.ring.mass, rel=1e-12)
+    z = np.zeros(len(lab))
+    z[lab["ring.a2.u"]], z[lab["ring.b2.v"]], z[lab["ring.b2.beta"]] = 1.0, 0.3, 2.0
+    assert z @ M @ z == pytest.approx(z @ absolute @ z, rel=1e-12)
+    with pytest.raises(ModelError, match="zero-speed"):
+        table1.system(omega_r=1.0)
+    with pytest.raises(ModelError, match="ring_body_tie='eq7'"):
+        ModelOptions(ring_inertia="relative")
+    with pytest.raises(ModelError, match="ring_inertia"):
+        ModelOptions(ring_inertia="floating")

@@ -1,5 +1,7 @@
 """Published tier: Wang & Parker (2021) Table 2 and the Fig. 3/4 values and statements."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -11,7 +13,8 @@ from instab.gears.elastic.paper import FIG4
 
 @pytest.fixture(scope="module")
 def table2():
-    # the model file's truncation (60): mode 18 converges from above (+2.50 % at 30, +2.29 % at 60)
+    # the model file's truncation (60); the file uses ring_inertia="relative" (the FE/CM lumped inertia carries
+    # Table 1's 15 kg / 0.16 kg m^2, the elastic ring only its motion relative to the Eq. 7 rigid motion)
     return table2_comparison(load_builtin("wang_parker_2021_table1"))
 
 
@@ -20,28 +23,38 @@ def test_table2_categories_and_multiplicities(table2):
 
 
 def test_table2_deviation(table2):
-    """Issue 4 acceptance: RMS <= 1 %, every mode within 2.5 %.
-
-    Known misses over 1 % (docs/theory/elastic_ring.md, "Table 2"): translational modes 14 and 18 (+2.1 %,
-    +2.3 %), ring-dominated (nodal diameters 4 and 5); no modelling choice justified by the paper's text closes them.
-    """
+    """Every one of the 19 modes within 0.5 % of the paper's analytical column, RMS <= 0.3 % (measured 0.23 %,
+    worst -0.46 % on mode 6; the values sit slightly below the paper's, which look like a truncation near 30)."""
     dev = table2.deviation_pct
-    assert table2.rms_pct <= 1.0
-    assert np.max(np.abs(dev)) <= 2.5
-    within_half = np.flatnonzero(np.abs(dev) <= 0.5) + 1
-    assert set(range(1, 20)) - set(within_half.tolist()) == {12, 14, 16, 18}
+    assert table2.rms_pct <= 0.3
+    assert np.max(np.abs(dev)) <= 0.5
 
 
-def test_table2_misses_are_the_m1_extension_modes(table2):
-    """Where the misses live (docs/theory/elastic_ring.md, "Table 2"): the four translational modes over 0.5 % are
-    exactly those storing the most potential energy in the ring's harmonic-1 extension (8-57 %); every mode below
-    5 % matches within 0.5 %."""
-    share = table2.m1_extension_fraction
-    trans = table2.category == "T"
-    top4 = table2.index[trans][np.argsort(share[trans])[-4:]]
+def _absolute_reading(model):
+    """The earlier reading: absolute ring kinetic energy, ring body = Table 1 totals minus the elastic ring's own."""
+    rb = model.ring_body
+    body = replace(rb, mass=rb.mass - model.ring.mass,
+                   inertia_r2=rb.inertia_r2 - model.ring.polar_inertia / rb.radius**2)
+    return model.with_(ring_body=body, options={"ring_inertia": "absolute"})
+
+
+def test_table2_misses_of_absolute_ring_inertia_are_the_m1_extension_modes():
+    """What the relative kinetic energy fixes (docs/theory/elastic_ring.md, "Table 2"): with the absolute reading
+    the translational modes 12, 14, 16, 18 are 0.7-2.5 % high, and they are exactly the four translational modes
+    storing the most potential energy in the ring's harmonic-1 extension; all modes below 5 % match within 0.5 %.
+    Only the ring's m = 1 coupling to the ring body differs between the two readings, and "relative" closes all
+    four (truncation 30 to keep the test fast)."""
+    model = load_builtin("wang_parker_2021_table1").with_(truncation=30)
+    old = table2_comparison(_absolute_reading(model))
+    share = old.m1_extension_fraction
+    trans = old.category == "T"
+    top4 = old.index[trans][np.argsort(share[trans])[-4:]]
     assert set(top4.tolist()) == {12, 14, 16, 18}
-    assert np.all(share[[11, 13, 15, 17]] > 0.05)
-    assert np.all(np.abs(table2.deviation_pct[share < 0.05]) <= 0.5)
+    assert np.all(old.deviation_pct[[11, 13, 15, 17]] > 0.7)
+    assert np.all(np.abs(old.deviation_pct[share < 0.05]) <= 0.5)
+    new = table2_comparison(model)
+    assert np.all(np.abs(new.deviation_pct[[11, 13, 15, 17]]) <= 0.2)
+    assert new.rms_pct < old.rms_pct / 4
 
 
 @pytest.fixture(scope="module")

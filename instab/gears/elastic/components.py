@@ -135,6 +135,7 @@ class Truncation:
 
 _TIES = ("foundation", "eq7")
 _SURFACES = ("outer", "neutral")
+_RING_INERTIA = ("absolute", "relative")
 
 
 @dataclass(frozen=True)
@@ -153,14 +154,29 @@ class ModelOptions:
     tie_surface : {"outer", "neutral"}
         Surface whose deflections enter Eq. (7): ``"outer"`` (paper: the FE/CM ring's outer surface, radius
         ``R + H/2``, ``v_o = v + (H/2) beta``) or the neutral axis.
+    ring_inertia : {"absolute", "relative"}
+        Kinetic energy of the elastic ring. ``"absolute"`` (default): ``1/2 int rhoA |w_t|^2 + rhoI beta_t^2``
+        of its absolute motion, the ring rigid body being a separate component (paper Sec. 2.1).
+        ``"relative"`` (FE/CM comparison, ``ring_body_tie="eq7"`` and zero speed only): the ring rigid body is the
+        FE/CM lumped inertia carrying the ring gear's whole rigid-body inertia (Table 1's 15 kg, 0.16 kg m^2) and
+        the elastic ring contributes the kinetic energy of its motion *relative* to that rigid motion, i.e. the
+        Eq. (7) components are used as the ring's mean axes. This reproduces Table 2 (RMS 0.16 % instead of 0.79 %;
+        docs/theory/elastic_ring.md, "Table 2").
     """
 
     hoop_prestress: bool = False
     ring_body_tie: str = "foundation"
     tie_surface: str = "outer"
+    ring_inertia: str = "absolute"
 
     def __post_init__(self):
         if self.ring_body_tie not in _TIES:
             raise ModelError(f"ModelOptions.ring_body_tie must be one of {_TIES}; got {self.ring_body_tie!r}")
         if self.tie_surface not in _SURFACES:
             raise ModelError(f"ModelOptions.tie_surface must be one of {_SURFACES}; got {self.tie_surface!r}")
+        if self.ring_inertia not in _RING_INERTIA:
+            raise ModelError(f"ModelOptions.ring_inertia must be one of {_RING_INERTIA}; got {self.ring_inertia!r}")
+        if self.ring_inertia == "relative" and self.ring_body_tie != "eq7":
+            raise ModelError("ModelOptions.ring_inertia='relative' needs ring_body_tie='eq7' (the FE/CM comparison of "
+                             f"Sec. 2.2, whose lumped inertia defines the ring's rigid motion); got "
+                             f"ring_body_tie={self.ring_body_tie!r}")

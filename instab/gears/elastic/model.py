@@ -235,8 +235,9 @@ class ElasticPlanetary:
             Pu = self._unit(i + 2)[None, :]
             terms.append((Pu, 0 * Pu, np.array([[inertia]])))  # in-plane rotations: no speed terms
         f, R = self.fourier, self.ring.radius
-        for P, A, rho in f.velocity_operators(omega_r, omega_r - omega_c):
-            terms.append((P, A, R * rho * f.W))
+        rigid = self._body_fields() if self.options.ring_inertia == "relative" else (0.0, 0.0, 0.0)
+        for (P, A, rho), B in zip(f.velocity_operators(omega_r, omega_r - omega_c), rigid):
+            terms.append((P - B, A, R * rho * f.W))  # "relative": velocity relative to the body's rigid motion
         return terms
 
     def _stiffness_full(self) -> np.ndarray:
@@ -261,16 +262,23 @@ class ElasticPlanetary:
             K += self._foundation_stiffness()
         return K
 
+    def _body_fields(self):
+        """Maps from the ring body's ``(x_b, y_b, u_b)`` to the ring fields of its rigid motion (physics.md §1.5):
+        ``u = x_b cos + y_b sin``, ``v = -x_b sin + y_b cos + R theta_b``, ``beta = theta_b`` (``theta_b = u_b/R_b``)."""
+        f, R, Rb = self.fourier, self.ring.radius, self.ring_body.radius
+        i = self.body_index("ringbody")
+        body_u, body_v, body_b = np.zeros_like(f.Su), np.zeros_like(f.Sv), np.zeros_like(f.Sb)
+        a1, b1 = coefficient_index(1, "a"), coefficient_index(1, "b")
+        body_u[a1, i], body_u[b1, i + 1] = 1.0, 1.0
+        body_v[b1, i], body_v[a1, i + 1] = -1.0, 1.0
+        body_v[0, i + 2] = R / Rb
+        body_b[0, i + 2] = 1.0 / Rb
+        return body_u, body_v, body_b
+
     def _foundation_stiffness(self) -> np.ndarray:
         """physics.md §1.5: ``1/2 int [k_u (u - u_body)^2 + k_v (v + e_o beta - v_body)^2] R dtheta``."""
-        f, fd, R = self.fourier, self.foundation, self.ring.radius
-        i = self.body_index("ringbody")
-        body_u = np.zeros_like(f.Su)
-        body_v = np.zeros_like(f.Sv)
-        a1, b1 = coefficient_index(1, "a"), coefficient_index(1, "b")
-        body_u[a1, i], body_u[b1, i + 1] = 1.0, 1.0             # x_b cos + y_b sin
-        body_v[b1, i], body_v[a1, i + 1] = -1.0, 1.0            # -x_b sin + y_b cos
-        body_v[0, i + 2] = R / self.ring_body.radius            # + R theta_b, theta_b = u_b / R_b
+        f, fd = self.fourier, self.foundation
+        body_u, body_v, _ = self._body_fields()
         Eu = f.Su - body_u
         Ev = f.Sv + fd.attachment_offset * f.Sb - body_v
         return f.quadratic(Eu, fd.k_u) + f.quadratic(Ev, fd.k_v)
@@ -284,6 +292,9 @@ class ElasticPlanetary:
         for name, val in (("omega_c", omega_c), ("omega_r", omega_r)):
             if not np.isfinite(val):
                 raise ModelError(f"{name} must be finite; got {val!r}")
+        if self.options.ring_inertia == "relative" and (omega_c or omega_r):
+            raise ModelError(f"ring_inertia='relative' is the zero-speed FE/CM comparison (paper Sec. 2.2); got "
+                             f"omega_c={omega_c!r}, omega_r={omega_r!r} rad/s")
         M, G, Kc = kinetic_matrices(self._kinetic_terms(omega_c, omega_r), self.n_full)
         K = self._stiffness_full() + Kc
         if self.options.hoop_prestress:

@@ -15,7 +15,7 @@ Layout (see ``instab/data/elastic/*.toml``)::
                 tooth_offset_mm
     [foundation] R_times_ku_N_m, R_times_kv_N_m (Table 3 form), attachment_offset_mm (optional)
     [truncation] n_u, n_v, n_beta      (optional)
-    [options]   hoop_prestress, ring_body_tie, tie_surface   (optional)
+    [options]   hoop_prestress, ring_body_tie, tie_surface, ring_inertia   (optional)
     [gear]      sun_teeth, ring_teeth  (optional; assembly checked)
 """
 
