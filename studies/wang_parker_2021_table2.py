@@ -5,7 +5,7 @@
 Writes ``DIR/table2.csv`` (index,category,multiplicity,frequency_hz,paper_analytical_hz,paper_fecm_hz,
 m1_extension_fraction) and
 ``DIR/table2.png``, and prints the RMS and worst deviation from the paper's analytical column and, per mode, the
-share of its potential energy in the ring's harmonic-1 extension (where the four misses live). Model:
+share of its potential energy in the ring's harmonic-1 extension (where the absolute ring-inertia reading missed). Model:
 ``instab/data/elastic/wang_parker_2021_table1.toml`` (FE/CM mode: Eq. 7 tie, no foundation; see
 docs/theory/elastic_ring.md). ``--quick`` uses truncation 20 instead of the file's 60.
 """

@@ -33,8 +33,8 @@ class Table2Comparison:
     paper_fecm_hz: np.ndarray
     m1_extension_fraction: np.ndarray | None = None
     """Share of each mode's potential energy stored in the ring's extension of Fourier harmonic 1 (the elastic,
-    non-rigid part of the m = 1 motion): the four Table 2 misses are the translational modes with the largest
-    shares (docs/theory/elastic_ring.md, "Table 2")."""
+    non-rigid part of the m = 1 motion). With ``ring_inertia="absolute"`` the four Table 2 misses are the
+    translational modes with the largest shares (docs/theory/elastic_ring.md, "Table 2")."""
 
     @property
     def deviation_pct(self) -> np.ndarray:

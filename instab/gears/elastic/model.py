@@ -9,7 +9,8 @@ Energies:
 
 * kinetic: every body and the ring material through the moving-frame form ``T = 1/2 (P q' + A q)^T W (P q' + A q)``
   (:func:`kinetic_matrices`): rigid translations with ``A = Omega_c [[0, -1], [1, 0]]`` (physics.md §1.2), the
-  ring with the Eulerian velocities of physics.md §2.1 (Omega_r Coriolis/centripetal and Omega_rc transport terms);
+  ring with the Eulerian velocities of physics.md §2.1 (Omega_r Coriolis/centripetal and Omega_rc transport terms)
+  or, in the FE/CM mode with ``ring_inertia="relative"``, with its velocity relative to the ring body's rigid motion;
 * bearings and supports (physics.md §1.3), carrier-planet bearings ``k_zeta``, ``k_eta``;
 * mean meshes ``k_sp delta_sn^2 + k_rp delta_rn^2`` with Lin & Parker's sun-planet deflection (Eq. 37a) and the
   elastic ring-planet deflection at the tooth-contact offset e (Eq. 37b; physics.md §1.6);
