@@ -1,0 +1,110 @@
+"""Physically tied speed sweeps: the mesh frequency follows the speed while the gyroscopic terms change with it.
+
+At each operating speed (carrier ``omega_c``, ring ``omega_r``) the mean system is rebuilt (gyroscopic and
+centripetal terms, physics.md §1-2), its modes named as in the paper (:mod:`.identify`) and the Eq. (36) tongues
+recomputed; the operating mesh frequency is ``w_m = Z_r |omega_r - omega_c|`` (physics.md §1.1). A speed is
+unstable when ``w_m`` falls inside an existing tongue at the amplitude eps (default eps_0).
+
+Damping (optional, modal viscous ratio zeta, decay rates ``mu_k = zeta w_k``) shrinks each tongue: the amplitude
+equations of physics.md §5 with ``a_l' = -mu_l a_l + j w_l chi conj(a_k) e^{j sigma T1}`` (and l <-> k) are unstable
+for ``(sigma/2)^2 < (mu_l + mu_k)^2 (G^2 - mu_l mu_k) / (4 mu_l mu_k)``, ``G = eps sqrt(w_l w_k) |D_lk|``
+(Nayfeh & Mook, Nonlinear Oscillations, §5.4 combination resonances); the undamped limit is Eq. (36), and the
+tongue closes below ``G^2 = mu_l mu_k``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .cases import parametric_case
+
+__all__ = ["SpeedSweep", "damped_bounds", "speed_sweep", "with_damping"]
+
+
+def damped_bounds(tongue, eps: float, zeta: float):
+    """``(lower, upper)`` w_m of a tongue at eps with modal damping ratio zeta (NaN when damping closes it)."""
+    G2 = (eps * tongue.half_width_per_eps * tongue.harmonic / 2.0) ** 2  # eps^2 w_l w_k |D|^2
+    if zeta <= 0:
+        return tongue.bounds(eps)
+    ml, mk = zeta * tongue.omega_l, zeta * tongue.omega_k
+    if G2 <= ml * mk:
+        return np.nan, np.nan
+    half_sigma = np.sqrt((ml + mk) ** 2 * (G2 - ml * mk) / (4 * ml * mk))
+    return tongue.center - 2 * half_sigma / tongue.harmonic, tongue.center + 2 * half_sigma / tongue.harmonic
+
+
+@dataclass(frozen=True, eq=False)
+class SpeedSweep:
+    """Operating points along a speed path; speed axis first.
+
+    Attributes
+    ----------
+    omega_c, omega_r : (s,) float
+        Speeds, rad/s.
+    omega_m : (s,) float
+        Operating mesh frequency, rad/s.
+    tables : tuple of ClosedFormTable
+        Existing tongues at each speed (the named modes of that speed).
+    eps, zeta : float
+    inside : tuple of tuple of str
+        Labels of the tongues that hold the operating point at each speed.
+    """
+
+    omega_c: np.ndarray
+    omega_r: np.ndarray
+    omega_m: np.ndarray
+    tables: tuple
+    eps: float
+    zeta: float
+    inside: tuple
+
+    @property
+    def unstable(self) -> np.ndarray:
+        return np.array([bool(x) for x in self.inside])
+
+
+def speed_sweep(case, omega_c, omega_r, eps: float | None = None, zeta: float = 0.0, names=None,
+                harmonics=None, steps: int = 6) -> SpeedSweep:
+    """Sweep the operating speed of ``case``'s gear (same model, excitation and tooth numbers).
+
+    Parameters
+    ----------
+    case : ParametricCase
+    omega_c, omega_r : array_like
+        Carrier and ring speeds (rad/s), broadcast to one path; must keep the same relative rotation sign.
+    eps : float, optional
+        Default ``case.eps0``.
+    zeta : float
+        Modal damping ratio (0: undamped, Eq. 36).
+    names : sequence of str, optional
+        Restrict to these modes (default all elastic modes).
+    """
+    eps = case.eps0 if eps is None else float(eps)
+    wc, wr = np.broadcast_arrays(np.asarray(omega_c, float), np.asarray(omega_r, float))
+    tables, inside, wm = [], [], []
+    for c_, r_ in zip(wc.ravel(), wr.ravel()):
+        here = parametric_case(case.model, case.fourier, case.z_sun, case.z_ring, float(c_), float(r_),
+                               name=case.name, steps=steps)
+        w_op = here.mesh_frequency
+        tab = here.tongues(names, harmonics=harmonics, include_vanishing=False)
+        hits = []
+        for t in tab:
+            lo, hi = damped_bounds(t, eps, zeta)
+            if lo <= w_op <= hi:
+                hits.append(t.label)
+        tables.append(tab)
+        inside.append(tuple(hits))
+        wm.append(w_op)
+    return SpeedSweep(wc.ravel().copy(), wr.ravel().copy(), np.array(wm), tuple(tables), eps, float(zeta),
+                      tuple(inside))
+
+
+def with_damping(sweep: SpeedSweep, zeta: float) -> SpeedSweep:
+    """The same sweep evaluated with another damping ratio (tables reused)."""
+    inside = []
+    for tab, w_op in zip(sweep.tables, sweep.omega_m):
+        inside.append(tuple(t.label for t in tab
+                            if (lambda b: b[0] <= w_op <= b[1])(damped_bounds(t, sweep.eps, zeta))))
+    return replace(sweep, zeta=float(zeta), inside=tuple(inside))
