@@ -35,6 +35,16 @@ def damped_bounds(tongue, eps: float, zeta: float):
     return tongue.center - 2 * half_sigma / tongue.harmonic, tongue.center + 2 * half_sigma / tongue.harmonic
 
 
+def _inside(table, omega_m: float, eps: float, zeta: float) -> tuple:
+    """Labels of the tongues of ``table`` holding ``omega_m`` at (eps, zeta)."""
+    out = []
+    for t in table:
+        lo, hi = damped_bounds(t, eps, zeta)
+        if lo <= omega_m <= hi:
+            out.append(t.label)
+    return tuple(out)
+
+
 @dataclass(frozen=True, eq=False)
 class SpeedSweep:
     """Operating points along a speed path; speed axis first.
@@ -89,13 +99,8 @@ def speed_sweep(case, omega_c, omega_r, eps: float | None = None, zeta: float = 
                                name=case.name, steps=steps)
         w_op = here.mesh_frequency
         tab = here.tongues(names, harmonics=harmonics, include_vanishing=False)
-        hits = []
-        for t in tab:
-            lo, hi = damped_bounds(t, eps, zeta)
-            if lo <= w_op <= hi:
-                hits.append(t.label)
         tables.append(tab)
-        inside.append(tuple(hits))
+        inside.append(_inside(tab, w_op, eps, zeta))
         wm.append(w_op)
     return SpeedSweep(wc.ravel().copy(), wr.ravel().copy(), np.array(wm), tuple(tables), eps, float(zeta),
                       tuple(inside))
@@ -103,8 +108,5 @@ def speed_sweep(case, omega_c, omega_r, eps: float | None = None, zeta: float = 
 
 def with_damping(sweep: SpeedSweep, zeta: float) -> SpeedSweep:
     """The same sweep evaluated with another damping ratio (tables reused)."""
-    inside = []
-    for tab, w_op in zip(sweep.tables, sweep.omega_m):
-        inside.append(tuple(t.label for t in tab
-                            if (lambda b: b[0] <= w_op <= b[1])(damped_bounds(t, sweep.eps, zeta))))
+    inside = [_inside(tab, w_op, sweep.eps, zeta) for tab, w_op in zip(sweep.tables, sweep.omega_m)]
     return replace(sweep, zeta=float(zeta), inside=tuple(inside))
