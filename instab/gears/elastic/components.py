@@ -160,8 +160,8 @@ class ModelOptions:
         ``"relative"`` (FE/CM comparison, ``ring_body_tie="eq7"`` and zero speed only): the ring rigid body is the
         FE/CM lumped inertia carrying the ring gear's whole rigid-body inertia (Table 1's 15 kg, 0.16 kg m^2) and
         the elastic ring contributes the kinetic energy of its motion *relative* to that rigid motion, i.e. the
-        Eq. (7) components are used as the ring's mean axes. This reproduces Table 2 (RMS 0.16 % instead of 0.79 %;
-        docs/theory/elastic_ring.md, "Table 2").
+        Eq. (7) components are used as the ring's mean axes. This reproduces Table 2 (RMS 0.23 % instead of
+        0.79 % at truncation 60; docs/theory/elastic_ring.md, "Table 2").
     """
 
     hoop_prestress: bool = False
