@@ -22,7 +22,7 @@ from ...sweep import run_points
 from .cases import ParametricCase, wang_parker_case
 from .cyclic_floquet import CyclicModalFloquet, cyclic_modal_floquet
 
-__all__ = ["DEFAULT_BAND", "band_modes", "case_chart", "case_chart_spec", "case_engine"]
+__all__ = ["DEFAULT_BAND", "band_modes", "case_chart", "case_chart_spec", "case_engine", "load_chart_spec"]
 
 #: Default retained band, in units of sqrt(k_zeta/m_p) (physics.md §9: L = 2 with all harmonics needs ~6-8).
 DEFAULT_BAND = 6.0
@@ -112,6 +112,20 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
                           system_name=f"Wang & Parker 2021 Case {case.name}" if case.name else sysm.name)
 
 
+def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str):
+    from ...catalog import ChartSpec
+    from ...reduction import reduce_to_modes
+
+    u = c.model.omega_scale
+    red = reduce_to_modes(c.system, omega_max=band_dimless * u, mean_modes=c.named.modes)
+    return ChartSpec(
+        name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
+        eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
+        description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
+                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; modes up to {band_dimless:g} sqrt(k_zeta/m_p) "
+                     f"retained ({red.n_dof} DOF of {red.n_full})"))
+
+
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,
                     window_dimless=(2.2, 5.6), eps_max: float | None = None):
     """:class:`instab.catalog.ChartSpec` of Wang & Parker 2021 Case I / II (Table 6) at the given ring speed.
@@ -121,16 +135,38 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
     spans the L = 2 tongues of w29..w33 near 2.3-2.7 and their L = 1 tongues near 4.6-5.4). ``eps_max`` defaults
     to 1.5 eps_0. Displayed frequencies are dimensionless.
     """
-    from ...catalog import ChartSpec
-    from ...reduction import reduce_to_modes
-
     c = wang_parker_case(case, ring_speed_dimless)
-    u = c.model.omega_scale
-    red = reduce_to_modes(c.system, omega_max=band_dimless * u, mean_modes=c.named.modes)
-    return ChartSpec(
-        name=f"wang_parker_2021_case_{case}", system=red.system,
-        omega_window=(window_dimless[0] * u, window_dimless[1] * u),
-        eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
-        description=(f"Wang & Parker 2021 Case {case} (N=5, Z_s={c.z_sun}, Z_r={c.z_ring}), Table 3 elastic ring, "
-                     f"Table 7 mesh harmonics (eps_0={c.eps0:.4f}), ring speed {ring_speed_dimless:g}, carrier fixed; "
-                     f"modes up to {band_dimless:g} sqrt(k_zeta/m_p) retained ({red.n_dof} DOF of {red.n_full})"))
+    return _chart_spec(c, f"wang_parker_2021_case_{case}", band_dimless, window_dimless, eps_max,
+                       f"ring speed {ring_speed_dimless:g}, carrier fixed (Wang & Parker 2021 Case {case})")
+
+
+def load_chart_spec(data: dict, path):
+    """Catalog loader (``[model] type = "elastic_parametric"``): an elastic-ring model file plus
+
+    ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
+    L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0),
+    optional ``band_dimless`` (3.0), ``window_dimless`` ([lo, hi], default (2.2, 5.6)), ``eps_max``; tooth numbers
+    from ``[gear]``.
+    """
+    from ...errors import ModelError
+    from ..elastic.modelfile import read_model_dict
+    from .cases import parametric_case
+    from .harmonics import MeshFourier
+
+    for key in ("excitation", "operating", "gear"):
+        if key not in data:
+            raise ModelError(f"model file {str(path)!r} of type elastic_parametric needs a [{key}] table")
+    model = read_model_dict(data)
+    ex, op, gear = data["excitation"], data["operating"], data["gear"]
+    try:
+        ks = [complex(a, b) for a, b in ex["sun_planet_N_m"]]
+        kr = [complex(a, b) for a, b in ex["ring_planet_N_m"]]
+    except (KeyError, TypeError, ValueError):
+        raise ModelError(f"{path}: [excitation] needs sun_planet_N_m and ring_planet_N_m as lists of [re, im]") \
+            from None
+    f = MeshFourier(tuple(ks), tuple(kr), model.meshes.k_sp, model.meshes.k_rp)
+    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
+    c = parametric_case(model, f, int(gear["sun_teeth"]), int(gear["ring_teeth"]), float(model.speed_rad_s(wc)),
+                        float(model.speed_rad_s(wr)), name=str(path))
+    return _chart_spec(c, str(path), float(op.get("band_dimless", 3.0)), tuple(op.get("window_dimless", (2.2, 5.6))),
+                       op.get("eps_max"), f"ring speed {wr:g}, carrier speed {wc:g} (dimensionless)")

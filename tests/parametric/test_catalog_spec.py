@@ -1,0 +1,49 @@
+"""The catalog entry for ``instab chart`` (Case I at ring speed -0.05) and the elastic_parametric model-file loader.
+
+Source of truth: the closed-form table of the full model (the spec's window must hold the L = 1 and L = 2 tongues
+of the paper's modes, and its reduced system must keep their frequencies exactly, instab.reduction), and the
+Case I file built from the same numbers as the built-in (Tables 3, 6, 7) must give the same system.
+"""
+
+import numpy as np
+
+from instab import catalog, modes
+from instab.gears.parametric.cases import PAPER_MODES
+from instab.gears.parametric.chart import case_chart_spec
+
+TABLE7 = {"sun_planet_N_m": [[-62.0e6, 14.5e6], [22.0e6, -10.2e6], [8.18e6, -7.43e6], [-9.68e6, 14.1e6],
+                             [0.467e6, -0.112e6]],
+          "ring_planet_N_m": [[-69.5e6, 26.6e6], [10.4e6, -2.64e6], [11.6e6, -19.3e6], [-2.30e6, 3.53e6],
+                              [0.363e6, 14.0e6]]}
+
+
+def test_case_I_spec_window_and_reduced_modes(wp_case):
+    spec = case_chart_spec("I")
+    c = wp_case("I")
+    lo, hi = spec.omega_window
+    tab = c.tongues(PAPER_MODES, harmonics=(1, 2))
+    assert all(lo < t.center < hi for t in tab if t.exists)
+    assert spec.eps_max == 1.5 * c.eps0 and spec.system.n_harmonics == 5
+    w_red = modes(spec.system).omega
+    for i in c.named.select(PAPER_MODES):
+        w = c.named.modes.omega[i]
+        assert np.min(np.abs(w_red - w)) < 1e-9 * w
+
+
+def test_model_file_loader_reproduces_the_builtin(tmp_path, monkeypatch):
+    import tomllib
+
+    from instab.gears.elastic import modelfile
+
+    src = modelfile._DATA / "wang_parker_2021_case_I.toml"
+    text = src.read_text() + "\n[model]\ntype = \"elastic_parametric\"\n[operating]\nring_speed_dimless = -0.05\n"
+    text += "[excitation]\n" + "".join(f"{k} = {v}\n" for k, v in TABLE7.items())
+    path = tmp_path / "case1.toml"
+    path.write_text(text)
+    tomllib.loads(text)
+    monkeypatch.setitem(catalog.LOADERS, "elastic_parametric", "instab.gears.parametric.chart:load_chart_spec")
+    spec = catalog.load(path)
+    ref = case_chart_spec("I")
+    assert spec.system.n_dof == ref.system.n_dof
+    np.testing.assert_allclose(modes(spec.system).omega, modes(ref.system).omega, rtol=1e-10)
+    assert spec.omega_window == ref.omega_window
