@@ -20,3 +20,16 @@ def _case(case: str, reverse: bool = False):
 def wp_case():
     """``wp_case("I")`` / ``wp_case("II", reverse=True)``: Wang & Parker 2021 Sec. 3.3 setups, built once."""
     return _case
+
+
+@functools.cache
+def _spec(case: str):
+    from instab.gears.parametric.chart import case_chart_spec
+
+    return case_chart_spec(case)
+
+
+@pytest.fixture(scope="session")
+def wp_spec():
+    """``wp_spec("I")``: the catalog ChartSpec of a case, built once."""
+    return _spec

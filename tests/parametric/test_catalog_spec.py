@@ -9,7 +9,6 @@ import numpy as np
 
 from instab import catalog, modes
 from instab.gears.parametric.cases import PAPER_MODES
-from instab.gears.parametric.chart import case_chart_spec
 
 TABLE7 = {"sun_planet_N_m": [[-62.0e6, 14.5e6], [22.0e6, -10.2e6], [8.18e6, -7.43e6], [-9.68e6, 14.1e6],
                              [0.467e6, -0.112e6]],
@@ -17,8 +16,8 @@ TABLE7 = {"sun_planet_N_m": [[-62.0e6, 14.5e6], [22.0e6, -10.2e6], [8.18e6, -7.4
                               [0.363e6, 14.0e6]]}
 
 
-def test_case_I_spec_window_and_reduced_modes(wp_case):
-    spec = case_chart_spec("I")
+def test_case_I_spec_window_and_reduced_modes(wp_case, wp_spec):
+    spec = wp_spec("I")
     c = wp_case("I")
     lo, hi = spec.omega_window
     tab = c.tongues(PAPER_MODES, harmonics=(1, 2))
@@ -30,7 +29,7 @@ def test_case_I_spec_window_and_reduced_modes(wp_case):
         assert np.min(np.abs(w_red - w)) < 1e-9 * w
 
 
-def test_model_file_loader_reproduces_the_builtin(tmp_path, monkeypatch):
+def test_model_file_loader_reproduces_the_builtin(tmp_path, monkeypatch, wp_spec):
     import tomllib
 
     from instab.gears.elastic import modelfile
@@ -43,7 +42,21 @@ def test_model_file_loader_reproduces_the_builtin(tmp_path, monkeypatch):
     tomllib.loads(text)
     monkeypatch.setitem(catalog.LOADERS, "elastic_parametric", "instab.gears.parametric.chart:load_chart_spec")
     spec = catalog.load(path)
-    ref = case_chart_spec("I")
+    ref = wp_spec("I")
     assert spec.system.n_dof == ref.system.n_dof
     np.testing.assert_allclose(modes(spec.system).omega, modes(ref.system).omega, rtol=1e-10)
     assert spec.omega_window == ref.omega_window
+
+
+def test_spec_method_gives_the_engine_chart(wp_case, wp_spec):
+    """``stability_chart(spec.system, method=spec.method)`` on a few points equals the split engine on the
+    same reduced system (the CLI only has to pass ``spec.method``)."""
+    from instab.chart import stability_chart
+
+    spec = wp_spec("I")
+    c = wp_case("I")
+    u = c.model.omega_scale
+    w = np.array([4.8, 5.05]) * u
+    ch = stability_chart(spec.system, w, [c.eps0], method=spec.method, progress=False)
+    assert ch.unstable.all()  # inside w29+w30 and 2w33 (L = 1) at eps_0
+    assert "ω" in ch.label[0, 0] and ch.max_symplectic_defect < 1e-7  # couplings below 1e-6 dropped (method)

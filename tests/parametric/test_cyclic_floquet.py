@@ -41,3 +41,18 @@ def test_wrong_shift_is_refused():
     s = with_mesh_harmonics(st.system, st.B_s, st.B_r, wang_parker_2021_table7(), 29, 101, 1)
     with pytest.raises(ValueError, match="phase-index pattern"):
         cyclic_modal_floquet(s, md.omega, md.shapes, d, 5, 100)
+
+
+@pytest.mark.parametrize("zs, zr", [(30, 100), (29, 101)])
+def test_symmetry_method_plugs_into_core_monodromy(zs, zr):
+    """The split engine as a core monodromy method: same monodromy matrices and multipliers as Magnus."""
+    from instab.gears.parametric.method import CyclicSymmetryMethod
+
+    st = lumped_standin(5)
+    s = with_mesh_harmonics(st.system, st.B_s, st.B_r, wang_parker_2021_table7(), zs, zr, 1)
+    w = np.linspace(2e4, 4e4, 5)
+    a = monodromy(s, w, 0.1, keep_matrix=True)
+    b = monodromy(s, w, 0.1, method=CyclicSymmetryMethod(st.R, 5, zr), keep_matrix=True)
+    np.testing.assert_allclose(b.spectral_radius, a.spectral_radius, rtol=1e-8)
+    assert np.abs(a.monodromy - b.monodromy).max() < 1e-6 * np.abs(a.monodromy).max()
+    assert b.symplectic_defect.max() < 1e-12 and b.liouville_defect.max() < 1e-12

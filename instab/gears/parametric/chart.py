@@ -113,17 +113,39 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
 
 
 def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str):
-    from ...catalog import ChartSpec
+    from ...modal import Modes
     from ...reduction import reduce_to_modes
+    from .method import CyclicSymmetryMethod, cyclic_modes
 
     u = c.model.omega_scale
-    red = reduce_to_modes(c.system, omega_max=band_dimless * u, mean_modes=c.named.modes)
-    return ChartSpec(
+    R = c.model.symmetry_operator()
+    w, U, _ = cyclic_modes(c.system, R, c.n_planets)  # pure phase index, so span(T) is exactly R-invariant
+    one = np.ones(w.size)
+    pure = Modes(w, U, one.astype(int), 0 * one, one < 0, 0 * one, "hermitian", c.system.labels)
+    red = reduce_to_modes(c.system, omega_max=band_dimless * u, mean_modes=pure)
+    T = red.basis
+    method = CyclicSymmetryMethod(T.T @ R @ T, c.n_planets, c.rotation * c.z_ring)
+    return _spec_class()(method=method,
         name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
                      f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; modes up to {band_dimless:g} sqrt(k_zeta/m_p) "
                      f"retained ({red.n_dof} DOF of {red.n_full})"))
+
+
+def _spec_class():
+    """:class:`instab.catalog.ChartSpec` with the monodromy ``method`` that makes its chart fast."""
+    from dataclasses import dataclass
+
+    from ...catalog import ChartSpec
+
+    @dataclass(frozen=True, eq=False)
+    class CyclicChartSpec(ChartSpec):
+        """A ChartSpec plus ``method``: pass it to ``stability_chart(spec.system, ..., method=spec.method)``."""
+
+        method: object = None
+
+    return CyclicChartSpec
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,
@@ -133,7 +155,8 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
     The system is the Table 3 model with the Table 7 excitation projected on its modes up to ``band_dimless``
     (units of sqrt(k_zeta/m_p); 3.0 keeps every mode whose L = 1, 2 tongues fall in the default window, which
     spans the L = 2 tongues of w29..w33 near 2.3-2.7 and their L = 1 tongues near 4.6-5.4). ``eps_max`` defaults
-    to 1.5 eps_0. Displayed frequencies are dimensionless.
+    to 1.5 eps_0. Displayed frequencies are dimensionless. The returned spec also carries ``method``, a
+    :class:`.method.CyclicSymmetryMethod` for its system (exact, tens of times faster than the default Magnus).
     """
     c = wang_parker_case(case, ring_speed_dimless)
     return _chart_spec(c, f"wang_parker_2021_case_{case}", band_dimless, window_dimless, eps_max,

@@ -137,6 +137,31 @@ class CyclicModalFloquet:
     def name(self) -> str:
         return f"cyclic-modal[{self.strategy}, {self.omega.size} modes]({self.method.name})"
 
+    def _propagators(self, w, e):
+        """Per block: ``Q = P^-1 Psi`` over ``T / nu`` for the 1-D points (w, e), and the exponentials used."""
+        for blk in self.blocks:
+            S = self.method.n_steps(blk, blk.nu * w, max(1, self.n_harmonics // blk.nu), e)
+            Psi = np.empty((w.size,) + blk.J0.shape, dtype=complex)
+            for count in np.unique(S):
+                idx = np.flatnonzero(S == count)
+                Psi[idx] = self.method._product(blk, blk.nu * w[idx], e[idx], int(count))
+            yield blk, Psi / blk.phase_factor[:, None], int(S.sum())
+
+    def modal_monodromy(self, omega_m, eps) -> np.ndarray:
+        """Monodromy in the modal coordinates y (columns: modes, then conjugates), shape ``(P, 2r, 2r)``."""
+        w, e = (np.ravel(a) for a in np.broadcast_arrays(np.asarray(omega_m, float), np.asarray(eps, float)))
+        r = self.omega.size
+        Phi = np.zeros((w.size, 2 * r, 2 * r), dtype=complex)
+        for blk, Q, _ in self._propagators(w, e):
+            c = blk.columns
+            Phi[:, c[:, None], c[None, :]] = np.linalg.matrix_power(Q, blk.nu)
+            if self.strategy == "blocks":
+                d0 = self.delta[c[0]]
+                if (self.n_planets - d0) % self.n_planets != d0:  # conjugate block on the conjugate columns
+                    cc = (c + r) % (2 * r)
+                    Phi[:, cc[:, None], cc[None, :]] = np.linalg.matrix_power(Q, blk.nu).conj()
+        return Phi
+
     def multipliers(self, omega_m, eps, participation: bool = False, shares: bool = False) -> CyclicMultipliers:
         """Floquet multipliers at the points (broadcast), sorted by decreasing modulus.
 
@@ -150,14 +175,8 @@ class CyclicModalFloquet:
         best = np.full(w.size, -np.inf)
         share = np.zeros((w.size, r)) if participation else None
         all_shares = []
-        for blk in self.blocks:
-            S = self.method.n_steps(blk, blk.nu * w, max(1, self.n_harmonics // blk.nu), e)
-            Psi = np.empty((w.size,) + blk.J0.shape, dtype=complex)
-            for count in np.unique(S):
-                idx = np.flatnonzero(S == count)
-                Psi[idx] = self.method._product(blk, blk.nu * w[idx], e[idx], int(count))
-            expm += int(S.sum())
-            Q = Psi / blk.phase_factor[:, None]  # P^-1 Psi
+        for blk, Q, n_exp in self._propagators(w, e):
+            expm += n_exp
             if participation or shares:
                 lam, V = np.linalg.eig(Q)
                 pv = np.zeros((w.size, lam.shape[-1], r))  # modal shares of every Floquet vector
