@@ -74,7 +74,7 @@ class CyclicSymmetryMethod:
 
     def _engine(self, system):
         cache = self.__dict__.setdefault("_cache", {})
-        key = id(system)
+        key = hash((system.K0.tobytes(), system.G.tobytes(), *(h.tobytes() for h in system.harmonics)))
         if key not in cache:
             omega, U, d = cyclic_modes(system, self.R, self.n_planets)
             eng = cyclic_modal_floquet(system, omega, U, d, self.n_planets, self.shift, self.magnus,
