@@ -21,6 +21,10 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 
+def _fmt(a) -> str:
+    return "[" + ", ".join(f"{x:.2e}" for x in a) + "]"
+
+
 def _boundaries(chart):
     """omega_m of every stable/unstable transition along each eps row (linear interpolation of rho - 1)."""
     import numpy as np
@@ -93,8 +97,8 @@ def main(argv=None) -> int:
                              omega_max=band * u).spectral_radius[0] for s_ in (h, -h))
         slope = np.abs(rp - rm) / (2 * h)
         bound_err[band] = np.abs(rho - ref.spectral_radius) / slope / tongue.center
-        print(f"band {band}: rho_fast - rho_full = {np.array2string(rho - ref.spectral_radius, precision=2)} -> "
-              f"boundary error {np.array2string(bound_err[band], precision=2)} (relative, at eps_0)")
+        print(f"band {band}: rho_fast - rho_full = {_fmt(rho - ref.spectral_radius)} -> "
+              f"boundary error {_fmt(bound_err[band])} (relative, at eps_0)")
     print(f"SPEEDUP (same run): {t_ref * n_pts / t_fast:.0f}x  |  chart {t_fast:.0f} s  |  boundary error vs full "
           f"model (band 6): <= {float(np.max(bound_err[6])):.1e}")
     print(f"unstable regions: {len(chart.labels_present())}; first ones: {', '.join(chart.labels_present()[:6])}")
