@@ -180,8 +180,7 @@ class CyclicModalFloquet:
             if participation or shares:
                 lam, V = np.linalg.eig(Q)
                 pv = np.zeros((w.size, lam.shape[-1], r))  # modal shares of every Floquet vector
-                for j, col in enumerate(blk.columns % r):
-                    pv[:, :, col] += np.abs(V[:, j, :]) ** 2
+                np.add.at(np.moveaxis(pv, -1, 0), blk.columns % r, np.moveaxis(np.abs(V) ** 2, 1, 0))
                 pv /= pv.sum(axis=-1, keepdims=True)
                 d0 = self.delta[blk.columns[0]]
                 paired = self.strategy == "blocks" and (self.n_planets - d0) % self.n_planets != d0
