@@ -17,6 +17,7 @@ import re
 import numpy as np
 
 from ...chart import UNSTABLE_TOL, StabilityChart, label_points
+from ...floquet import Magnus
 from ...perturbation import tongues as compute_tongues
 from ...sweep import run_points
 from .cases import ParametricCase, wang_parker_case
@@ -124,7 +125,9 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
     pure = Modes(w, U, one.astype(int), 0 * one, one < 0, 0 * one, "hermitian", c.system.labels)
     red = reduce_to_modes(c.system, omega_max=band_dimless * u, mean_modes=pure)
     T = red.basis
-    method = CyclicSymmetryMethod(T.T @ R @ T, c.n_planets, c.rotation * c.z_ring)
+    # 20 order-6 Magnus steps per period: rho h <= 0.6 over the window for this band (multiplier error ~1e-7,
+    # measured in bench_case1_chart.py); the default 8 H floor would take 40
+    method = CyclicSymmetryMethod(T.T @ R @ T, c.n_planets, c.rotation * c.z_ring, Magnus(order=6, steps=20))
     return _spec_class()(method=method,
         name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
