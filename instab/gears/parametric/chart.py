@@ -23,7 +23,7 @@ from ...sweep import run_points
 from .cases import ParametricCase, wang_parker_case
 from .cyclic_floquet import CyclicModalFloquet, cyclic_modal_floquet
 
-__all__ = ["DEFAULT_BAND", "band_modes", "case_chart", "case_chart_spec", "case_engine", "load_chart_spec"]
+__all__ = ["DEFAULT_BAND", "band_modes", "case_chart", "case_chart_spec", "case_engine", "load_case", "load_chart_spec"]
 
 #: Default retained band, in units of sqrt(k_zeta/m_p) (physics.md §9: L = 2 with all harmonics needs ~6-8).
 DEFAULT_BAND = 6.0
@@ -166,13 +166,12 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
                        f"ring speed {ring_speed_dimless:g}, carrier fixed (Wang & Parker 2021 Case {case})")
 
 
-def load_chart_spec(data: dict, path):
-    """Catalog loader (``[model] type = "elastic_parametric"``): an elastic-ring model file plus
+def load_case(data: dict, path) -> ParametricCase:
+    """A :class:`.cases.ParametricCase` from a parsed model file: an elastic-ring model file plus
 
     ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
-    L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0),
-    optional ``band_dimless`` (3.0), ``window_dimless`` ([lo, hi], default (2.2, 5.6)), ``eps_max``; tooth numbers
-    from ``[gear]``.
+    L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0);
+    tooth numbers from ``[gear]``.
     """
     from ...errors import ModelError
     from ..elastic.modelfile import read_model_dict
@@ -192,7 +191,15 @@ def load_chart_spec(data: dict, path):
             from None
     f = MeshFourier(tuple(ks), tuple(kr), model.meshes.k_sp, model.meshes.k_rp)
     wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
-    c = parametric_case(model, f, int(gear["sun_teeth"]), int(gear["ring_teeth"]), float(model.speed_rad_s(wc)),
-                        float(model.speed_rad_s(wr)), name=str(path))
+    return parametric_case(model, f, int(gear["sun_teeth"]), int(gear["ring_teeth"]), float(model.speed_rad_s(wc)),
+                           float(model.speed_rad_s(wr)), name=str(path))
+
+
+def load_chart_spec(data: dict, path):
+    """Catalog loader (``[model] type = "elastic_parametric"``, :func:`load_case`); ``[operating]`` may also give
+    ``band_dimless`` (3.0), ``window_dimless`` ([lo, hi], default (2.2, 5.6)) and ``eps_max``."""
+    c = load_case(data, path)
+    op = data["operating"]
+    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
     return _chart_spec(c, str(path), float(op.get("band_dimless", 3.0)), tuple(op.get("window_dimless", (2.2, 5.6))),
                        op.get("eps_max"), f"ring speed {wr:g}, carrier speed {wc:g} (dimensionless)")
