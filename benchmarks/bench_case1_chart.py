@@ -10,6 +10,7 @@ the fast engine's spectral radius against the full model; its boundary error is 
 divided by the chart's |d rho / d omega_m| there, plus the band and step checks on located boundaries.
 
 Usage: python benchmarks/bench_case1_chart.py [--n-omega 300] [--n-eps 100] [--workers 2] [--baseline-points 2]
+       [--band 6] [--steps 16]
 Ratios are measured in this run; nothing is asserted.
 """
 
@@ -45,6 +46,7 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--baseline-points", type=int, default=2)
     p.add_argument("--steps", type=int, default=16, help="Magnus steps per period of the fast engine")
+    p.add_argument("--band", type=float, default=6.0, help="retained band, units of sqrt(k_zeta/m_p)")
     args = p.parse_args(argv)
     import numpy as np
 
@@ -64,7 +66,7 @@ def main(argv=None) -> int:
     fast = Magnus(order=6, steps=args.steps)
     with process_pool(args.workers) as ex:
         ex.submit(int, 0).result()  # start the workers before timing
-        chart = case_chart(case, omega, eps, method=fast, executor=ex)
+        chart = case_chart(case, omega, eps, method=fast, executor=ex, omega_max=args.band * u)
     t_fast = chart.cost["seconds"]
     n_pts = omega.size * eps.size
     print(f"fast chart {args.n_eps} x {args.n_omega} = {n_pts} points: {t_fast:.1f} s "
@@ -74,13 +76,13 @@ def main(argv=None) -> int:
     tab = case.tongues(PAPER_MODES, harmonics=(1,))
     tongue = tab.find("w29", "w30", 1)
     e_chk = np.array([case.eps0])
-    b16 = floquet_boundaries(case, tongue, e_chk, method=fast)
-    b48 = floquet_boundaries(case, tongue, e_chk, method=Magnus(order=6, steps=3 * args.steps))
+    b16 = floquet_boundaries(case, tongue, e_chk, method=fast, omega_max=args.band * u)
+    b48 = floquet_boundaries(case, tongue, e_chk, method=Magnus(order=6, steps=3 * args.steps), omega_max=args.band * u)
     b8 = floquet_boundaries(case, tongue, e_chk, method=Magnus(order=6, steps=3 * args.steps), omega_max=8 * u)
     step_err = float(np.nanmax(np.abs(b16.upper - b48.upper)) / tongue.center)
     band_err = float(np.nanmax(np.abs(b48.upper - b8.upper)) / tongue.center)
     print(f"boundary checks ({tongue.label}, upper, eps_0): steps {args.steps} vs {3 * args.steps}: {step_err:.1e}; "
-          f"band 6 vs 8: {band_err:.1e} (relative to the centre)")
+          f"band {args.band:g} vs 8: {band_err:.1e} (relative to the centre)")
 
     # --- naive baseline on the full Galerkin state, subsample just inside the tongue's upper boundary at eps_0
     sub_w = float(b48.upper[0]) * (1 - np.array([2e-3, 5e-3, 1e-2, 2e-2])[:args.baseline_points])
@@ -90,7 +92,7 @@ def main(argv=None) -> int:
     print(f"naive solve_ivp(DOP853, rtol 1e-9), full state: {t_ref:.1f} s/point ({sub_w.size} points) -> "
           f"{t_ref * n_pts / 3600:.1f} h for the chart")
     bound_err = {}
-    for band in (6, 8):
+    for band in sorted({args.band, 8.0}):
         rho = case_chart(case, sub_w, np.array([case.eps0]), method=fast, omega_max=band * u).spectral_radius[0]
         h = 1e-4 * tongue.center  # d rho / d omega_m by a centred difference of the same engine
         rp, rm = (case_chart(case, sub_w + s_, np.array([case.eps0]), method=fast,
@@ -100,7 +102,7 @@ def main(argv=None) -> int:
         print(f"band {band}: rho_fast - rho_full = {_fmt(rho - ref.spectral_radius)} -> "
               f"boundary error {_fmt(bound_err[band])} (relative, at eps_0)")
     print(f"SPEEDUP (same run): {t_ref * n_pts / t_fast:.0f}x  |  chart {t_fast:.0f} s  |  boundary error vs full "
-          f"model (band 6): <= {float(np.max(bound_err[6])):.1e}")
+          f"model (band {args.band:g}): <= {float(np.max(bound_err[args.band])):.1e}")
     print(f"unstable regions: {len(chart.labels_present())}; first ones: {', '.join(chart.labels_present()[:6])}")
     n_bound = sum(len(b) for b in _boundaries(chart))
     print(f"{n_bound} boundary crossings located on the grid")
