@@ -19,12 +19,13 @@ from .system import mathieu_system, random_gyroscopic_system
 __all__ = ["DEFAULT", "LOADERS", "ChartSpec", "get", "load", "names"]
 
 #: Name of the model ``instab chart`` and ``instab modes`` use when none is given.
-DEFAULT = "gyro3"
+DEFAULT = "wang_parker_2021_case_I"
 
 #: ``[model] type`` of a model file -> ``"module:function"`` of its loader (lazy string references).
 LOADERS: dict[str, str] = {
     "lumped": "instab.gears.modelfile:chart_spec",
     "lumped-train": "instab.gears.modelfile:chart_spec",
+    "elastic_parametric": "instab.gears.parametric.chart:load_chart_spec",
 }
 
 
@@ -48,6 +49,14 @@ class ChartSpec:
     mode_table : callable or None
         ``f(modes) -> str``: a model-specific modes table (gear models: category, phase index,
         multiplicity) printed by ``instab modes`` in addition to the generic one.
+    tongue_table : callable or None
+        ``f(window, eps) -> str``: a model-specific closed-form tongue table (gear models: modes, categories,
+        phase indices, the suppression-rule verdict) printed by ``instab chart`` instead of the generic one.
+    grid : (int, int) or None
+        Default ``(n_omega, n_eps)`` of ``instab chart`` for this model (None: the command's own default).
+    method : monodromy method or None
+        The monodromy method suited to this system (e.g. the cyclic-symmetry engine of the elastic-ring
+        cases); None means the core default.
     """
 
     name: str
@@ -58,6 +67,9 @@ class ChartSpec:
     freq_unit: str = "rad/s"
     description: str = ""
     mode_table: object = None
+    tongue_table: object = None
+    grid: tuple | None = None
+    method: object = None
 
 
 def _gyro3() -> ChartSpec:
@@ -76,7 +88,18 @@ def _mathieu() -> ChartSpec:
                     "at w_m = 2, higher-order tongues at 2/n")
 
 
-_BUILTINS = {"gyro3": _gyro3, "mathieu": _mathieu}
+def _wang_parker(case: str) -> ChartSpec:
+    from .gears.parametric.chart import case_chart_spec  # builds the elastic-ring model (a few seconds)
+
+    return case_chart_spec(case)
+
+
+_BUILTINS = {
+    "gyro3": _gyro3,
+    "mathieu": _mathieu,
+    "wang_parker_2021_case_I": lambda: _wang_parker("I"),
+    "wang_parker_2021_case_II": lambda: _wang_parker("II"),
+}
 
 
 def names() -> list[str]:

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 _QUICK = {"n_omega": 80, "n_eps": 12}
+_GRID = (300, 60)
+_MAX_LABELS = 12
 
 
 def register(subparsers) -> None:
@@ -17,14 +20,17 @@ def register(subparsers) -> None:
     p.add_argument("--out", default="instab-chart", help="output directory (default: %(default)s)")
     p.add_argument("--omega-min", type=float, help="lowest mesh frequency, rad/s (default: the model's window)")
     p.add_argument("--omega-max", type=float, help="highest mesh frequency, rad/s (default: the model's window)")
-    p.add_argument("--n-omega", type=int, default=300, help="grid points in omega_m (default: %(default)s)")
+    p.add_argument("--n-omega", type=int, default=None,
+                   help=f"grid points in omega_m (default: the model's, else {_GRID[0]})")
     p.add_argument("--eps-max", type=float, help="largest eps (default: the model's)")
-    p.add_argument("--n-eps", type=int, default=60, help="grid points in eps, from 0 (default: %(default)s)")
+    p.add_argument("--n-eps", type=int, default=None,
+                   help=f"grid points in eps, from 0 (default: the model's, else {_GRID[1]})")
     p.add_argument("--harmonics", type=int, nargs="+", metavar="L",
                    help="keep only these stiffness harmonics (the others set to zero)")
     p.add_argument("--quick", action="store_true",
                    help=f"coarse grid ({_QUICK['n_omega']} x {_QUICK['n_eps']}) for a fast look")
-    p.add_argument("--workers", type=int, default=1, help="worker processes (default: %(default)s, serial)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                   help="worker processes (default: the number of CPUs, %(default)s; 1 = serial)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
@@ -46,7 +52,9 @@ def run(args: argparse.Namespace) -> int:
     lo = spec.omega_window[0] if args.omega_min is None else args.omega_min
     hi = spec.omega_window[1] if args.omega_max is None else args.omega_max
     eps_max = spec.eps_max if args.eps_max is None else args.eps_max
-    n_omega, n_eps = (_QUICK["n_omega"], _QUICK["n_eps"]) if args.quick else (args.n_omega, args.n_eps)
+    grid = spec.grid or _GRID
+    n_omega, n_eps = ((_QUICK["n_omega"], _QUICK["n_eps"]) if args.quick else
+                      (grid[0] if args.n_omega is None else args.n_omega, grid[1] if args.n_eps is None else args.n_eps))
     _check("--omega-min", lo, lo > 0, "must be positive (rad/s)")
     _check("--omega-max", hi, hi > lo, f"must exceed --omega-min={lo!r}")
     _check("--eps-max", eps_max, eps_max > 0, "must be positive")
@@ -65,18 +73,25 @@ def run(args: argparse.Namespace) -> int:
     eps = np.linspace(0.0, eps_max, n_eps)
     if args.workers > 1:
         with process_pool(args.workers) as ex:
-            chart = stability_chart(system, omega, eps, executor=ex, progress=not args.no_progress)
+            chart = stability_chart(system, omega, eps, executor=ex, method=spec.method,
+                                    progress=not args.no_progress)
     else:
-        chart = stability_chart(system, omega, eps, progress=not args.no_progress)
+        chart = stability_chart(system, omega, eps, method=spec.method, progress=not args.no_progress)
     written = _write(chart, spec, out)
     table = chart.tongues.in_window(lo, hi).existing()
     print(f"{spec.name}: {spec.description}")
     print(f"chart {n_eps} x {n_omega} (eps x omega_m), {chart.cost['seconds']:.1f} s, method {chart.method}, "
           f"max Liouville defect {chart.max_liouville_defect:.1e}, max symplectic defect "
           f"{chart.max_symplectic_defect:.1e}")
-    print(f"first-order tongues in [{lo:g}, {hi:g}] rad/s (bounds at eps={eps_max:g}):")
-    print(table.summary(eps=eps_max))
-    print("unstable regions found: " + (", ".join(chart.labels_present()) or "none"))
+    if spec.tongue_table is not None:
+        print(spec.tongue_table((lo, hi), eps_max))
+    else:
+        print(f"first-order tongues in [{lo:g}, {hi:g}] rad/s (bounds at eps={eps_max:g}):")
+        print(table.summary(eps=eps_max))
+    found = chart.labels_present()
+    more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
+    print(f"unstable regions found ({len(found)} tongues; mode numbers ascending in the chart's system): "
+          + (", ".join(found[:_MAX_LABELS]) + more if found else "none"))
     for path in written:
         print(f"wrote {path}")
     return 0

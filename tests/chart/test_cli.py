@@ -11,7 +11,7 @@ from instab.cli.main import main
 
 def test_chart_quick_writes_files(tmp_path, capsys):
     out = tmp_path / "run"
-    assert main(["chart", "--quick", "--out", str(out), "--no-progress"]) == 0
+    assert main(["chart", "gyro3", "--quick", "--out", str(out), "--no-progress"]) == 0
     text = capsys.readouterr().out
     for name in ("chart.png", "chart.csv", "tongues.csv", "chart.nc"):
         assert (out / name).stat().st_size > 0
@@ -30,7 +30,7 @@ def test_chart_harmonics_option(tmp_path, capsys):
 
 
 def test_modes_prints_the_table(capsys):
-    assert main(["modes"]) == 0
+    assert main(["modes", "gyro3"]) == 0
     text = capsys.readouterr().out
     md = instab.modes(instab.random_gyroscopic_system(3, n_harmonics=2, seed=3))
     for w in md.omega:
@@ -38,9 +38,9 @@ def test_modes_prints_the_table(capsys):
 
 
 @pytest.mark.parametrize("argv, name", [
-    (["chart", "--quick", "--eps-max", "-1"], "--eps-max"),
-    (["chart", "--quick", "--omega-min", "5", "--omega-max", "2"], "--omega-max"),
-    (["chart", "--harmonics", "3"], "--harmonics"),
+    (["chart", "gyro3", "--quick", "--eps-max", "-1"], "--eps-max"),
+    (["chart", "gyro3", "--quick", "--omega-min", "5", "--omega-max", "2"], "--omega-max"),
+    (["chart", "gyro3", "--harmonics", "3"], "--harmonics"),
     (["chart", "no-such-model"], "no-such-model"),
     (["modes", "missing.toml"], "missing.toml"),
 ])
@@ -60,7 +60,7 @@ def test_chart_png_is_an_image(tmp_path):
     pytest.importorskip("matplotlib")
     import matplotlib.image
 
-    main(["chart", "--quick", "--out", str(tmp_path), "--no-progress"])
+    main(["chart", "gyro3", "--quick", "--out", str(tmp_path), "--no-progress"])
     img = matplotlib.image.imread(tmp_path / "chart.png")
     assert img.ndim == 3 and img.shape[0] > 300 and np.ptp(img[..., :3]) > 0.5
 
@@ -68,8 +68,8 @@ def test_chart_png_is_an_image(tmp_path):
 def test_chart_with_worker_processes_matches_serial(tmp_path):
     from instab.chart import read_chart_csv
 
-    main(["chart", "--quick", "--out", str(tmp_path / "a"), "--no-progress"])
-    main(["chart", "--quick", "--out", str(tmp_path / "b"), "--no-progress", "--workers", "2"])
+    main(["chart", "gyro3", "--quick", "--out", str(tmp_path / "a"), "--no-progress", "--workers", "1"])
+    main(["chart", "gyro3", "--quick", "--out", str(tmp_path / "b"), "--no-progress", "--workers", "2"])
     a, b = read_chart_csv(tmp_path / "a" / "chart.csv"), read_chart_csv(tmp_path / "b" / "chart.csv")
     for key in ("growth_rate", "spectral_radius", "unstable"):
         np.testing.assert_array_equal(a[key], b[key])

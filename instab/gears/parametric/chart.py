@@ -114,7 +114,9 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
 
 
 def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str):
+    from ...catalog import ChartSpec
     from ...modal import Modes
+    from .cases import PAPER_MODES
     from ...reduction import reduce_to_modes
     from .method import CyclicSymmetryMethod, cyclic_modes
 
@@ -128,27 +130,31 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
     # 20 order-6 Magnus steps per period: rho h <= 0.6 over the window for this band (multiplier error ~1e-7,
     # measured in bench_case1_chart.py); the default 8 H floor would take 40
     method = CyclicSymmetryMethod(T.T @ R @ T, c.n_planets, c.rotation * c.z_ring, Magnus(order=6, steps=20))
-    return _spec_class()(method=method,
+    def tongue_table(window, eps):
+        five = c.tongues(PAPER_MODES, window=window, include_vanishing=True)
+        n_all = len(c.tongues(window=window, include_vanishing=False))
+        return (f"{n_all} first-order tongues of all mode pairs have centres in the window; those of the paper's "
+                f"modes {', '.join(PAPER_MODES)} (Eq. 36),\n"
+                f"centres in [{window[0] / u:.4g}, {window[1] / u:.4g}] (dimensionless), "
+                f"bounds at eps={eps:.4g} (eps_0={c.eps0:.4f}); 'suppr.' = the phase-index rule "
+                f"(d_l + d_k -+ L Z_r)/N is not an integer:\n" + five.summary(eps, u, "ω/√(kζ/mp)"))
+
+    def mode_table(_modes):
+        nm = c.named
+        rows = [f"{'mode':>5} {'omega [dimless]':>16} {'category':<14} {'d':>2}   (paper numbering: curves "
+                f"followed from zero speed)"]
+        for i in np.argsort(nm.zero_speed_index):
+            if nm.modes.omega[i] <= band_dimless * u:
+                rows.append(f"{nm.names[i]:>5} {nm.modes.omega[i] / u:>16.6f} {nm.category[i]:<14} {nm.d[i]:>2}")
+        return "\n".join(rows)
+
+    # 240 x 40 points: about 3 min on 2 workers at ~35 ms per point (the cyclic engine, this band)
+    return ChartSpec(method=method, tongue_table=tongue_table, mode_table=mode_table, grid=(240, 40),
         name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
                      f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; modes up to {band_dimless:g} sqrt(k_zeta/m_p) "
                      f"retained ({red.n_dof} DOF of {red.n_full})"))
-
-
-def _spec_class():
-    """:class:`instab.catalog.ChartSpec` with the monodromy ``method`` that makes its chart fast."""
-    from dataclasses import dataclass
-
-    from ...catalog import ChartSpec
-
-    @dataclass(frozen=True, eq=False)
-    class CyclicChartSpec(ChartSpec):
-        """A ChartSpec plus ``method``: pass it to ``stability_chart(spec.system, ..., method=spec.method)``."""
-
-        method: object = None
-
-    return CyclicChartSpec
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,
