@@ -4,6 +4,12 @@ Example: ``instab phasing --planets 5 --sun 29 --ring 101 --harmonics 1 2`` prin
 (Wang & Parker 2021 Eqs. 25/26) and, per harmonic, the verdict of the suppression rule for every pair of
 phase indices; ``--scan --ratio-tol 0.03 --targets 0,0 1,1`` ranks alternative tooth numbers by how many target
 instabilities they suppress.
+
+With a MODEL (``wang_parker_2021_case_I``, ``wang_parker_2021_case_II`` or an ``elastic_parametric`` model
+file) N, Z_s, Z_r and the rotation come from the model and the Eq. (36) tongues of its modes are listed
+too: ``instab phasing wang_parker_2021_case_II --window 4.5 5.5 --modes w29 w30 w31 w32 w33`` prints the
+tongues with centres in the window (dimensionless frequency) with their widths and rule verdicts, and
+``--scan`` ranks candidate tooth numbers by the largest / total unstable bandwidth in the window at ``--eps``.
 """
 
 from __future__ import annotations
@@ -20,9 +26,16 @@ def _pair(text: str):
 def register(subparsers) -> None:
     p = subparsers.add_parser("phasing", help="mesh phases and the phase-index suppression rule",
                               description=__doc__)
-    p.add_argument("--planets", type=int, required=True, help="number of equally spaced planets N (>= 2)")
-    p.add_argument("--sun", type=int, required=True, help="sun tooth number Z_s")
-    p.add_argument("--ring", type=int, required=True, help="ring tooth number Z_r")
+    p.add_argument("model", nargs="?", default=None,
+                   help="elastic-ring chart model (catalog name or elastic_parametric .toml); gives N, Z_s, Z_r")
+    p.add_argument("--planets", type=int, help="number of equally spaced planets N (>= 2)")
+    p.add_argument("--sun", type=int, help="sun tooth number Z_s")
+    p.add_argument("--ring", type=int, help="ring tooth number Z_r")
+    p.add_argument("--window", type=float, nargs=2, metavar=("LO", "HI"),
+                   help="MODEL: mesh-frequency window, dimensionless (omega / sqrt(k_zeta/m_p)); default 2.2 5.6")
+    p.add_argument("--eps", type=float, default=None, help="MODEL: amplitude for the bounds (default eps_0)")
+    p.add_argument("--modes", nargs="+", default=None,
+                   help="MODEL: only tongues between these modes (paper names such as w29), default all")
     p.add_argument("--harmonics", type=int, nargs="+", default=[1, 2], help="mesh harmonics L (default 1 2)")
     p.add_argument("--rotation", type=int, choices=(1, -1), default=1,
                    help="+1: carrier counter-clockwise relative to the ring (Omega_c > Omega_r); -1: opposite")
@@ -41,9 +54,61 @@ def _category(d: int, n: int) -> str:
     return "rot" if d == 0 else "trans" if d in (1, n - 1) else "planet"
 
 
+def _load_case(name: str):
+    from pathlib import Path
+
+    if name.endswith(".toml"):
+        import tomllib
+
+        from instab.gears.parametric.chart import load_case
+
+        path = Path(name)
+        if not path.is_file():
+            raise FileNotFoundError(f"model file {name!r} does not exist")
+        return load_case(tomllib.loads(path.read_text()), path)
+    from instab.gears.parametric.cases import wang_parker_case
+
+    cases = {"wang_parker_2021_case_I": "I", "wang_parker_2021_case_II": "II"}
+    if name not in cases:
+        raise ValueError(f"MODEL {name!r}: give an elastic_parametric .toml file or one of {sorted(cases)}")
+    return wang_parker_case(cases[name])
+
+
+def _model_tongues(args, case) -> None:
+    from instab.gears.parametric.selection import scan_designs, window_tongues
+
+    u = case.model.omega_scale
+    lo, hi = args.window or (2.2, 5.6)
+    if not 0 < lo < hi:
+        raise ValueError(f"--window {lo:g} {hi:g}: need 0 < LO < HI (dimensionless)")
+    eps = case.eps0 if args.eps is None else args.eps
+    if eps <= 0:
+        raise ValueError(f"--eps={eps!r}: must be positive")
+    window = (lo * u, hi * u)
+    table = window_tongues(case, args.sun, args.ring, window, args.modes, tuple(args.harmonics))
+    print(f"\nEq. (36) tongues that exist with centres in [{lo:g}, {hi:g}] (dimensionless), bounds at eps={eps:.4g} "
+          f"(eps_0={case.eps0:.4f}):")
+    print(table.summary(eps, u, "ω/√(kζ/mp)"))
+    if args.scan:
+        ranked = scan_designs(case, window, eps, args.ratio_tol, names=args.modes, harmonics=tuple(args.harmonics))
+        print(f"\nscan: tooth numbers ranked by the largest, then total, unstable bandwidth in the window "
+              f"(dimensionless) at eps={eps:.4g}")
+        for d in ranked[: args.top]:
+            print("  " + d.summary(u))
+
+
 def run(args) -> int:
     from instab.gears.phasing import mesh_phases, pair_table, scan_tooth_numbers
 
+    case = None
+    if args.model is not None:
+        case = _load_case(args.model)
+        args.planets = args.planets or case.n_planets
+        args.sun, args.ring = args.sun or case.z_sun, args.ring or case.z_ring
+        args.rotation = case.rotation
+    missing = [f for f, v in (("--planets", args.planets), ("--sun", args.sun), ("--ring", args.ring)) if v is None]
+    if missing:
+        raise ValueError(f"{', '.join(missing)} required (or give a MODEL)")
     n, zs, zr = args.planets, args.sun, args.ring
     gs, gr = mesh_phases(n, zs, zr, args.rotation)
     kind = "in-phase" if zs % n == 0 else "sequentially phased"
@@ -70,4 +135,6 @@ def run(args) -> int:
                   f"{'in-phase' if c.in_phase else 'sequential':>11}  {c.score}  {list(c.suppressed)}")
         if not res:
             print("  no tooth numbers satisfy the assembly condition within the ratio tolerance")
+    if case is not None:
+        _model_tongues(args, case)
     return 0
