@@ -52,6 +52,9 @@ class ChartSpec:
     tongue_table : callable or None
         ``f(window, eps) -> str``: a model-specific closed-form tongue table (gear models: modes, categories,
         phase indices, the suppression-rule verdict) printed by ``instab chart`` instead of the generic one.
+    overlay : callable or None
+        ``f(chart) -> tongues``: the closed-form tongues ``instab chart`` draws over the chart (e.g. those of a
+        paper's modes); None lets :func:`instab.plot.plot_chart` choose.
     grid : (int, int) or None
         Default ``(n_omega, n_eps)`` of ``instab chart`` for this model (None: the command's own default).
     method : monodromy method or None
@@ -68,6 +71,7 @@ class ChartSpec:
     description: str = ""
     mode_table: object = None
     tongue_table: object = None
+    overlay: object = None
     grid: tuple | None = None
     method: object = None
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import textwrap
 from pathlib import Path
 
 _QUICK = {"n_omega": 80, "n_eps": 12}
@@ -107,7 +108,9 @@ def _write(chart, spec, out: Path) -> list[Path]:
 
     paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv"]
     fig, ax = plt.subplots(figsize=(10, 6), layout="constrained")
-    plot_chart(chart, ax=ax, omega_scale=spec.freq_scale, omega_unit=spec.freq_unit)
+    overlay = None if spec.overlay is None else spec.overlay(chart)
+    plot_chart(chart, ax=ax, tongues=overlay, omega_scale=spec.freq_scale, omega_unit=spec.freq_unit)
+    ax.set_title(textwrap.fill(chart.system_name, 110), fontsize="small")
     fig.savefig(paths[0], dpi=130)
     plt.close(fig)
     chart.to_csv(paths[1])

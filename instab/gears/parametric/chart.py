@@ -148,8 +148,24 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
                 rows.append(f"{nm.names[i]:>5} {nm.modes.omega[i] / u:>16.6f} {nm.category[i]:<14} {nm.d[i]:>2}")
         return "\n".join(rows)
 
+    paper_omega = c.named.modes.omega[c.named.select(PAPER_MODES)]
+
+    def overlay(chart):
+        # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
+        # paper's five modes under the paper's names (matched by frequency)
+        from .study import _Renamed
+
+        w = chart.tongues.modes.omega
+        name = {}
+        for nm, wp in zip(PAPER_MODES, paper_omega):
+            i = int(np.argmin(np.abs(w - wp)))
+            if abs(w[i] - wp) <= 1e-6 * wp:
+                name[i] = nm[1:]
+        return [_Renamed(t, (f"2ω{name[t.l]}" if t.l == t.k else f"ω{name[t.l]}+ω{name[t.k]}") + f", L={t.harmonic}")
+                for t in chart.tongues if t.exists and t.l in name and t.k in name]
+
     # 240 x 40 points: about 3 min on 2 workers at ~35 ms per point (the cyclic engine, this band)
-    return ChartSpec(method=method, tongue_table=tongue_table, mode_table=mode_table, grid=(240, 40),
+    return ChartSpec(method=method, tongue_table=tongue_table, mode_table=mode_table, overlay=overlay, grid=(240, 40),
         name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
