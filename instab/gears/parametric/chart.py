@@ -116,8 +116,8 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
 def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str):
     from ...catalog import ChartSpec
     from ...modal import Modes
-    from .cases import PAPER_MODES
     from ...reduction import reduce_to_modes
+    from .cases import PAPER_MODES
     from .method import CyclicSymmetryMethod, cyclic_modes
 
     u = c.model.omega_scale
@@ -141,8 +141,9 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 
     def mode_table(_modes):
         nm = c.named
-        rows = [f"{'mode':>5} {'omega [dimless]':>16} {'category':<14} {'d':>2}   (paper numbering: curves "
-                f"followed from zero speed)"]
+        head = (f"{'mode':>5} {'omega [dimless]':>16} {'category':<14} {'d':>2}   (paper numbering: curves "
+                "followed from zero speed)")
+        rows = [head]
         for i in np.argsort(nm.zero_speed_index):
             if nm.modes.omega[i] <= band_dimless * u:
                 rows.append(f"{nm.names[i]:>5} {nm.modes.omega[i] / u:>16.6f} {nm.category[i]:<14} {nm.d[i]:>2}")
