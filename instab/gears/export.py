@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["export_matrices", "matrices_dict"]
+__all__ = ["export_matrices", "matrices_dict", "write_matrices"]
 
 
 def matrices_dict(model_or_system) -> dict:
@@ -32,8 +32,13 @@ def matrices_dict(model_or_system) -> dict:
 
 def export_matrices(model_or_system, path) -> Path:
     """Write the matrices to ``path`` (``.npz`` or ``.mat``, chosen by the suffix); returns the path."""
+    return write_matrices(matrices_dict(model_or_system), path)
+
+
+def write_matrices(data: dict, path) -> Path:
+    """Write a dict of arrays (the keys above, plus any model-specific ones) to ``.npz`` or MATLAB ``.mat``."""
     path = Path(path)
-    data = matrices_dict(model_or_system)
+    data = dict(data)
     if path.suffix == ".npz":
         np.savez(path, **data)
     elif path.suffix == ".mat":

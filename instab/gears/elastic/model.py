@@ -356,27 +356,14 @@ class ElasticPlanetary:
         plus ``R`` (symmetry operator, equally spaced planets only), ``B_s``, ``B_r`` (mesh rows) and the speeds
         ``omega_c_rad_s``, ``omega_r_rad_s``. Returns the path.
         """
-        from pathlib import Path
+        from ..export import matrices_dict, write_matrices
 
-        path = Path(path)
-        s = self.system(omega_c, omega_r, harmonics)
-        Bs, Br = self.mesh_rows()
-        data = {"M": s.M, "G": s.G, "K0": s.K0,
-                "K_L": np.array(s.harmonics, dtype=complex).reshape(len(s.harmonics), s.n_dof, s.n_dof),
-                "labels": np.array(s.labels, dtype=str), "name": np.array(s.name), "B_s": Bs, "B_r": Br,
-                "omega_c_rad_s": np.array(omega_c), "omega_r_rad_s": np.array(omega_r)}
+        data = matrices_dict(self.system(omega_c, omega_r, harmonics))
+        data["B_s"], data["B_r"] = self.mesh_rows()
+        data["omega_c_rad_s"], data["omega_r_rad_s"] = np.array(omega_c), np.array(omega_r)
         if self.planets.equally_spaced:
             data["R"] = self.symmetry_operator()
-        if path.suffix == ".npz":
-            np.savez(path, **data)
-        elif path.suffix == ".mat":
-            from scipy.io import savemat
-
-            data["labels"] = np.array(list(data["labels"]), dtype=object)
-            savemat(path, data, do_compression=True)
-        else:
-            raise ModelError(f"export path {str(path)!r}: suffix must be .npz or .mat")
-        return path
+        return write_matrices(data, path)
 
     def expand(self, shapes: np.ndarray) -> np.ndarray:
         """Shapes in the full layout (ring body restored from the tie): ``T @ shapes``."""
