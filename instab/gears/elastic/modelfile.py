@@ -22,6 +22,7 @@ Layout (see ``instab/data/elastic/*.toml``)::
 
 from __future__ import annotations
 
+import dataclasses
 import tomllib
 from pathlib import Path
 
@@ -77,8 +78,45 @@ def _ring_body(tab: dict, ring: RingSection) -> CentralBody:
                        k_rotational=_get(tab, "rotational_stiffness_N_m", "ring_body"), radius=rb)
 
 
+_BODY = {"mass_kg", "inertia_kg_m2", "inertia_over_radius2_kg", "radius_mm", "translational_stiffness_N_m",
+         "rotational_stiffness_N_m"}
+#: Keys each table may hold (units in the names). ``model``, ``excitation`` and ``operating`` belong to the
+#: parametric chart loader (:func:`instab.gears.parametric.chart.load_case`), which checks them itself.
+ALLOWED = {
+    "sun": _BODY, "carrier": _BODY,
+    "ring_body": _BODY | {"mass_including_elastic_ring_kg", "inertia_including_elastic_ring_kg_m2"},
+    "planets": {"count", "mass_kg", "inertia_kg_m2", "inertia_over_radius2_kg", "radius_mm", "radial_stiffness_N_m",
+                "tangential_stiffness_N_m", "angles_deg"},
+    "ring": {"radius_mm", "thickness_mm", "width_mm", "youngs_modulus_GPa", "density_kg_m3", "kappa_G_GPa", "poisson",
+             "shear_coefficient"},
+    "meshes": {"sun_planet_N_m", "ring_planet_N_m", "pressure_angle_deg", "sun_pressure_angle_deg",
+               "ring_pressure_angle_deg", "tooth_offset_mm"},
+    "foundation": {"R_times_ku_N_m", "R_times_kv_N_m", "attachment_offset_mm"},
+    "truncation": {"n_u", "n_v", "n_beta"},
+    "options": None,  # checked by ModelOptions itself
+    "gear": {"sun_teeth", "ring_teeth"},
+    "model": None, "excitation": None, "operating": None,
+}
+
+
+def _check_keys(d: dict) -> None:
+    for key, value in d.items():
+        if key == "name":
+            continue
+        if key not in ALLOWED:
+            raise ModelError(f"model file: unknown table or key {key!r}; known tables: {', '.join(sorted(ALLOWED))}")
+        if not isinstance(value, dict):
+            raise ModelError(f"model file: {key!r} must be a table [{key}]")
+        allowed = ALLOWED[key]
+        bad = sorted(set(value) - allowed) if allowed is not None else []
+        if bad:
+            raise ModelError(f"model file [{key}]: unknown key(s) {bad}; allowed: {', '.join(sorted(allowed))} "
+                             "(every dimensional key carries its unit, e.g. mass_kg, radius_mm)")
+
+
 def read_model_dict(d: dict) -> ElasticPlanetary:
-    """Build the model from a parsed TOML dictionary."""
+    """Build the model from a parsed TOML dictionary (unknown tables or keys raise :class:`ModelError`)."""
+    _check_keys(d)
     for sec in ("sun", "carrier", "ring_body", "planets", "ring", "meshes"):
         if sec not in d:
             raise ModelError(f"model file is missing the [{sec}] table")
@@ -107,7 +145,11 @@ def read_model_dict(d: dict) -> ElasticPlanetary:
                             attachment_offset=float(f.get("attachment_offset_mm", 0.0)) * 1e-3)
     t = d.get("truncation", {})
     trunc = Truncation(**{k: int(v) for k, v in t.items()})
-    options = ModelOptions(**d.get("options", {}))
+    try:
+        options = ModelOptions(**d.get("options", {}))
+    except TypeError as exc:
+        raise ModelError(f"model file [options]: {exc}; known options: "
+                         f"{', '.join(f.name for f in dataclasses.fields(ModelOptions))}") from None
     if "gear" in d:
         geometry.check_assembly(planets.n, int(d["gear"]["sun_teeth"]), int(d["gear"]["ring_teeth"]),
                                 planets.angles_deg)
