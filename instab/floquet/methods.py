@@ -161,11 +161,17 @@ class Magnus:
         Phi = np.empty((omega_m.size,) + scaling.J0.shape)
         for count in np.unique(S):
             idx = np.flatnonzero(S == count)
-            Phi[idx] = self._product(scaling, omega_m[idx], eps[idx], int(count))
+            Phi[idx] = self.period_product(scaling, omega_m[idx], eps[idx], int(count))
         return Phi, {"steps": int(S.max(initial=0)), "expm": int(S.sum())}
 
-    def _product(self, scaling: StateScaling, omega_m: np.ndarray, eps: np.ndarray, S: int) -> np.ndarray:
-        """Product of ``S`` Magnus exponentials over one period for points sharing the step count."""
+    def period_product(self, scaling, omega_m: np.ndarray, eps: np.ndarray, S: int) -> np.ndarray:
+        """Product of ``S`` Magnus exponentials over one period for points sharing the step count.
+
+        Public for engines that build their own first-order generator: ``scaling`` may be any object with
+        ``J0`` (m x m mean matrix) and ``fluctuation(phase) -> (..., m, m)`` (the eps-coefficient of the
+        generator at mesh phase ``phase``); :meth:`n_steps` additionally needs ``spectral_bound(eps)`` and
+        ``fluctuation_norm`` as on :class:`StateScaling`.
+        """
         if self.order == 4:
             nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
         else:

@@ -144,7 +144,7 @@ class CyclicModalFloquet:
             Psi = np.empty((w.size,) + blk.J0.shape, dtype=complex)
             for count in np.unique(S):
                 idx = np.flatnonzero(S == count)
-                Psi[idx] = self.method._product(blk, blk.nu * w[idx], e[idx], int(count))
+                Psi[idx] = self.method.period_product(blk, blk.nu * w[idx], e[idx], int(count))
             yield blk, Psi / blk.phase_factor[:, None], int(S.sum())
 
     def modal_monodromy(self, omega_m, eps) -> np.ndarray:
