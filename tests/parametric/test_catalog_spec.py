@@ -10,12 +10,6 @@ import numpy as np
 from instab import catalog, modes
 from instab.gears.parametric.cases import PAPER_MODES
 
-TABLE7 = {"sun_planet_N_m": [[-62.0e6, 14.5e6], [22.0e6, -10.2e6], [8.18e6, -7.43e6], [-9.68e6, 14.1e6],
-                             [0.467e6, -0.112e6]],
-          "ring_planet_N_m": [[-69.5e6, 26.6e6], [10.4e6, -2.64e6], [11.6e6, -19.3e6], [-2.30e6, 3.53e6],
-                              [0.363e6, 14.0e6]]}
-
-
 def test_case_I_spec_window_and_reduced_modes(wp_case, wp_spec):
     spec = wp_spec("I")
     c = wp_case("I")
@@ -29,18 +23,10 @@ def test_case_I_spec_window_and_reduced_modes(wp_case, wp_spec):
         assert np.min(np.abs(w_red - w)) < 1e-9 * w
 
 
-def test_model_file_loader_reproduces_the_builtin(tmp_path, monkeypatch, wp_spec):
-    import tomllib
-
+def test_model_file_loader_reproduces_the_builtin(wp_spec):
     from instab.gears.elastic import modelfile
 
-    src = modelfile._DATA / "wang_parker_2021_case_I.toml"
-    text = src.read_text() + "\n[model]\ntype = \"elastic_parametric\"\n[operating]\nring_speed_dimless = -0.05\n"
-    text += "[excitation]\n" + "".join(f"{k} = {v}\n" for k, v in TABLE7.items())
-    path = tmp_path / "case1.toml"
-    path.write_text(text)
-    tomllib.loads(text)
-    monkeypatch.setitem(catalog.LOADERS, "elastic_parametric", "instab.gears.parametric.chart:load_chart_spec")
+    path = modelfile._DATA / "wang_parker_2021_case_I.toml"  # shipped as an elastic_parametric chart model
     spec = catalog.load(path)
     ref = wp_spec("I")
     assert spec.system.n_dof == ref.system.n_dof
