@@ -10,6 +10,7 @@ import numpy as np
 from instab import catalog, modes
 from instab.gears.parametric.cases import PAPER_MODES
 
+
 def test_case_I_spec_window_and_reduced_modes(wp_case, wp_spec):
     spec = wp_spec("I")
     c = wp_case("I")

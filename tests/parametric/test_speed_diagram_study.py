@@ -13,7 +13,8 @@ def test_quick_speed_diagram(tmp_path):
     subprocess.run([sys.executable, str(STUDY), "--out", str(tmp_path), "--quick", "--zeta", "0.02"], check=True,
                    capture_output=True, text=True, timeout=600)
     assert (tmp_path / "speed_diagram_caseI.png").stat().st_size > 0
-    rows = list(csv.DictReader(open(tmp_path / "speed_diagram_caseI.csv")))
+    with open(tmp_path / "speed_diagram_caseI.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
     by_speed = {round(float(r["speed_dimless"]), 4): r for r in rows}
     # w_m = Z_r |Omega_r| = 100 x speed: 4.7 lies below every L = 1 tongue of w29..w33 (lowest: w29+w30 from ~4.72
     # at eps_0); 5.05 sits at the centre of 2w33 (L = 1, Case I's single-mode rotational tongue)
