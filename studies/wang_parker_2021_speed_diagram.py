@@ -49,7 +49,7 @@ def main(argv=None) -> int:
     damped = with_damping(sweep, args.zeta)
     rpm = case.model.speed_rad_s(speeds) * 60 / (2 * np.pi)
 
-    fig, ax = plt.subplots(figsize=(9, 5.5), layout="constrained")
+    fig, ax = plt.subplots(figsize=(11, 5.5), layout="constrained")
     labels = sorted({t.label for tab in sweep.tables for t in tab})
     for i, lab in enumerate(labels):
         lo = np.full(speeds.size, np.nan)
@@ -70,7 +70,7 @@ def main(argv=None) -> int:
     ax.set_ylabel("mesh frequency  ω_m / √(kζ/mp)")
     ax.set_title(f"Wang & Parker 2021 Case {args.case}: tongues of w29..w33 (L = 1, 2) at eps_0 = {sweep.eps:.4f} "
                  "vs the operating mesh frequency", fontsize="small")
-    ax.legend(fontsize=7, ncol=2, loc="upper left")
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     png = out / f"speed_diagram_case{args.case}.png"
     fig.savefig(png, dpi=130)
     plt.close(fig)
