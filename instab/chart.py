@@ -123,6 +123,21 @@ def _tongue_lookup(table: TongueTable) -> dict:
     return {(min(t.l, t.k), max(t.l, t.k), t.harmonic, t.kind): i for i, t in enumerate(table)}
 
 
+def label_grid(table: TongueTable, W, E, out: dict, tol):
+    """Unstable mask (spectral radius > 1 + tol), tongue index (-1 where stable) and label of every grid point.
+
+    ``out`` holds the per-point kernel results ``spectral_radius``, ``modes`` and ``share`` (dominant modes of the
+    growing Floquet vector); labels come from :func:`label_points`.
+    """
+    unstable = out["spectral_radius"] > 1.0 + tol
+    index = np.full(E.shape, -1, dtype=int)
+    labels = np.full(E.shape, "", dtype=object)
+    if np.any(unstable):
+        i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
+        index[unstable], labels[unstable] = i, lab
+    return unstable, index, labels
+
+
 def label_points(table: TongueTable, omega_m, eps, top_modes, top_share):
     """Tongue index (into ``table``, -1 if none) and label of each point from its two dominant modes.
 
@@ -368,12 +383,7 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
                       f"(> {DEFECT_WARNING:g}); multipliers near 1 are not reliable there", AccuracyWarning,
                       stacklevel=2)
     tol = np.maximum(unstable_tol, np.sqrt(defect))
-    unstable = out["spectral_radius"] > 1.0 + tol
-    index = np.full(E.shape, -1, dtype=int)
-    labels = np.full(E.shape, "", dtype=object)
-    if np.any(unstable):
-        i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
-        index[unstable], labels[unstable] = i, lab
+    unstable, index, labels = label_grid(table, W, E, out, tol)
     cost = {"points": info["n_points"], "chunks": info["n_chunks"], "expm": round(out["expm"].sum()),
             "seconds": seconds}
     return StabilityChart(eps=e_axis, omega_m=w_axis, growth_rate=out["growth_rate"],

@@ -2,7 +2,7 @@
 
 :func:`case_chart` evaluates the spectral radius on an (eps, omega_m) grid with :mod:`.cyclic_floquet` on the
 modes up to a band ``omega_max`` (a Galerkin truncation: :func:`band_check` measures it by widening), labels
-every unstable point with :func:`instab.chart.label_points` from the dominant Floquet vector's modal shares,
+every unstable point with :func:`instab.chart.label_grid` from the dominant Floquet vector's modal shares,
 and returns an :class:`instab.chart.StabilityChart` (plots, CSV and NetCDF as for any chart).
 
 :func:`case_chart_spec` is what ``instab chart`` needs for Wang & Parker's Case I / II (:class:`instab.catalog.ChartSpec`):
@@ -16,7 +16,7 @@ import re
 
 import numpy as np
 
-from ...chart import UNSTABLE_TOL, StabilityChart, label_points
+from ...chart import UNSTABLE_TOL, StabilityChart, label_grid
 from ...floquet import Magnus
 from ...perturbation import tongues as compute_tongues
 from ...sweep import run_points
@@ -94,12 +94,7 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
     out, info = run_points(_kernel, engine, W, E, method=engine, executor=executor, progress=progress, desc="chart")
     seconds = time.perf_counter() - t0
     tol = np.maximum(unstable_tol, np.sqrt(out["liouville"]))
-    unstable = out["spectral_radius"] > 1.0 + tol
-    index = np.full(E.shape, -1, dtype=int)
-    labels = np.full(E.shape, "", dtype=object)
-    if np.any(unstable):
-        i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
-        index[unstable], labels[unstable] = i, lab
+    unstable, index, labels = label_grid(table, W, E, out, tol)
     names = [case.named.names[i] for i in cols]
     paper = np.vectorize(lambda s: re.sub(r"ω(\d+)", lambda m: "ω" + names[int(m.group(1))][1:], s), otypes=[object])
     labels = paper(labels) if labels.size else labels
