@@ -1,23 +1,52 @@
-"""``instab matrices MODEL -o out.npz|out.mat``: export a lumped model's M, G, K0, K_L and DOF labels."""
+"""``instab matrices MODEL -o out.npz|out.mat``: export a model's M, G, K0, K_L and DOF labels.
+
+MODEL is a lumped model file (``[model] type = lumped | lumped-train``) or an elastic-ring model file (any
+other): an ``elastic_parametric`` file is exported at its operating speeds with its mesh harmonics
+(per unit eps), a plain elastic-ring file at rest without harmonics. Elastic exports add ``B_s``, ``B_r`` (mesh
+rows), ``R`` (symmetry operator) and the speeds.
+"""
 
 from __future__ import annotations
 
 
 def register(subparsers) -> None:
-    p = subparsers.add_parser("matrices", help="export a lumped model's matrices (npz / MATLAB mat)",
+    p = subparsers.add_parser("matrices", help="export a model's matrices (npz / MATLAB mat)",
                               description=__doc__)
-    p.add_argument("model", help="lumped model file (.toml, [model] type = lumped | lumped-train)")
+    p.add_argument("model", help="lumped or elastic-ring model file (.toml)")
     p.add_argument("-o", "--output", required=True, help="output file, .npz or .mat")
     p.set_defaults(func=run)
 
 
-def run(args) -> int:
-    from instab.gears.export import export_matrices
-    from instab.gears.modelfile import load_model
+def _elastic(data: dict, path, output):
+    from instab.gears.elastic.modelfile import read_model_dict
 
-    model = load_model(args.model)
-    path = export_matrices(model, args.output)
-    s = model.system()
-    print(f"{model.name}: {s.n_dof} DOF, {s.n_harmonics} harmonics, carrier speed {model.carrier_speed:g} rad/s "
-          f"-> {path}")
+    if data.get("model", {}).get("type") == "elastic_parametric":
+        from instab.gears.parametric.chart import load_case
+
+        case = load_case(data, path)
+        out = case.model.export_matrices(output, case.omega_c, case.omega_r, case.system.harmonics)
+        return case.model.name, case.system, f"ring speed {case.omega_r:g} rad/s, carrier {case.omega_c:g} rad/s", out
+    model = read_model_dict(data)
+    return model.name, model.system(), "at rest", model.export_matrices(output)
+
+
+def run(args) -> int:
+    import tomllib
+    from pathlib import Path
+
+    path = Path(args.model)
+    if not path.is_file():
+        raise FileNotFoundError(f"model file {args.model!r} does not exist")
+    data = tomllib.loads(path.read_text())
+    kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
+    if kind not in ("lumped", "lumped-train"):
+        name, s, where, out = _elastic(data, path, args.output)
+    else:
+        from instab.gears.export import export_matrices
+        from instab.gears.modelfile import load_model
+
+        model = load_model(path)
+        out, s = export_matrices(model, args.output), model.system()
+        name, where = model.name, f"carrier speed {model.carrier_speed:g} rad/s"
+    print(f"{name}: {s.n_dof} DOF, {s.n_harmonics} harmonics, {where} -> {out}")
     return 0
