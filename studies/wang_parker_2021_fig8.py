@@ -7,7 +7,6 @@ Writes ``fig8.png`` (full-truth Floquet charts and the paper's five-mode view wi
 Usage: python studies/wang_parker_2021_fig8.py --out DIR [--quick]
 """
 
-import argparse
 import os
 
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):  # small batched products: one thread
@@ -15,19 +14,9 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):  # sma
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", required=True, help="output directory")
-    p.add_argument("--quick", action="store_true", help="coarse grids (about a minute)")
-    args = p.parse_args(argv)
-    import matplotlib
+    from instab.gears.parametric.study import main as study_main
 
-    matplotlib.use("Agg")
-    from instab.gears.parametric.study import paper_figure
-
-    charts = paper_figure("I", args.out, quick=args.quick, progress=True)
-    for key, ch in charts.items():
-        print(f"{key}: {ch.shape}, {ch.cost['seconds']:.1f} s, unstable regions: {', '.join(ch.labels_present())}")
-    return 0
+    return study_main("I", argv)
 
 
 if __name__ == "__main__":

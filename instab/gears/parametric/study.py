@@ -106,3 +106,21 @@ def paper_figure(case_name: str, out, quick: bool = False, progress: bool = Fals
     fig.savefig(out / f"fig{8 if case_name == 'I' else 9}.png", dpi=120)
     plt.close(fig)
     return charts
+
+
+def main(case_name: str, argv=None) -> int:
+    """Command line of ``studies/wang_parker_2021_fig8.py`` (Case I) and ``..._fig9.py`` (Case II)."""
+    import argparse
+
+    p = argparse.ArgumentParser(description=f"Wang & Parker 2021 Case {case_name}: instability regions at ring "
+                                            "speed -0.05, L = 1 and 2 (full truth and the paper's five-mode view)")
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--quick", action="store_true", help="coarse grids (about a minute)")
+    args = p.parse_args(argv)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    charts = paper_figure(case_name, args.out, quick=args.quick, progress=True)
+    for key, ch in charts.items():
+        print(f"{key}: {ch.shape}, {ch.cost['seconds']:.1f} s, unstable regions: {', '.join(ch.labels_present())}")
+    return 0
