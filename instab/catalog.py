@@ -23,8 +23,8 @@ DEFAULT = "wang_parker_2021_case_I"
 
 #: ``[model] type`` of a model file -> ``"module:function"`` of its loader (lazy string references).
 LOADERS: dict[str, str] = {
-    "lumped": "instab.gears.modelfile:chart_spec",
-    "lumped-train": "instab.gears.modelfile:chart_spec",
+    "lumped": "instab.gears.lumped.modelfile:chart_spec",
+    "lumped-train": "instab.gears.lumped.modelfile:chart_spec",
     "elastic_parametric": "instab.gears.parametric.chart:load_chart_spec",
 }
 

@@ -25,9 +25,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from instab.gears.classify import classify
-from instab.gears.examples import xiao_2016_train
-from instab.gears.modelfile import load_model
-from instab.gears.multistage import train_model
+from instab.gears.lumped.examples import xiao_2016_train
+from instab.gears.lumped.modelfile import load_model
+from instab.gears.lumped.multistage import train_model
 
 MODEL = Path(__file__).resolve().parents[1] / "instab" / "data" / "lumped" / "xiao_2016_three_stage.toml"
 COLORS = {"rigid": "k", "rotational": "C0", "translational": "C1", "planet": "C2", "mixed": "C3"}

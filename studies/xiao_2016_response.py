@@ -28,8 +28,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from instab.gears.kinematics import rpm_to_rad_s, stage_speeds
-from instab.gears.modelfile import load_model
-from instab.gears.response import forced_response
+from instab.gears.lumped.modelfile import load_model
+from instab.gears.lumped.response import forced_response
 
 MODEL = Path(__file__).resolve().parents[1] / "instab" / "data" / "lumped" / "xiao_2016_three_stage.toml"
 TEETH = ((25, 65), (21, 69), (24, 72))  # Table 1 (sun, ring)

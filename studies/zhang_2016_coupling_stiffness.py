@@ -2,7 +2,7 @@
 
     python studies/zhang_2016_coupling_stiffness.py --out DIR [--quick]
 
-Two-stage closed-form train (N1 = 3, N2 = 6, ``instab.gears.examples.zhang_2016_train``). Each of the four
+Two-stage closed-form train (N1 = 3, N2 = 6, ``instab.gears.lumped.examples.zhang_2016_train``). Each of the four
 coupling stiffnesses (ring-ring twist k_ru and translation k_rx, carrier-sun twist k_csu and translation k_csx)
 is swept over 1.5e6 ... 1.5e10 N/m with the others at their defaults. Writes ``DIR/zhang_2016_coupling.csv``
 (coupling, stiffness_n_per_m, family, index, frequency_hz) and ``DIR/zhang_2016_coupling.png``, and prints the
@@ -24,8 +24,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from instab.gears.classify import classify
-from instab.gears.examples import zhang_2016_train
-from instab.gears.multistage import train_model
+from instab.gears.lumped.examples import zhang_2016_train
+from instab.gears.lumped.multistage import train_model
 
 COUPLINGS = ("k_ru", "k_csu", "k_rx", "k_csx")
 FAMILIES = ("rotational", "translational", "planet")

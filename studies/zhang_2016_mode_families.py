@@ -22,8 +22,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from instab.gears.classify import classify
-from instab.gears.examples import zhang_2016_train
-from instab.gears.multistage import train_model
+from instab.gears.lumped.examples import zhang_2016_train
+from instab.gears.lumped.multistage import train_model
 
 
 def main(argv=None) -> int:

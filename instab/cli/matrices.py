@@ -43,7 +43,7 @@ def run(args) -> int:
         name, s, where, out = _elastic(data, path, args.output)
     else:
         from instab.gears.export import export_matrices
-        from instab.gears.modelfile import load_model
+        from instab.gears.lumped.modelfile import load_model
 
         model = load_model(path)
         out, s = export_matrices(model, args.output), model.system()

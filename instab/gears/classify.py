@@ -166,7 +166,7 @@ def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_
     Parameters
     ----------
     system : PeriodicSystem
-        With gear DOF labels (from :mod:`instab.gears.lumped` or :mod:`instab.gears.multistage`).
+        With gear DOF labels (from :mod:`instab.gears.lumped.stage` or :mod:`instab.gears.lumped.multistage`).
     modes : Modes, optional
         Computed if omitted.
     R : (n_dof, n_dof) array, optional

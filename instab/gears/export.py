@@ -16,7 +16,7 @@ __all__ = ["export_matrices", "matrices_dict", "write_matrices"]
 
 def matrices_dict(model_or_system) -> dict:
     """The arrays written by :func:`export_matrices` (a LumpedModel or any PeriodicSystem)."""
-    from .assembly import LumpedModel
+    from .lumped.assembly import LumpedModel
 
     system = model_or_system.system() if isinstance(model_or_system, LumpedModel) else model_or_system
     n = system.n_dof

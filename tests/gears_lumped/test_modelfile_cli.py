@@ -9,11 +9,11 @@ import scipy.io as sio
 
 from instab.cli.main import main
 from instab.errors import ModelError
-from instab.gears.components import Teeth
-from instab.gears.examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
-from instab.gears.lumped import stage_model
-from instab.gears.modelfile import chart_spec, dumps, load_model, load_system, model_from_dict
-from instab.gears.multistage import train_model
+from instab.gears.lumped.components import Teeth
+from instab.gears.lumped.examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
+from instab.gears.lumped.stage import stage_model
+from instab.gears.lumped.modelfile import chart_spec, dumps, load_model, load_system, model_from_dict
+from instab.gears.lumped.multistage import train_model
 
 DATA = Path(__file__).resolve().parents[2] / "instab" / "data" / "lumped"
 
@@ -108,7 +108,7 @@ def test_cli_phasing(capsys):
 
 
 def test_stage_assembly_errors():
-    from instab.gears.components import Member
+    from instab.gears.lumped.components import Member
 
     with pytest.raises(ModelError, match="needs the tooth numbers"):
         stage_model(lin_parker_stage(4), n_harmonics=1)
@@ -117,11 +117,11 @@ def test_stage_assembly_errors():
 
 
 def test_catalog_dispatch_through_chart_spec(monkeypatch):
-    """How the lead registers the loader: LOADERS[type] = "instab.gears.modelfile:chart_spec"."""
+    """How the lead registers the loader: LOADERS[type] = "instab.gears.lumped.modelfile:chart_spec"."""
     from instab import catalog
 
-    monkeypatch.setitem(catalog.LOADERS, "lumped", "instab.gears.modelfile:chart_spec")
-    monkeypatch.setitem(catalog.LOADERS, "lumped-train", "instab.gears.modelfile:chart_spec")
+    monkeypatch.setitem(catalog.LOADERS, "lumped", "instab.gears.lumped.modelfile:chart_spec")
+    monkeypatch.setitem(catalog.LOADERS, "lumped-train", "instab.gears.lumped.modelfile:chart_spec")
     spec = catalog.load(DATA / "zhang_2016_two_stage.toml")
     assert spec.system.n_dof == 39 and spec.system.labels[0] == "stage1.sun.x"
     assert catalog.load(DATA / "lin_parker_n5_sequential.toml").system.n_harmonics == 2

@@ -7,8 +7,8 @@ import pytest
 
 from instab.errors import ModelError
 from instab.gears.classify import classify
-from instab.gears.examples import xiao_2016_train, zhang_2016_train
-from instab.gears.multistage import Connection, Coupling, Train, train_model
+from instab.gears.lumped.examples import xiao_2016_train, zhang_2016_train
+from instab.gears.lumped.multistage import Connection, Coupling, Train, train_model
 
 
 def _cls(train):

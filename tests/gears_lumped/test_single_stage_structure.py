@@ -6,8 +6,8 @@ import pytest
 from instab import PeriodicSystem, modes
 from instab.gears.classify import classify
 from instab.gears.cyclic import phase_index_blocks, symmetry_defect
-from instab.gears.examples import lin_parker_stage
-from instab.gears.lumped import stage_model
+from instab.gears.lumped.examples import lin_parker_stage
+from instab.gears.lumped.stage import stage_model
 
 
 def _classified(N, **kw):

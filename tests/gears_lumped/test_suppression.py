@@ -9,9 +9,9 @@ import pytest
 
 from instab import monodromy, tongues
 from instab.gears.classify import classify
-from instab.gears.components import Teeth
-from instab.gears.examples import lin_parker_stage
-from instab.gears.lumped import stage_model
+from instab.gears.lumped.components import Teeth
+from instab.gears.lumped.examples import lin_parker_stage
+from instab.gears.lumped.stage import stage_model
 from instab.gears.phasing import rule_verdict
 from instab.perturbation import SUPPRESSED_TOL
 

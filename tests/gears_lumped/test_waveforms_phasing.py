@@ -124,8 +124,8 @@ def test_kinematics_willis_and_mesh_frequency():
 
 def test_carrier_speed_terms():
     """Omega_c G and -Omega_c^2 K_Omega (physics.md §1.2): G skew, per translating body [[0,-2m],[2m,0]]."""
-    from instab.gears.examples import lin_parker_stage
-    from instab.gears.lumped import stage_model
+    from instab.gears.lumped.examples import lin_parker_stage
+    from instab.gears.lumped.stage import stage_model
 
     m = stage_model(lin_parker_stage(3), carrier_speed=50.0)
     s, s0 = m.system(), m.system(carrier_speed=0.0)

@@ -16,15 +16,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ModelError
-from ..system import PeriodicSystem, PiecewiseSystem
+from ...errors import ModelError
+from ...system import PeriodicSystem, PiecewiseSystem
 
 __all__ = ["Builder", "LumpedModel", "MeshRecord"]
 
 
 @dataclass(frozen=True, eq=False)
 class MeshRecord:
-    """The N meshes of one kind in one stage, for time-domain use (:mod:`instab.gears.response`).
+    """The N meshes of one kind in one stage, for time-domain use (:mod:`instab.gears.lumped.response`).
 
     ``vectors`` (N, n_full): deflections ``delta_n = vectors[n] . q_full``; ``phases`` gamma_n (mesh periods,
     Wang & Parker 2021 Eq. 24); ``first_phase``: the planet-1 phase of this mesh (gamma_rs for ring meshes).
@@ -129,7 +129,7 @@ class LumpedModel:
         method applies. On each interval ``dK = sum_n kbar w_n b_n b_n^T`` per unit eps; its Fourier series is
         the ``K_L`` of :meth:`system` (tested).
         """
-        from .waveforms import RectangularWave
+        from ..waveforms import RectangularWave
 
         recs = [r for r in self.meshes if r.stage == stage]
         if not recs:
@@ -264,7 +264,7 @@ class Builder:
             KO[iy, iy] += m
         H = max((c.size for _, _, c, _ in self.fluct), default=0)
         KL = np.zeros((H, n, n), complex)
-        from .waveforms import mesh_harmonic_matrices
+        from ..waveforms import mesh_harmonic_matrices
 
         for kbar, bs, coeffs, phases in self.fluct:
             h = coeffs.size

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..waveforms import RectangularWave, TrapezoidalWave
 from .components import Member, Mesh, Planets, Stage, Support, Teeth
 from .multistage import Connection, Coupling, Train
-from .waveforms import RectangularWave, TrapezoidalWave
 
 __all__ = ["lin_parker_stage", "xiao_2016_train", "zhang_2016_train"]
 
@@ -27,7 +27,7 @@ def lin_parker_stage(n_planets: int = 4, fidelity: str = "translational", teeth:
     ----------
     n_planets : int
     fidelity : str
-        See :data:`~instab.gears.components.FIDELITIES`.
+        See :data:`~instab.gears.lumped.components.FIDELITIES`.
     teeth : Teeth, optional
         Tooth numbers (needed for time-varying meshes).
     contact_ratios : (float, float)

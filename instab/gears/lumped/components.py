@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ModelError
+from ...errors import ModelError
 
 __all__ = ["FIDELITIES", "Member", "Mesh", "Planets", "Stage", "Support", "Teeth"]
 
@@ -227,7 +227,7 @@ class Stage:
         if self.fidelity not in FIDELITIES:
             raise ModelError(f"stage.fidelity must be one of {FIDELITIES}; got {self.fidelity!r}")
         if self.teeth is not None:
-            from .geometry import check_assembly
+            from ..geometry import check_assembly
 
             check_assembly(self.planets.count, self.teeth.sun, self.teeth.ring, self.planets.angles_deg)
 

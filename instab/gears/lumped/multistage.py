@@ -19,10 +19,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from ..errors import ModelError
+from ...errors import ModelError
 from .assembly import Builder, LumpedModel
 from .components import Stage
-from .lumped import CENTRAL, add_stage
+from .stage import CENTRAL, add_stage
 
 __all__ = ["Connection", "Coupling", "Train", "train_model"]
 

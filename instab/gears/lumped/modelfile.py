@@ -43,7 +43,7 @@ out-of-range value raises :class:`~instab.errors.ModelError` naming the file, th
 
 A train file has ``[[stage]]`` entries (``name``, ``fidelity`` and the member/mesh/teeth tables above as
 sub-tables), ``[[coupling]]`` (``a``, ``b``, ``kx_n_per_m``, ``ky_n_per_m``, ``ku_n_per_m``) and ``[[connection]]``
-(``a``, ``b``, ``coords``), see :mod:`instab.gears.multistage`.
+(``a``, ``b``, ``coords``), see :mod:`instab.gears.lumped.multistage`.
 """
 
 from __future__ import annotations
@@ -52,13 +52,13 @@ import math
 import tomllib
 from pathlib import Path
 
-from ..errors import ModelError
+from ...errors import ModelError
+from ..kinematics import rpm_to_rad_s
+from ..waveforms import FourierWave, RectangularWave, TrapezoidalWave
 from .assembly import LumpedModel
 from .components import Member, Mesh, Planets, Stage, Support, Teeth
-from .kinematics import rpm_to_rad_s
-from .lumped import stage_model
 from .multistage import Connection, Coupling, Train, train_model
-from .waveforms import FourierWave, RectangularWave, TrapezoidalWave
+from .stage import stage_model
 
 __all__ = ["chart_spec", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
            "stage_to_dict", "train_to_dict"]
@@ -266,7 +266,7 @@ def _read(path) -> dict:
 
 
 def load_model(path) -> LumpedModel:
-    """Load a lumped model file into a :class:`~instab.gears.assembly.LumpedModel`."""
+    """Load a lumped model file into a :class:`~instab.gears.lumped.assembly.LumpedModel`."""
     return model_from_dict(_read(path), str(path))
 
 
@@ -282,8 +282,8 @@ def chart_spec(data: dict, path):
     to 2.2 times the sixth (covering the primary and first combination tongues of the lowest modes at L = 1),
     eps up to 0.3.
     """
-    from ..catalog import ChartSpec
-    from ..modal import modes
+    from ...catalog import ChartSpec
+    from ...modal import modes
 
     model = model_from_dict(data, str(path))
     system = model.system()
@@ -294,7 +294,7 @@ def chart_spec(data: dict, path):
     hi = chart.get("omega_max_rad_s", 2.2 * w[min(5, w.size - 1)] if w.size else 10.0)
     if not 0 < lo < hi:
         raise ModelError(f"{path} [chart]: need 0 < omega_min_rad_s < omega_max_rad_s; got {lo}, {hi}")
-    from .classify import classify
+    from ..classify import classify
 
     return ChartSpec(name=model.name, system=system, omega_window=(float(lo), float(hi)),
                      eps_max=float(chart.get("eps_max", 0.3)), description=data["model"].get("description", ""),
@@ -394,37 +394,37 @@ def dumps(data: dict) -> str:
 
 
 def regenerate_examples(directory=None) -> None:
-    """Write the shipped example model files (``instab/data/lumped/*.toml``) from :mod:`instab.gears.examples`."""
+    """Write the shipped example model files (``instab/data/lumped/*.toml``) from :mod:`instab.gears.lumped.examples`."""
     from .components import Teeth
     from .examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
 
-    out = str(Path(__file__).resolve().parents[1] / "data" / "lumped") + "/" if directory is None else f"{directory}/"
+    out = str(Path(__file__).resolve().parents[2] / "data" / "lumped") + "/" if directory is None else f"{directory}/"
 
     def write(fn, head, model, body, extra=None):
         d = {"model": model, **(extra or {}), **body}
         with open(out + fn, "w") as f:
             f.write("".join(f"# {h}\n" for h in head) + "\n" + dumps(d))
 
-    regen = "Regenerate: python -c \"from instab.gears.modelfile import regenerate_examples; regenerate_examples()\""
+    regen = "Regenerate: python -c \"from instab.gears.lumped.modelfile import regenerate_examples; regenerate_examples()\""
     for fn, zs, zr, desc in (("lin_parker_n5_in_phase.toml", 30, 100, "in-phase (Z_s/N integer)"),
                              ("lin_parker_n5_sequential.toml", 29, 101, "sequentially phased")):
         st = lin_parker_stage(5, teeth=Teeth(zs, zr), ring_fixed=True)
         write(fn, [f"Lin & Parker 1999-like stage, 5 planets, Z_s={zs}, Z_r={zr}: {desc}.",
                    "Spinning carrier (300 rad/s), ring fixed: Omega_c > Omega_r (Wang & Parker 2021 Eq. 25).",
-                   "Used by tests/gears_lumped/test_suppression.py; SI units, see instab.gears.modelfile.", regen],
+                   "Used by tests/gears_lumped/test_suppression.py; SI units, see instab.gears.lumped.modelfile.", regen],
               {"type": "lumped", "name": f"Lin-Parker-like N=5, Zs={zs}, Zr={zr}", "fidelity": "translational",
                "harmonics": 2, "description": f"5-planet stage, {desc}, carrier at 300 rad/s"},
               stage_to_dict(st), {"speed": {"carrier_rad_s": 300.0, "ring_rad_s": 0.0}})
     write("zhang_2016_two_stage.toml",
           ["Two-stage closed-form train after Zhang et al. 2016 (seed 000), N1=3, N2=4.",
            "Stiffnesses from the legible entries of Table 1; masses from Table 2 tooth numbers (see",
-           "instab.gears.examples.zhang_2016_train).", regen],
+           "instab.gears.lumped.examples.zhang_2016_train).", regen],
           {"type": "lumped-train", "name": "Zhang 2016 two-stage closed-form train", "harmonics": 0,
            "description": "differential + quasi-planetary stage, coupled rings and carrier-sun"},
           train_to_dict(zhang_2016_train()))
     write("xiao_2016_three_stage.toml",
           ["Three-stage serial train after Xiao et al. 2016 (seed 001): 26 DOF, planets rotation only.",
-           "See instab.gears.examples.xiao_2016_train for what is from the paper and what is assumed.", regen],
+           "See instab.gears.lumped.examples.xiao_2016_train for what is from the paper and what is assumed.", regen],
           {"type": "lumped-train", "name": "Xiao 2016 three-stage train", "harmonics": 2, "excited_stage": "stage1",
            "description": "trapezoidal mesh waves of stage 1 (contact ratios 1.5 / 1.63)"},
           train_to_dict(xiao_2016_train()))

@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ModelError
-from ..modal import modes as compute_modes
+from ...errors import ModelError
+from ...modal import modes as compute_modes
 
 __all__ = ["ResponseResult", "forced_response", "time_varying_stiffness"]
 

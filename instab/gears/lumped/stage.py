@@ -2,7 +2,7 @@
 
 Coordinates in the frame rotating with the carrier (physics.md §1.2), labels ``sun.x sun.y sun.u carrier.x ...
 ring.u planet1.zeta planet1.eta planet1.u ...`` (optionally prefixed ``stage1.`` in trains). Deflections are
-those of :mod:`instab.gears.geometry` (physics.md §1.3). Fidelities (:data:`~instab.gears.components.FIDELITIES`):
+those of :mod:`instab.gears.geometry` (physics.md §1.3). Fidelities (:data:`~instab.gears.lumped.components.FIDELITIES`):
 
 * ``translational``: 3 DOF per body (Lin & Parker 1999).
 * ``planet-rotation`` (Xiao et al. 2016): planets keep only ``u``; their centres ride rigidly on the carrier,
@@ -16,11 +16,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ModelError
+from ...errors import ModelError
+from ..geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
+from ..phasing import mesh_phases
 from .assembly import Builder, LumpedModel
 from .components import Stage
-from .geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
-from .phasing import mesh_phases
 
 __all__ = ["CENTRAL", "add_stage", "rotation_sign", "stage_model", "symmetry_matrix"]
 
