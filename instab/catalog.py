@@ -82,7 +82,7 @@ def _gyro3() -> ChartSpec:
         name="gyro3", system=system, omega_window=(1.5, 11.0), eps_max=0.3,
         description="random_gyroscopic_system(3, n_harmonics=2, seed=3): 3 DOF, gyroscopic coupling 0.3, "
                     "two stiffness harmonics; natural frequencies 1.737, 3.818, 5.273 rad/s, so the window "
-                    "holds every first-order tongue of L=1 and L=2 (physics.md §5)")
+                    "holds every first-order tongue of L=1 and L=2 (docs/theory/derivations.md §5)")
 
 
 def _mathieu() -> ChartSpec:

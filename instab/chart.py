@@ -10,9 +10,9 @@ modes of the mean system with the A-inner product of Wang & Parker 2021 Eq. (34)
 normalized to ``sum_k p_k = 1`` over the elastic modes (rigid-body modes have ``A``-norm 0 and carry
 no label information). The two modes of largest participation, l and k, and the harmonic
 ``L = round((w_l +- w_k) / w_m)`` identify the tongue in the multiple-scales table
-(:func:`instab.perturbation.tongues`; physics.md §5). Inside a first-order sum tongue the Floquet
+(:func:`instab.perturbation.tongues`; docs/theory/derivations.md §5). Inside a first-order sum tongue the Floquet
 solution is ``a_l phi_l e^{j w_l t} + conj(a_k phi_k) e^{-j w_k t}`` with ``|a_l|^2 / |a_k|^2 = w_l / w_k``
-(from the amplitude equations of physics.md §5 step 5), which is what the pair test below expects.
+(from the amplitude equations of docs/theory/derivations.md §5 step 5), which is what the pair test below expects.
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ How it is solved (the accurate route when ``A >= 0``): with Cholesky factors ``M
 ``y = [Lm^T q'; F^T q]``, the first-order matrix
 ``H = [[-Lm^-1 G Lm^-T, -Lm^-1 F], [F^T Lm^-T, 0]]`` is real skew-symmetric, so ``-jH`` is Hermitian
 and ``eigh`` gives real frequencies and A-orthonormal modes (``y^H y = phi^H A phi``). This is the
-Hermitian form of the gyroscopic pencil ``(jB, A)`` (physics.md §9). Working with square roots keeps the
+Hermitian form of the gyroscopic pencil ``(jB, A)`` (docs/theory/derivations.md §9). Working with square roots keeps the
 error of each frequency at about ``u * w_max`` (u the unit round-off), i.e. a relative error
 ``u * w_max / w`` -- not ``u * w_max^2 / w^2`` as for an eigen-decomposition of ``(K0, M)`` -- which
 matters when 1e12 N/m supports sit beside 1e8 N/m meshes. Rigid-body modes (the null space of ``K0``,

@@ -2,7 +2,7 @@
 
 For ``M q'' + G q' + [K0 + eps sum_L (K_L e^{j L w_m t} + c.c.)] q = 0`` and modes normalized as in
 :mod:`instab.modal` (``phi^H A phi = kappa = +-1``, ``phi = [j w u; u]``), first-order multiple scales
-(physics.md §5; Wang & Parker 2021 Eqs. 35-36 in the notation of their Eq. 36a) give, near
+(docs/theory/derivations.md §5; Wang & Parker 2021 Eqs. 35-36 in the notation of their Eq. 36a) give, near
 
     L w_m = w_l + w_k + eps sigma          (sum type, l = k included),
 

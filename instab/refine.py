@@ -7,21 +7,21 @@ at each point only the multipliers whose eigenvectors have at least half of thei
 (:class:`instab.chart.ModalProjector`, A-inner product of Wang & Parker 2021 Eq. 34) on modes l and k
 count, so an overlapping tongue of another mode pair does not hide or fake the boundary. For a
 combination tongue (l != k) both modes must take part in the ratio the amplitude equations give,
-``p_l / p_k = w_l / w_k`` (physics.md §5 step 5; ``|b_l|^2 (s^2 + sigma^2/4) = w_l^2 |chi|^2 |b_k|^2`` and
+``p_l / p_k = w_l / w_k`` (docs/theory/derivations.md §5 step 5; ``|b_l|^2 (s^2 + sigma^2/4) = w_l^2 |chi|^2 |b_k|^2`` and
 the same with l, k swapped), within a factor 4; otherwise a ``2 w_l`` tongue overlapping the ``w_l + w_k``
 one would count as the latter.
 
 Procedure for each (tongue, eps), all of them batched together:
 
 1. inside point: the tongue centre and four points at +-0.4, +-0.8 of the first-order half-width
-   (physics.md §5); the unstable one nearest the centre. None unstable: status ``"tongue closed"``.
+   (docs/theory/derivations.md §5); the unstable one nearest the centre. None unstable: status ``"tongue closed"``.
 2. outside point, per side: probes at the first-order bound and 0.5, 1, 2, 4, 8 half-widths beyond it;
    the first stable probe going outward. None stable: status ``"not found"``.
 3. sectioning of [inside, outside] until the bracket is shorter than ``rtol * centre``; the boundary is
    the bracket midpoint (status ``"found"``). The 7 points of a round cluster around the root of the
    quadratic (or, with two samples, linear) interpolant of ``g`` through the unstable samples nearest
    the boundary, plus the bracket midpoint; ``g`` is
-   ``log|mu|^2`` for an undamped system (the growth rate of physics.md §5, ``s^2 = eps^2 w_l w_k |chi|^2
+   ``log|mu|^2`` for an undamped system (the growth rate of docs/theory/derivations.md §5, ``s^2 = eps^2 w_l w_k |chi|^2
    - delta^2/4``, is quadratic in omega_m and vanishes linearly at a boundary) and ``log|mu|`` for a
    damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section).
 """
@@ -117,7 +117,7 @@ class TongueBoundaries:
     lower, upper : (n_tongues, n_eps) float
         Numerical boundaries (rad/s); NaN unless the status is ``"found"``.
     predicted_lower, predicted_upper : (n_tongues, n_eps) float
-        First-order multiple-scales bounds ``centre -+ eps * half_width_per_eps`` (physics.md §5).
+        First-order multiple-scales bounds ``centre -+ eps * half_width_per_eps`` (docs/theory/derivations.md §5).
     status_lower, status_upper : (n_tongues, n_eps) str
         ``"found"``, ``"tongue closed"`` (no unstable point on the tongue's modes inside the predicted
         tongue) or ``"not found"`` (no stable point within 8 half-widths beyond the predicted bound).

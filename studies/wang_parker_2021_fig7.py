@@ -1,7 +1,7 @@
 """Wang & Parker 2021 Fig. 7: natural frequencies w29..w33 of Cases I/II against ring speed, with phase indices.
 
 Carrier fixed, five planets, Table 3 model (the two cases have the same modes). The paper's names follow each
-curve from zero speed (physics.md §9); the curves are followed by MAC across the whole speed range (zero speed
+curve from zero speed (docs/theory/derivations.md §9); the curves are followed by MAC across the whole speed range (zero speed
 excluded: the split pairs are degenerate there). Writes ``fig7.png`` and ``fig7.csv``
 (``ring_speed,mode,category,d,omega``, speed and frequency in units of sqrt(k_zeta/m_p)).
 

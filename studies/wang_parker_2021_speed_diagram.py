@@ -2,7 +2,7 @@
 
 The ring speed is swept with the carrier fixed; at every speed the gyroscopic model, its modes (named as in the
 paper by following the curves from zero speed) and the Eq. (36) tongues of w29..w33 (L = 1, 2) are recomputed, and
-the operating mesh frequency w_m = Z_r |Omega_r - Omega_c| (physics.md §1.1) is tested against each tongue at
+the operating mesh frequency w_m = Z_r |Omega_r - Omega_c| (docs/theory/derivations.md §1.1) is tested against each tongue at
 eps_0, undamped and with modal damping ratio zeta (instab.gears.parametric.speed).
 
 Writes ``speed_diagram_case<C>.png`` (tongue bands and the operating line vs speed, unstable speeds marked) and

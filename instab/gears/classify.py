@@ -5,7 +5,7 @@ Two sources of truth are combined:
 * **Phase index** (single stage with equally spaced planets): with the model's symmetry operator R
   (:mod:`instab.gears.cyclic`), degenerate clusters are rotated into pure-d modes and ``R u = e^{j 2 pi d/N} u``
   gives d; then d = 0 is rotational, d = +-1 translational, any other d a planet mode (Lin & Parker 1999;
-  Wang & Parker 2021 Table 4; physics.md §3).
+  Wang & Parker 2021 Table 4; docs/theory/derivations.md §3).
 * **Participation** (any model, e.g. multi-stage trains): the share of the kinetic-energy-like weight
   ``|Re(conj(u) (M u))|`` carried by central-member translations, central-member rotations and each stage's
   planets, read from the DOF labels (``[stage.]sun|carrier|ring.x|y|u``, ``[stage.]planetN.*``). Rotational

@@ -11,7 +11,7 @@ centre, so that planet n+1 takes the place of planet n. Its action on the coordi
 
 A mode of **phase index d** satisfies ``R u = e^{j 2 pi d / N} u``; then planet n's coordinates are
 ``e^{j d psi_n}`` times planet 1's, ring harmonics ``m = d (mod N)`` are present, translations appear only
-for ``d = +-1`` (type 1: ``y = +j x``) and rotations only for ``d = 0`` (physics.md §3; Wang & Parker 2021
+for ``d = +-1`` (type 1: ``y = +j x``) and rotations only for ``d = 0`` (docs/theory/derivations.md §3; Wang & Parker 2021
 Tables 4-5; Lin & Parker 1999). With ``R`` commuting with M, G, K0 the eigenproblem splits into N blocks,
 one per d (:func:`phase_index_blocks`).
 """

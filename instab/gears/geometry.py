@@ -1,6 +1,6 @@
 """Planet positions, assembly condition and rigid-body mesh/bearing deflections (Lin & Parker 1999).
 
-Coordinates per body, in the frame rotating with the carrier (physics.md §1.2): central members
+Coordinates per body, in the frame rotating with the carrier (docs/theory/derivations.md §1.2): central members
 (sun ``s``, carrier ``c``, rigid ring ``r``) ``(x, y, u)`` with ``u = r_base * theta``; planet n
 ``(zeta_n, eta_n, u_n)`` radial/tangential in the carrier-fixed basis at angle ``psi_n``.
 Deflections are linear forms ``delta = a . q_central + b . q_planet`` (compression positive).
@@ -41,7 +41,7 @@ def planet_angles(n_planets: int, angles_deg=None) -> np.ndarray:
 def check_assembly(n_planets: int, z_sun: int, z_ring: int, angles_deg=None) -> None:
     """Raise ModelError unless the planets can be assembled: ``(Z_s + Z_r) psi_n / 2 pi`` integer for all n.
 
-    For equal spacing this is ``(Z_s + Z_r) / N`` integer (physics.md §4.3; Parker & Lin 2004).
+    For equal spacing this is ``(Z_s + Z_r) / N`` integer (docs/theory/derivations.md §4.3; Parker & Lin 2004).
     """
     for name, z in (("z_sun", z_sun), ("z_ring", z_ring)):
         if int(z) != z or z < 1:

@@ -1,4 +1,4 @@
-"""Member speeds of a planetary stage and its mesh frequency (physics.md §1.1).
+"""Member speeds of a planetary stage and its mesh frequency (docs/theory/derivations.md §1.1).
 
 Willis relation, absolute speeds (rad/s, counter-clockwise positive): ``Z_s (Omega_s - Omega_c) =
 -Z_r (Omega_r - Omega_c)``. Mesh frequency ``omega_m = Z_r |Omega_r - Omega_c| = Z_s |Omega_s - Omega_c|``.

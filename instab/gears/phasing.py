@@ -1,6 +1,6 @@
 """Planet mesh phasing, the phase-index suppression rule, and the tooth-number scan.
 
-Mesh phases (Wang & Parker 2021 Eqs. 24-26; physics.md §4.3): ``k_sn(t) = k_s1(t - gamma_sn T_m)``,
+Mesh phases (Wang & Parker 2021 Eqs. 24-26; docs/theory/derivations.md §4.3): ``k_sn(t) = k_s1(t - gamma_sn T_m)``,
 ``k_rn(t) = k_r1(t - gamma_rn T_m)`` with
 
 * ``rotation=+1`` (carrier counter-clockwise relative to the ring, Omega_c > Omega_r), Eq. (25):
@@ -8,7 +8,7 @@ Mesh phases (Wang & Parker 2021 Eqs. 24-26; physics.md §4.3): ``k_sn(t) = k_s1(
 * ``rotation=-1`` (Omega_c < Omega_r), Eq. (26): both signs flipped.
 
 Suppression rule (Wang & Parker 2021 Eqs. 42-46, with the "not equal" sign restored as in
-``reference/wang_parker_2021.toml [suppression_rule_note]``; physics.md §5): the first-order coupling of modes
+``reference/wang_parker_2021.toml [suppression_rule_note]``; docs/theory/derivations.md §5): the first-order coupling of modes
 l and k (phase indices d_l, d_k in the sense of :mod:`instab.gears.cyclic`) at harmonic L carries the factor
 ``sum_n exp(-j (d_l + d_k - rotation L Z_r) psi_n)``, which is N when ``(d_l + d_k - rotation L Z_r)/N`` is an
 integer and 0 otherwise. So the instability EXISTS only if that quantity is an integer. For a stationary

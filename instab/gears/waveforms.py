@@ -1,6 +1,6 @@
 """Mesh-stiffness waveforms: Fourier coefficients of the fluctuation, and mesh harmonic matrices K_L.
 
-Convention (physics.md §4.1): one mesh's stiffness is ``k(t) = kbar [1 + eps * w(t / T_m)]`` with the
+Convention (docs/theory/derivations.md §4.1): one mesh's stiffness is ``k(t) = kbar [1 + eps * w(t / T_m)]`` with the
 dimensionless fluctuation ``w(tau) = sum_{l>=1} (c_l e^{j 2 pi l tau} + c.c.)``; the coefficients ``c_l``
 returned here are therefore **per unit eps and relative to the mean** kbar. A mesh with phase gamma is
 ``k_n(t) = k_1(t - gamma T_m)``, so its coefficients are ``c_l e^{-j 2 pi l gamma}`` (Wang & Parker 2021
@@ -8,9 +8,9 @@ Eqs. 24, 27).
 
 * Rectangular wave (Lin & Parker): two tooth pairs during ``(c - 1) T_m`` starting at ``tau = gamma``,
   one pair otherwise; ``eps = Delta k / kbar``. ``c_l = sin(pi l c)/(pi l) e^{-j pi l c} e^{-j 2 pi l gamma}``
-  (physics.md §4.1): harmonic l vanishes when ``l c`` is an integer.
+  (docs/theory/derivations.md §4.1): harmonic l vanishes when ``l c`` is an integer.
 * Trapezoidal wave (Xiao et al. 2016 Fig. 4): each jump replaced by a linear ramp of duration ``r T_m``
-  centred on it: ``c_l^trap = c_l^rect sinc(l r)`` (physics.md §4.2).
+  centred on it: ``c_l^trap = c_l^rect sinc(l r)`` (docs/theory/derivations.md §4.2).
 * Given coefficients (e.g. from a loaded tooth contact analysis), relative to the mean, per unit eps.
 """
 
@@ -47,7 +47,7 @@ def _check_contact_ratio(c: float) -> float:
 
 
 def rectangular_coefficients(harmonics, contact_ratio: float, phase: float = 0.0) -> np.ndarray:
-    """``c_l = sin(pi l c)/(pi l) e^{-j pi l c} e^{-j 2 pi l gamma}`` (physics.md §4.1), per unit ``Delta k / kbar``.
+    """``c_l = sin(pi l c)/(pi l) e^{-j pi l c} e^{-j 2 pi l gamma}`` (docs/theory/derivations.md §4.1), per unit ``Delta k / kbar``.
 
     Parameters
     ----------
@@ -66,7 +66,7 @@ def rectangular_coefficients(harmonics, contact_ratio: float, phase: float = 0.0
 
 
 def trapezoidal_coefficients(harmonics, contact_ratio: float, ramp: float, phase: float = 0.0) -> np.ndarray:
-    """Rectangle with each jump replaced by a ramp of ``ramp * T_m``: ``c_l^rect * sinc(l ramp)`` (physics.md §4.2)."""
+    """Rectangle with each jump replaced by a ramp of ``ramp * T_m``: ``c_l^rect * sinc(l ramp)`` (docs/theory/derivations.md §4.2)."""
     r = float(ramp)
     c = _check_contact_ratio(contact_ratio)
     if not 0.0 <= r <= min(c - 1.0, 2.0 - c):

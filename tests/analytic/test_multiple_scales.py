@@ -1,7 +1,7 @@
 """Multiple-scales tongues against Floquet boundaries (analytic tier: the closed form is the thing tested).
 
 Source of truth: the Floquet monodromy (Magnus-6, checked against the reference in tests/invariants). The
-first-order tongue ``L w_m = w_l + w_k +- 2 eps sqrt(w_l w_k) |conj(u_l)^T K_L conj(u_k)|`` (physics.md §5;
+first-order tongue ``L w_m = w_l + w_k +- 2 eps sqrt(w_l w_k) |conj(u_l)^T K_L conj(u_k)|`` (docs/theory/derivations.md §5;
 Wang & Parker 2021 Eq. 36) must agree with the Floquet tongue up to an error that vanishes like eps^2:
 the test measures the order as the log-log slope of |width_floquet - width_mms| against eps.
 
@@ -98,7 +98,7 @@ def test_growth_rate_at_centre():
 
 
 def test_mathieu_normalization():
-    """physics.md §5: x'' + w^2 (1 + 2 eps cos W t) x = 0 has K_1 = w^2 and the tongue W = 2w +- eps w."""
+    """docs/theory/derivations.md §5: x'' + w^2 (1 + 2 eps cos W t) x = 0 has K_1 = w^2 and the tongue W = 2w +- eps w."""
     w0 = 1.7
     table = tongues(mathieu_system(w0))
     assert len(table) == 1
@@ -144,7 +144,7 @@ def test_single_harmonic_width_error_is_third_order(l, k):
 
 def test_krein_signs_with_indefinite_stiffness():
     """Gyroscopically stabilized rotor (K0 = diag(-1, -2), g = 1.05 (1 + sqrt 2)): Krein signs -1, +1. Then the
-    difference tongue w1 - w0 exists and the sum tongue w0 + w1 does not (physics.md §5); Floquet agrees, and
+    difference tongue w1 - w0 exists and the sum tongue w0 + w1 does not (docs/theory/derivations.md §5); Floquet agrees, and
     its growth rate at each existing tongue's centre matches eps * sqrt(w_l w_k) |chi| to O(eps)."""
     g = 1.05 * (1 + np.sqrt(2))
     K1 = np.array([[0.3, 0.2], [0.2, -0.25]], dtype=complex)

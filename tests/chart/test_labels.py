@@ -1,4 +1,4 @@
-"""Chart labels: unstable points carry the tongue they belong to (physics.md §5 tongue table)."""
+"""Chart labels: unstable points carry the tongue they belong to (docs/theory/derivations.md §5 tongue table)."""
 
 import numpy as np
 import pytest
@@ -27,7 +27,7 @@ def test_isolated_combination_tongue_is_labelled_by_its_modes(gyro):
     assert set(chart.label[0, chart.unstable[0]]) == {"ω0+ω1, L=1"}
     assert (chart.tongue_index[0, chart.unstable[0]] == table.tongues.index(t)).all()
     assert np.all(np.sort(chart.dominant_modes[0, chart.unstable[0]], axis=-1) == [0, 1])
-    # the combination's participation ratio is w_0 / w_1 (amplitude equations, physics.md §5 step 5)
+    # the combination's participation ratio is w_0 / w_1 (amplitude equations, docs/theory/derivations.md §5 step 5)
     share = chart.participation[0, inside]
     np.testing.assert_allclose(share[:, 1] / share[:, 0], t.omega_l / t.omega_k, rtol=0.1)
     assert (chart.label[0, ~chart.unstable[0]] == "").all()

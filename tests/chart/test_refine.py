@@ -1,4 +1,4 @@
-"""Refined tongue boundaries: the multiple-scales bounds are right to O(eps^2) (physics.md §5)."""
+"""Refined tongue boundaries: the multiple-scales bounds are right to O(eps^2) (docs/theory/derivations.md §5)."""
 
 import numpy as np
 import pytest

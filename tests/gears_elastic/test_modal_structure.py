@@ -104,9 +104,9 @@ def test_phase_index_blocks_exact():
 
 
 def _rigid_ring_lumped(model):
-    """Lin & Parker rigid-ring model from geometry.py: ring rigid body = ring body + elastic ring (physics.md §7.5).
+    """Lin & Parker rigid-ring model from geometry.py: ring rigid body = ring body + elastic ring (docs/theory/derivations.md §7 item 5).
 
-    Ring rotation coordinate u_r = r theta with r = (R - e) cos(alpha_r) (the consistency check of physics.md §1.6).
+    Ring rotation coordinate u_r = r theta with r = (R - e) cos(alpha_r) (the consistency check of docs/theory/derivations.md §1.6).
     """
     N, m = model.n_planets, model.meshes
     n = 3 * N + 9

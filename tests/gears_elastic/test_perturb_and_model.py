@@ -49,7 +49,7 @@ def test_matrices_are_symmetric_and_gyroscopic_is_skew():
 
 
 def test_ring_mesh_row_reduces_to_lin_parker_for_rigid_ring_fields():
-    """physics.md §1.6: rigid-ring fields in Eq. (37b) give Lin & Parker's delta_rn with u_r = (R - e) cos(a_r) theta."""
+    """docs/theory/derivations.md §1.6: rigid-ring fields in Eq. (37b) give Lin & Parker's delta_rn with u_r = (R - e) cos(a_r) theta."""
     m = MODEL
     f = m.fourier
     _, Br = m.mesh_rows()
@@ -67,7 +67,7 @@ def test_ring_mesh_row_reduces_to_lin_parker_for_rigid_ring_fields():
 
 
 def test_rigid_ring_motion_of_spinning_ring_has_no_stiffness_with_hoop_term():
-    """Hoop prestress + centripetal softening leave the free ring's rigid rotation without stiffness (physics.md §2.3)."""
+    """Hoop prestress + centripetal softening leave the free ring's rigid rotation without stiffness (docs/theory/derivations.md §2.3)."""
     f = MODEL.fourier
     rot = np.zeros(MODEL.n_dof)
     rot[f.field_slice("v").start] = MODEL.ring.radius

@@ -1,4 +1,4 @@
-"""Analytic tier: the ring blocks against closed forms and published reference values (physics.md §2, §7 items 1-4)."""
+"""Analytic tier: the ring blocks against closed forms and published reference values (docs/theory/derivations.md §2, §7 items 1-4)."""
 
 from dataclasses import replace
 
@@ -8,7 +8,7 @@ import scipy.linalg as sla
 
 from instab.gears.elastic import FourierRing, RingSection, kinetic_matrices
 
-# Code_Aster V2.03.109 free ring (physics.md §7 item 1)
+# Code_Aster V2.03.109 free ring (docs/theory/derivations.md §7 item 1)
 SEC = RingSection.rectangular(0.369, 0.048, 0.05, 185e9, 7800.0, poisson=0.3, kappa=5 / 6)
 
 
@@ -48,7 +48,7 @@ def test_code_aster_inextensible_limit():
 
 
 def test_timoshenko_table_and_rigid_null_space():
-    """physics.md §7 item 2 (computed from §2.2, a cross-check): flexural, extensional, thickness-shear families."""
+    """docs/theory/derivations.md §7 item 2 (computed from §2.2, a cross-check): flexural, extensional, thickness-shear families."""
     _, M, _, K = _ring(SEC, 4)
     hz = np.sqrt(np.abs(sla.eigh(K, M, eigvals_only=True))) / (2 * np.pi)
     assert np.all(hz[:3] < 1e-2)  # rigid rotation + two translations
@@ -59,7 +59,7 @@ def test_timoshenko_table_and_rigid_null_space():
 
 @pytest.mark.parametrize("hoop, expected", [(True, (1042.54, 1844.25)), (False, (879.37, 1680.26))])
 def test_spinning_timoshenko_ring_frame(hoop, expected):
-    """physics.md §7 item 3: n = 2 ring-frame roots at Omega = 500 rad/s with and without the hoop term."""
+    """docs/theory/derivations.md §7 item 3: n = 2 ring-frame roots at Omega = 500 rad/s with and without the hoop term."""
     f, M, G, K = _ring(SEC, 2, omega_r=500.0, hoop=hoop)
     w = np.sort(np.abs(_wave_roots(f, M, G, K, 2)))[:2]
     np.testing.assert_allclose(w, expected, rtol=0, atol=5e-3)  # references printed to 0.01 rad/s
@@ -67,7 +67,7 @@ def test_spinning_timoshenko_ring_frame(hoop, expected):
 
 @pytest.mark.parametrize("n", [2, 3])
 def test_bryan_splitting_inextensible_with_hoop(n):
-    """Inextensible ring with hoop tension (physics.md §2.4): w = n[+-(n^2-1) sqrt((n^2+1) W0^2 + W^2) - 2W]/(n^2+1)."""
+    """Inextensible ring with hoop tension (docs/theory/derivations.md §2.4): w = n[+-(n^2-1) sqrt((n^2+1) W0^2 + W^2) - 2W]/(n^2+1)."""
     p = 1e3
     eb = replace(SEC, EA=SEC.EA * p, kGA=SEC.kGA * p, rhoI=SEC.rhoI / p)
     W = 500.0
@@ -77,14 +77,14 @@ def test_bryan_splitting_inextensible_with_hoop(n):
     low = roots[np.argsort(np.abs(roots))[:2]]
     s = (n * n - 1) * np.sqrt((n * n + 1) * W0**2 + W**2)
     closed = n * np.array([s - 2 * W, -s - 2 * W]) / (n * n + 1)
-    # e^{+j w t} here vs e^{j(n theta - w t)} in physics.md: the signs flip
+    # e^{+j w t} here vs e^{j(n theta - w t)} in docs/theory/derivations.md §2.4: the signs flip
     np.testing.assert_allclose(np.sort(-low), np.sort(closed), rtol=2e-4)
     # the Bryan split 4 n W / (n^2 + 1) (first order)
     assert abs(abs(low.sum()) - 4 * n * W / (n * n + 1)) < 1e-3 * W
 
 
 def test_no_hoop_spurious_flutter():
-    """Without hoop tension the inextensible ring's roots go complex above n sqrt(n^2+1) W0 (physics.md §2.4)."""
+    """Without hoop tension the inextensible ring's roots go complex above n sqrt(n^2+1) W0 (docs/theory/derivations.md §2.4)."""
     p = 1e3
     eb = replace(SEC, EA=SEC.EA * p, kGA=SEC.kGA * p, rhoI=SEC.rhoI / p)
     W0 = np.sqrt(eb.EI / (eb.rhoA * eb.radius**4))
@@ -102,7 +102,7 @@ def test_no_hoop_spurious_flutter():
 
 @pytest.mark.parametrize("omega_c", [300.0, -700.0])
 def test_doppler_identity(omega_c):
-    """physics.md §2.2: carrier-frame roots = ring-frame roots shifted by the transport speed, for any Omega_c.
+    """docs/theory/derivations.md §2.2: carrier-frame roots = ring-frame roots shifted by the transport speed, for any Omega_c.
 
     With e^{+j w t} and the wave e^{+j m theta}, a pattern fixed in the ring appears at w_ring - m Omega_rc.
     """

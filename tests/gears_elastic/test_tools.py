@@ -42,7 +42,7 @@ def test_export(tmp_path):
 
 
 def test_carrier_speed_keeps_structure_and_waves():
-    """Omega_c != 0 (rigid-body Coriolis terms, physics.md §1.2): still pure phase-index modes, gyroscopic splitting."""
+    """Omega_c != 0 (rigid-body Coriolis terms, docs/theory/derivations.md §1.2): still pure phase-index modes, gyroscopic splitting."""
     md = pure_modes(MODEL, MODEL.speed_rad_s(0.03), MODEL.speed_rad_s(-0.02))
     cls = classify(MODEL, md)
     assert np.max(cls.defect) < 1e-7 and "ring" not in set(cls.category)
@@ -78,7 +78,7 @@ def test_plots(tmp_path):
 
 
 def test_rigid_body_in_rotating_frame():
-    """A decoupled sun on isotropic supports seen from the carrier frame: w = sqrt(k/m) +- Omega_c (physics.md §1.2)."""
+    """A decoupled sun on isotropic supports seen from the carrier frame: w = sqrt(k/m) +- Omega_c (docs/theory/derivations.md §1.2)."""
     from dataclasses import replace
 
     k, oc = 4e6, 150.0

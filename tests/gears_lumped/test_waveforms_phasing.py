@@ -1,4 +1,4 @@
-"""Mesh-stiffness Fourier coefficients (vs quadrature; physics.md §4.1 samples) and mesh phasing / rule."""
+"""Mesh-stiffness Fourier coefficients (vs quadrature; docs/theory/derivations.md §4.1 samples) and mesh phasing / rule."""
 
 import numpy as np
 import pytest
@@ -34,7 +34,7 @@ def test_trapezoidal_matches_quadrature(c, r, gamma):
     assert abs(np.mean(w.profile((np.arange(1000) + 0.5) / 1000, gamma))) < 1e-12
 
 
-def test_physics_md_sample_values():
+def test_derivations_sample_values():
     np.testing.assert_allclose(rectangular_coefficients([1, 2, 3], 1.6, 0.3),
                                [-0.24491 + 0.17794j, -0.02891 + 0.08897j, -0.01927 - 0.05931j], atol=1e-5)
 
@@ -123,7 +123,7 @@ def test_kinematics_willis_and_mesh_frequency():
 
 
 def test_carrier_speed_terms():
-    """Omega_c G and -Omega_c^2 K_Omega (physics.md §1.2): G skew, per translating body [[0,-2m],[2m,0]]."""
+    """Omega_c G and -Omega_c^2 K_Omega (docs/theory/derivations.md §1.2): G skew, per translating body [[0,-2m],[2m,0]]."""
     from instab.gears.lumped.examples import lin_parker_stage
     from instab.gears.lumped.stage import stage_model
 

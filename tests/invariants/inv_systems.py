@@ -6,7 +6,7 @@ from instab import PiecewiseSystem, modes, random_gyroscopic_system
 
 
 def smooth_gyroscopic(damping: float = 0.0):
-    """Random 3-DOF gyroscopic system with two harmonics (seed 3, as in physics.md §5)."""
+    """Random 3-DOF gyroscopic system with two harmonics (seed 3, as in docs/theory/derivations.md §5)."""
     return random_gyroscopic_system(3, n_harmonics=2, gyro=0.3, seed=3, damping=damping)
 
 

@@ -1,7 +1,7 @@
 """A small cyclic stand-in for the elastic-ring model: rigid-ring lumped planetary in the carrier frame.
 
 Lin & Parker 1999 deflections from :mod:`instab.gears.geometry`; carrier-frame gyroscopic and centripetal
-terms of every body at Omega_c (physics.md §1.2), so the (d, N - d) pairs split and the modes are complex,
+terms of every body at Omega_c (docs/theory/derivations.md §1.2), so the (d, N - d) pairs split and the modes are complex,
 as in the spinning elastic model. Coordinates: sun, carrier, ring ``(x, y, u)``, then planets ``(zeta, eta, u)``.
 Values loosely follow Wang & Parker 2021 Table 3 (rigid ring, moderate supports so the model stays small).
 """

@@ -1,4 +1,4 @@
-"""Eq. (36) against Floquet boundaries of the elastic-ring model (Wang & Parker 2021 Figs. 8-9; physics.md §9).
+"""Eq. (36) against Floquet boundaries of the elastic-ring model (Wang & Parker 2021 Figs. 8-9; docs/theory/derivations.md §9).
 
 Sources of truth: the multiple-scales error is O(eps^2), so the boundary deviation must fall by 4 when eps
 halves (measured order); the phase-index rule (Eq. 43) for where no tongue may appear; the band check of
@@ -31,7 +31,7 @@ def test_deviation_is_second_order_in_eps(wp_case, pair):
 
 
 def test_full_excitation_narrows_L2_tongue(wp_case):
-    """physics.md §9: the 1st harmonic at second order narrows L = 2 tongues; the 2nd harmonic alone follows
+    """docs/theory/derivations.md §9: the 1st harmonic at second order narrows L = 2 tongues; the 2nd harmonic alone follows
     Eq. (36) far more closely (the paper's comparison)."""
     c = wp_case("I")
     t = c.tongues(PAPER_MODES, harmonics=(2,)).find("w33", "w33", 2)

@@ -3,7 +3,7 @@
 Source of truth: the paper's text (reference/wang_parker_2021.toml [fig4_values] note on numbering,
 [table7_...], [suppression_rule_note]): Case I - single-mode tongues only for rotational modes, combination
 tongues w29+w30 and w31+w32 at L = 1, 2; Case II - neither of those combinations, single-mode tongues at 2 w32
-(L = 1) and w29 (L = 2). Modes are named by following each curve from zero speed (physics.md §9).
+(L = 1) and w29 (L = 2). Modes are named by following each curve from zero speed (docs/theory/derivations.md §9).
 """
 
 import numpy as np
@@ -21,7 +21,7 @@ def test_paper_modes_phase_indices_and_values(wp_case, case):
     assert [int(c.named.d[i]) for i in cols] == [PAPER_D[n] for n in PAPER_MODES]
     assert np.max(c.named.d_defect[cols]) < 1e-9
     w = c.model.omega_dimless(c.named.modes.omega[cols])
-    assert np.all((w > 2.2) & (w < 2.8))  # physics.md §9: w29..w33 at 2.3-2.7
+    assert np.all((w > 2.2) & (w < 2.8))  # docs/theory/derivations.md §9: w29..w33 at 2.3-2.7
     assert list(np.argsort(w)) != list(range(5))  # ascending position differs from the paper index at speed
 
 

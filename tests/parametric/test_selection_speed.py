@@ -1,4 +1,4 @@
-"""Tooth-number selection and physically tied speed sweeps (Wang & Parker 2021 §3.3; physics.md §1.1, §5).
+"""Tooth-number selection and physically tied speed sweeps (Wang & Parker 2021 §3.3; docs/theory/derivations.md §1.1, §5).
 
 Sources of truth: the phase-index rule (every listed tongue must be allowed by it), interval arithmetic for the
 bandwidths, and the operating mesh frequency w_m = Z_r |Omega_r - Omega_c| (100 x 0.05 = 5.0 at the paper's

@@ -101,7 +101,7 @@ class MeshSet:
 
 @dataclass(frozen=True)
 class Foundation:
-    """Uniform foundation between ring and ring rigid body, per unit arclength (N/m^2) (physics.md §1.5).
+    """Uniform foundation between ring and ring rigid body, per unit arclength (N/m^2) (docs/theory/derivations.md §1.5).
 
     ``attachment_offset`` (m, outward from the neutral axis) replaces ``v`` by ``v + offset*beta`` in the
     tangential term; the paper attaches at the neutral axis (0).
@@ -145,8 +145,8 @@ class ModelOptions:
     Attributes
     ----------
     hoop_prestress : bool
-        Add the centrifugal hoop-stress geometric stiffness (physics.md §2.3). Default False: that reproduces
-        Wang & Parker's Fig. 4 values (physics.md §9).
+        Add the centrifugal hoop-stress geometric stiffness (docs/theory/derivations.md §2.3). Default False: that reproduces
+        Wang & Parker's Fig. 4 values (docs/theory/derivations.md §9).
     ring_body_tie : {"foundation", "eq7"}
         ``"foundation"``: ring rigid body joined to the ring by the uniform foundation (paper Sec. 2.1).
         ``"eq7"``: FE/CM comparison mode (Sec. 2.2): no foundation, ``x_b = x_r``, ``y_b = y_r``,

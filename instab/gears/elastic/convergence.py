@@ -1,7 +1,7 @@
 """Convergence of natural frequencies with the Fourier truncation (paper Eq. 4: L_b, M_b, P_b).
 
 Point mesh loads make the ring coefficients decay slowly, so frequencies converge from above roughly like 1/n
-(physics.md §3). :func:`truncation_convergence` tabulates the lowest frequencies for a list of uniform
+(docs/theory/derivations.md §3). :func:`truncation_convergence` tabulates the lowest frequencies for a list of uniform
 truncations, relative to the finest one.
 """
 

@@ -5,7 +5,7 @@ family do not cross (they veer), so the k-th frequency of class d at one speed c
 the next. Each curve keeps the number (``mode_index``, 1-based) of its position in the ascending spectrum just
 below zero speed (``speed = -delta``), which is the paper's convention: indices follow each curve from its
 zero-speed ordering, and of a pair degenerate at zero speed the lower index goes to the member that is lower at
-negative speed (physics.md §9).
+negative speed (docs/theory/derivations.md §9).
 """
 
 from __future__ import annotations

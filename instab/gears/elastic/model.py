@@ -1,6 +1,6 @@
 """Elastic-discrete planetary gear of Wang & Parker (2021, Sec. 2.1; 2020 MSSP model), assembled as a PeriodicSystem.
 
-Discrete bodies (physics.md §1.2): sun ``s``, carrier ``c``, ring rigid body ``b`` with ``(x, y, u)`` in the
+Discrete bodies (docs/theory/derivations.md §1.2): sun ``s``, carrier ``c``, ring rigid body ``b`` with ``(x, y, u)`` in the
 carrier frame (``u`` = rotation x the body's radius) and N planets ``(zeta, eta, u)``; the elastic ring's real
 Fourier coefficients (:mod:`.ring`). DOF order: ``sun.x sun.y sun.u carrier.* ringbody.* planet1.zeta ...
 planetN.u ring.a0.u ring.a1.u ring.b1.u ... ring.bP.beta``.
@@ -8,14 +8,14 @@ planetN.u ring.a0.u ring.a1.u ring.b1.u ... ring.bP.beta``.
 Energies:
 
 * kinetic: every body and the ring material through the moving-frame form ``T = 1/2 (P q' + A q)^T W (P q' + A q)``
-  (:func:`kinetic_matrices`): rigid translations with ``A = Omega_c [[0, -1], [1, 0]]`` (physics.md §1.2), the
-  ring with the Eulerian velocities of physics.md §2.1 (Omega_r Coriolis/centripetal and Omega_rc transport terms)
+  (:func:`kinetic_matrices`): rigid translations with ``A = Omega_c [[0, -1], [1, 0]]`` (docs/theory/derivations.md §1.2), the
+  ring with the Eulerian velocities of docs/theory/derivations.md §2.1 (Omega_r Coriolis/centripetal and Omega_rc transport terms)
   or, in the FE/CM mode with ``ring_inertia="relative"``, with its velocity relative to the ring body's rigid motion;
-* bearings and supports (physics.md §1.3), carrier-planet bearings ``k_zeta``, ``k_eta``;
+* bearings and supports (docs/theory/derivations.md §1.3), carrier-planet bearings ``k_zeta``, ``k_eta``;
 * mean meshes ``k_sp delta_sn^2 + k_rp delta_rn^2`` with Lin & Parker's sun-planet deflection (Eq. 37a) and the
-  elastic ring-planet deflection at the tooth-contact offset e (Eq. 37b; physics.md §1.6);
-* ring strain energy (Timoshenko), uniform foundation to the ring rigid body (physics.md §1.5), optional hoop
-  prestress (physics.md §2.3, default off);
+  elastic ring-planet deflection at the tooth-contact offset e (Eq. 37b; docs/theory/derivations.md §1.6);
+* ring strain energy (Timoshenko), uniform foundation to the ring rigid body (docs/theory/derivations.md §1.5), optional hoop
+  prestress (docs/theory/derivations.md §2.3, default off);
 * FE/CM comparison mode (paper Sec. 2.2): no foundation, ring-body motions tied to the ring's rigid-body
   components by Eq. (7) (``ring_body_tie="eq7"``), applied as the constraint ``q = T q_reduced``.
 """
@@ -51,7 +51,7 @@ def kinetic_matrices(terms, n: int):
     """``(M, G, K_c)`` of ``T = 1/2 sum (P q' + A q)^T W (P q' + A q)``.
 
     Lagrange's equations give ``M q'' + G q' + K_c q`` with ``M = sum P^T W P``, ``G = sum (P^T W A - A^T W P)``
-    (skew) and the centripetal ``K_c = -sum A^T W A`` (physics.md §1.2, §2.1).
+    (skew) and the centripetal ``K_c = -sum A^T W A`` (docs/theory/derivations.md §1.2, §2.1).
     """
     M, G, K = (np.zeros((n, n)) for _ in range(3))
     for P, A, W in terms:
@@ -232,7 +232,7 @@ class ElasticPlanetary:
             i = self.body_index(body)
             P = np.zeros((2, n))
             P[:, i:i + 2] = np.eye(2)
-            terms.append((P, omega_c * _J @ P, mass * np.eye(2)))  # physics.md §1.2: T = m/2 |q' + Omega_c J q|^2
+            terms.append((P, omega_c * _J @ P, mass * np.eye(2)))  # docs/theory/derivations.md §1.2: T = m/2 |q' + Omega_c J q|^2
             Pu = self._unit(i + 2)[None, :]
             terms.append((Pu, 0 * Pu, np.array([[inertia]])))  # in-plane rotations: no speed terms
         f, R = self.fourier, self.ring.radius
@@ -264,7 +264,7 @@ class ElasticPlanetary:
         return K
 
     def _body_fields(self):
-        """Maps from the ring body's ``(x_b, y_b, u_b)`` to the ring fields of its rigid motion (physics.md §1.5):
+        """Maps from the ring body's ``(x_b, y_b, u_b)`` to the ring fields of its rigid motion (docs/theory/derivations.md §1.5):
         ``u = x_b cos + y_b sin``, ``v = -x_b sin + y_b cos + R theta_b``, ``beta = theta_b`` (``theta_b = u_b/R_b``)."""
         f, R, Rb = self.fourier, self.ring.radius, self.ring_body.radius
         i = self.body_index("ringbody")
@@ -277,7 +277,7 @@ class ElasticPlanetary:
         return body_u, body_v, body_b
 
     def _foundation_stiffness(self) -> np.ndarray:
-        """physics.md §1.5: ``1/2 int [k_u (u - u_body)^2 + k_v (v + e_o beta - v_body)^2] R dtheta``."""
+        """docs/theory/derivations.md §1.5: ``1/2 int [k_u (u - u_body)^2 + k_v (v + e_o beta - v_body)^2] R dtheta``."""
         f, fd = self.fourier, self.foundation
         body_u, body_v, _ = self._body_fields()
         Eu = f.Su - body_u

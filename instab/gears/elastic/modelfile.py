@@ -7,7 +7,7 @@ Layout (see ``instab/data/elastic/*.toml``)::
                                        translational_stiffness_N_m, rotational_stiffness_N_m
                                        ring_body may give mass_including_elastic_ring_kg and
                                        inertia_including_elastic_ring_kg_m2 instead (body = totals minus the
-                                       elastic ring; the earlier Table 1 reading, physics.md §9)
+                                       elastic ring; the earlier Table 1 reading, docs/theory/derivations.md §9)
     [planets]   count, mass_kg, inertia_kg_m2 | inertia_over_radius2_kg, radius_mm, radial_stiffness_N_m,
                 tangential_stiffness_N_m, angles_deg (optional)
     [ring]      radius_mm, thickness_mm, width_mm, youngs_modulus_GPa, density_kg_m3,

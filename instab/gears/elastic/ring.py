@@ -1,4 +1,4 @@
-"""Timoshenko curved-beam ring in a real Fourier basis (Wang & Parker 2021 Eqs. 4-6; physics.md §1.4, §2-3).
+"""Timoshenko curved-beam ring in a real Fourier basis (Wang & Parker 2021 Eqs. 4-6; docs/theory/derivations.md §1.4, §2-3).
 
 Each ring field ``f in {u, v, beta}`` (radial outward, tangential in +theta, section rotation CCW; functions of
 the carrier-frame angle theta) is expanded as ``f = a_0 + sum_{m=1..n_f} (a_m cos m theta + b_m sin m theta)``
@@ -196,7 +196,7 @@ class FourierRing:
         basis[2::2] = np.sin(m * theta)
         return basis @ {"u": self.Su, "v": self.Sv, "beta": self.Sb}[field]
 
-    # -- energies (physics.md §1.4, §2.1-2.3) ------------------------------------------------------------------
+    # -- energies (docs/theory/derivations.md §1.4, §2.1-2.3) ------------------------------------------------------------------
 
     def mass(self) -> np.ndarray:
         """Kinetic energy ``(1/2) int [rhoA (u_t^2 + v_t^2) + rhoI beta_t^2] R dtheta``."""
@@ -204,7 +204,7 @@ class FourierRing:
         return self.quadratic(self.Su, s.rhoA) + self.quadratic(self.Sv, s.rhoA) + self.quadratic(self.Sb, s.rhoI)
 
     def elastic_stiffness(self, harmonic: int | None = None, parts=("extension", "bending", "shear")) -> np.ndarray:
-        """Timoshenko strain energy ``(1/2) int [EA eps^2 + EI kappa^2 + kGA gamma^2] R dtheta`` (physics.md §1.4).
+        """Timoshenko strain energy ``(1/2) int [EA eps^2 + EI kappa^2 + kGA gamma^2] R dtheta`` (docs/theory/derivations.md §1.4).
 
         ``eps = (u + v')/R``, ``kappa = beta'/R``, ``gamma = (u' - v)/R + beta``.
 
@@ -232,7 +232,7 @@ class FourierRing:
         return sum(self.quadratic(*terms[name]) for name in parts)
 
     def velocity_operators(self, omega_r: float, omega_rc: float):
-        """``(P, A, density)`` triples of the absolute velocity ``P q' + A q`` (physics.md §2.1).
+        """``(P, A, density)`` triples of the absolute velocity ``P q' + A q`` (docs/theory/derivations.md §2.1).
 
         Absolute velocity of the ring material seen from the carrier frame, with ``D = d/dt + Omega_rc d/dtheta``:
         radial ``Du - Omega_r v``, tangential ``Dv + Omega_r u`` (the constant ``Omega_r R`` only gives a total
@@ -244,7 +244,7 @@ class FourierRing:
                 (self.Sb, omega_rc * D @ self.Sb, s.rhoI)]
 
     def hoop_stiffness(self, omega_r: float) -> np.ndarray:
-        """Geometric stiffness of the centrifugal hoop force ``N0 = rhoA R^2 Omega_r^2`` (physics.md §2.3).
+        """Geometric stiffness of the centrifugal hoop force ``N0 = rhoA R^2 Omega_r^2`` (docs/theory/derivations.md §2.3).
 
         Energy ``(1/2) int (N0 / R^2) (u' - v)^2 R dtheta``; with the centripetal softening it leaves rigid-body
         motions of the spinning ring without stiffness.

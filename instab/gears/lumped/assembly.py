@@ -3,7 +3,7 @@
 Every coupling of a lumped gear model is a spring acting on a linear deflection ``delta = b . q`` (mesh,
 bearing, support, inter-stage spring); its stiffness contributes ``k b b^T`` to K0 and, if it fluctuates,
 ``kbar c_L e^{-j 2 pi L gamma} b b^T`` to K_L (Wang & Parker 2021 Eq. 27). Bodies translating in the carrier
-frame contribute ``Omega_c G`` and ``-Omega_c^2 K_Omega`` (physics.md §1.2; Zhang et al. 2016 Eq. 13,
+frame contribute ``Omega_c G`` and ``-Omega_c^2 K_Omega`` (docs/theory/derivations.md §1.2; Zhang et al. 2016 Eq. 13,
 Appendix A): ``G = [[0, -2m], [2m, 0]]`` and ``K_Omega = diag(m, m)`` on (x, y) or (zeta, eta).
 
 Constraints ``q_dep = sum_i a_i q_i`` (a fixed coordinate has no terms; rigid connections; planets pinned to the
@@ -125,7 +125,7 @@ class LumpedModel:
         """Exact rectangular-wave model of one stage's meshes as a :class:`~instab.system.PiecewiseSystem`.
 
         The stiffness is constant between consecutive jumps of all the stage's meshes (two-pair intervals
-        ``[gamma_n + gamma_1, gamma_n + gamma_1 + c - 1)``, physics.md §4.1), so the exact-exponential Floquet
+        ``[gamma_n + gamma_1, gamma_n + gamma_1 + c - 1)``, docs/theory/derivations.md §4.1), so the exact-exponential Floquet
         method applies. On each interval ``dK = sum_n kbar w_n b_n b_n^T`` per unit eps; its Fourier series is
         the ``K_L`` of :meth:`system` (tested).
         """

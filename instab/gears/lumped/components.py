@@ -1,6 +1,6 @@
 """Rigid-body planetary-gear components as frozen dataclasses (SI units, validated on construction).
 
-A single stage (Lin & Parker 1999; physics.md §1.2-1.3) is a sun, a carrier, a rigid ring and N identical
+A single stage (Lin & Parker 1999; docs/theory/derivations.md §1.2-1.3) is a sun, a carrier, a rigid ring and N identical
 planets, coupled by sun-planet and ring-planet mesh springs along the lines of action and by the
 carrier-planet bearings. Every central member has supports to ground (translational ``kx``, ``ky`` and
 torsional ``ku`` acting on ``u = r theta``, all in N/m as in Lin & Parker) and may have any of its
@@ -207,7 +207,7 @@ class Stage:
     fidelity : {"translational", "torsional", "planet-rotation"}
         See :data:`FIDELITIES`.
     sun_ring_phase : float, optional
-        gamma_rs, ring-planet vs sun-planet mesh phase at one planet in mesh periods (physics.md §4.3).
+        gamma_rs, ring-planet vs sun-planet mesh phase at one planet in mesh periods (docs/theory/derivations.md §4.3).
         Default: Xiao et al. 2016 Eq. (7): 0 for an even, 0.5 for an odd planet tooth number (0 if unknown).
     name : str
     """

@@ -2,7 +2,7 @@
 
 :func:`lin_parker_stage` uses the parameter magnitudes of the Lin & Parker (1999) example system as commonly
 reproduced in the literature (masses, inertias/r^2, 24.6 deg pressure angle, 5e8 N/m meshes, 1e8 N/m bearings).
-They are recalled, not transcribed from the paper ([R] in physics.md's sense): they produce a well-conditioned
+They are recalled, not transcribed from the paper ([R] in the sense of docs/theory/derivations.md): they produce a well-conditioned
 system with Lin & Parker's modal structure, which is what the tests check; no published frequency is asserted.
 """
 

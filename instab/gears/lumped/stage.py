@@ -1,8 +1,8 @@
 """Single-stage lumped planetary model (Lin & Parker 1999; Cooley & Parker 2012 speed terms; Xiao et al. 2016).
 
-Coordinates in the frame rotating with the carrier (physics.md §1.2), labels ``sun.x sun.y sun.u carrier.x ...
+Coordinates in the frame rotating with the carrier (docs/theory/derivations.md §1.2), labels ``sun.x sun.y sun.u carrier.x ...
 ring.u planet1.zeta planet1.eta planet1.u ...`` (optionally prefixed ``stage1.`` in trains). Deflections are
-those of :mod:`instab.gears.geometry` (physics.md §1.3). Fidelities (:data:`~instab.gears.lumped.components.FIDELITIES`):
+those of :mod:`instab.gears.geometry` (docs/theory/derivations.md §1.3). Fidelities (:data:`~instab.gears.lumped.components.FIDELITIES`):
 
 * ``translational``: 3 DOF per body (Lin & Parker 1999).
 * ``planet-rotation`` (Xiao et al. 2016): planets keep only ``u``; their centres ride rigidly on the carrier,
@@ -143,7 +143,7 @@ def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.
     stage : Stage
     carrier_speed, ring_speed : float
         Absolute speeds Omega_c, Omega_r (rad/s, counter-clockwise positive). Omega_c sets the gyroscopic and
-        centripetal terms (physics.md §1.2); ``sign(Omega_c - Omega_r)`` the phasing direction.
+        centripetal terms (docs/theory/derivations.md §1.2); ``sign(Omega_c - Omega_r)`` the phasing direction.
     n_harmonics : int
         Number of mesh-stiffness harmonics K_L to build (needs waveforms and tooth numbers).
     rotation : {+1, -1}, optional

@@ -63,7 +63,7 @@ class ParametricCase:
 
     @property
     def mesh_frequency(self) -> float:
-        """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; physics.md §1.1)."""
+        """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; docs/theory/derivations.md §1.1)."""
         return self.z_ring * abs(self.omega_r - self.omega_c)
 
     def tongues(self, names=None, harmonics=None, window=None, fourier: MeshFourier | None = None,

@@ -25,7 +25,7 @@ from .cyclic_floquet import CyclicModalFloquet, cyclic_modal_floquet
 
 __all__ = ["DEFAULT_BAND", "band_modes", "case_chart", "case_chart_spec", "case_engine", "load_case", "load_chart_spec"]
 
-#: Default retained band, in units of sqrt(k_zeta/m_p) (physics.md §9: L = 2 with all harmonics needs ~6-8).
+#: Default retained band, in units of sqrt(k_zeta/m_p) (docs/theory/derivations.md §9: L = 2 with all harmonics needs ~6-8).
 DEFAULT_BAND = 6.0
 
 

@@ -1,7 +1,7 @@
 """Modes of a spinning cyclic planetary named as in the paper: phase index, category, zero-speed index.
 
 Wang & Parker 2021 number the modes by their ascending order at zero speed and follow each curve as the
-speed changes (Fig. 7; physics.md §9): at speed the ascending position differs. Here the zero-speed modes are
+speed changes (Fig. 7; docs/theory/derivations.md §9): at speed the ascending position differs. Here the zero-speed modes are
 made pure in phase index (degenerate d / N - d pairs rotated apart, :func:`instab.gears.cyclic.resolve_degenerate`)
 and followed by MAC (:func:`instab.modal.track_modes`) along a straight speed path to the target speeds (where
 numerically degenerate clusters, e.g. high ring modes, are made pure in d the same way). Within

@@ -1,12 +1,12 @@
 """Physically tied speed sweeps: the mesh frequency follows the speed while the gyroscopic terms change with it.
 
 At each operating speed (carrier ``omega_c``, ring ``omega_r``) the mean system is rebuilt (gyroscopic and
-centripetal terms, physics.md §1-2), its modes named as in the paper (:mod:`.identify`) and the Eq. (36) tongues
-recomputed; the operating mesh frequency is ``w_m = Z_r |omega_r - omega_c|`` (physics.md §1.1). A speed is
+centripetal terms, docs/theory/derivations.md §1-2), its modes named as in the paper (:mod:`.identify`) and the Eq. (36) tongues
+recomputed; the operating mesh frequency is ``w_m = Z_r |omega_r - omega_c|`` (docs/theory/derivations.md §1.1). A speed is
 unstable when ``w_m`` falls inside an existing tongue at the amplitude eps (default eps_0).
 
 Damping (optional, modal viscous ratio zeta, decay rates ``mu_k = zeta w_k``) shrinks each tongue: the amplitude
-equations of physics.md §5 with ``a_l' = -mu_l a_l + j w_l chi conj(a_k) e^{j sigma T1}`` (and l <-> k) are unstable
+equations of docs/theory/derivations.md §5 with ``a_l' = -mu_l a_l + j w_l chi conj(a_k) e^{j sigma T1}`` (and l <-> k) are unstable
 for ``(sigma/2)^2 < (mu_l + mu_k)^2 (G^2 - mu_l mu_k) / (4 mu_l mu_k)``, ``G = eps sqrt(w_l w_k) |D_lk|``
 (Nayfeh & Mook, Nonlinear Oscillations, §5.4 combination resonances); the undamped limit is Eq. (36), and the
 tongue closes below ``G^2 = mu_l mu_k``.

@@ -6,7 +6,7 @@ For each harmonic L = 1, 2 (windows around the paper's tongues of w29..w33, eps 
   excitation, every unstable point labelled by its tongue (many other mode pairs' tongues overlap the window);
   for L = 2 also with the 2nd harmonic alone;
 * **paper's view**: the Floquet chart of a reduced model of the paper's five modes only (stated as such), with
-  the L-th harmonic alone for L = 2 (the paper's comparison; physics.md §9) and the Eq. (36) curves of the five
+  the L-th harmonic alone for L = 2 (the paper's comparison; docs/theory/derivations.md §9) and the Eq. (36) curves of the five
   modes overlaid.
 
 Outputs in ``out``: ``fig{8,9}.png``, ``tongues.csv`` (:data:`.closed_form.CSV_COLUMNS`, frequencies in units of
