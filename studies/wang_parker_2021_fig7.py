@@ -29,10 +29,10 @@ def main(argv=None) -> int:
     import numpy as np
 
     from instab import modes, track_modes
-    from instab.gears.cyclic import phase_indices
+    from instab.gears.cyclic import category_of, phase_indices
     from instab.gears.elastic.modelfile import load_builtin
     from instab.gears.parametric.cases import PAPER_MODES
-    from instab.gears.parametric.identify import category_of, named_modes
+    from instab.gears.parametric.identify import named_modes
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

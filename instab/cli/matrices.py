@@ -24,8 +24,8 @@ def _elastic(data: dict, path, output):
         from instab.gears.parametric.chart import load_case
 
         case = load_case(data, path)
-        out = case.model.export_matrices(output, case.omega_c, case.omega_r, case.system.harmonics)
-        return case.model.name, case.system, f"ring speed {case.omega_r:g} rad/s, carrier {case.omega_c:g} rad/s", out
+        out = case.model.export_matrices(output, case.carrier_speed, case.ring_speed, case.system.harmonics)
+        return case.model.name, case.system, f"ring speed {case.ring_speed:g} rad/s, carrier {case.carrier_speed:g} rad/s", out
     model = read_model_dict(data)
     return model.name, model.system(), "at rest", model.export_matrices(output)
 

@@ -51,7 +51,9 @@ def register(subparsers) -> None:
 
 
 def _category(d: int, n: int) -> str:
-    return "rot" if d == 0 else "trans" if d in (1, n - 1) else "planet"
+    from instab.gears.cyclic import category_of
+
+    return {"rotational": "rot", "translational": "trans", "planet": "planet"}[category_of(d, n)]
 
 
 def _load_case(name: str):

@@ -19,15 +19,24 @@ phase-index pattern.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..modal import Modes
 from ..modal import modes as compute_modes
-from .cyclic import phase_indices, resolve_degenerate
+from .cyclic import (
+    CLUSTER_RTOL,
+    category_of,
+    frequency_clusters,
+    label_symmetry_operator,
+    phase_indices,
+    pure_cluster,
+    resolve_degenerate,
+    symmetry_defect,
+)
 
-__all__ = ["Classification", "ModeInfo", "classify", "clusters"]
+__all__ = ["Classification", "ModeInfo", "classify", "label_symmetry"]
 
 _CENTRAL = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?(?:sun|carrier|ring)\.(?P<c>x|y|u)$")
 _PLANET = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?planet\d+\.")
@@ -72,10 +81,10 @@ class Classification:
         return np.array([r.index for r in self.rows if r.category == category and (stage is None or r.stage == stage)],
                         dtype=int)
 
-    def distinct(self, category: str, stage: str | None = None, rtol: float = 1e-7):
+    def distinct(self, category: str, stage: str | None = None, rtol: float = CLUSTER_RTOL):
         """(frequencies rad/s, multiplicities) of the distinct frequencies of one category."""
         om = np.array([r.omega for r in self.rows if r.category == category and (stage is None or r.stage == stage)])
-        groups = clusters(om, rtol)
+        groups = frequency_clusters(om, rtol)
         return np.array([om[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
 
     def table(self) -> str:
@@ -87,19 +96,6 @@ class Classification:
             out.append(f"{r.index:>4} {r.freq_hz:>12.6g} {r.omega:>14.8g} {r.category:<14} {d:>3} {r.stage or '-':<8} "
                        f"{r.multiplicity:>4} {r.translation_share:>8.1e} {r.rotation_share:>8.1e} {r.defect:>8.1e}")
         return "\n".join(out)
-
-
-def clusters(omega: np.ndarray, rtol: float = 1e-7) -> list:
-    """Index groups of (numerically) equal consecutive frequencies of a sorted array."""
-    groups, i = [], 0
-    omega = np.asarray(omega)
-    while i < omega.size:
-        j = i + 1
-        while j < omega.size and abs(omega[j] - omega[i]) <= rtol * max(abs(omega[i]), 1.0):
-            j += 1
-        groups.append(list(range(i, j)))
-        i = j
-    return groups
 
 
 def _shares(system, U: np.ndarray):
@@ -123,44 +119,19 @@ def _shares(system, U: np.ndarray):
 def label_symmetry(system, tol: float = 1e-10):
     """``(R, N)`` read from a single stage's DOF labels, or None.
 
-    Works for the labels of :func:`instab.gears.lumped.stage_model` at any fidelity and with fixed coordinates
-    (the independent DOFs are coordinates themselves): planets ``planet1..N`` shift cyclically, central
-    ``x, y`` pairs rotate by ``-2 pi / N``, rotations stay. Returned only when it is a symmetry of M, G and K0
+    Works for the labels of :func:`instab.gears.lumped.stage.stage_model` at any fidelity and with fixed
+    coordinates (the independent DOFs are coordinates themselves): R of
+    :func:`~instab.gears.cyclic.label_symmetry_operator`, returned only when it is a symmetry of M, G and K0
     (relative defect below ``tol``): unequally spaced planets or a multi-stage train give None.
     """
-    from .cyclic import symmetry_defect
-
-    labels = list(system.labels)
-    idx = {lab: i for i, lab in enumerate(labels)}
-    planets = sorted({int(m.group(1)) for lab in labels if (m := re.match(r"^planet(\d+)\.", lab))})
-    if len(planets) < 2 or planets != list(range(1, len(planets) + 1)):
+    found = label_symmetry_operator(system.labels)
+    if found is None or symmetry_defect(system, found[0]) >= tol:
         return None
-    if any(not (_CENTRAL.match(lab) and _CENTRAL.match(lab).group("stage") is None) and not re.match(r"^planet\d+\.", lab)
-           for lab in labels):
-        return None
-    N = len(planets)
-    R = np.eye(len(labels))
-    c, s_ = np.cos(-2 * np.pi / N), np.sin(-2 * np.pi / N)
-    for body in ("sun", "carrier", "ring"):
-        ix, iy = idx.get(f"{body}.x"), idx.get(f"{body}.y")
-        if (ix is None) != (iy is None):
-            return None
-        if ix is not None:
-            R[np.ix_([ix, iy], [ix, iy])] = [[c, -s_], [s_, c]]
-    for lab in labels:
-        m = re.match(r"^planet(\d+)\.(\w+)$", lab)
-        if m:
-            target = f"planet{int(m.group(1)) % N + 1}.{m.group(2)}"
-            if target not in idx:
-                return None
-            i = idx[lab]
-            R[i, :] = 0.0
-            R[i, idx[target]] = 1.0
-    return (R, N) if symmetry_defect(system, R) < tol else None
+    return found
 
 
 def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_planets: int | None = None,
-             rtol: float = 1e-7, tol: float = 1e-8, auto_symmetry: bool = True) -> Classification:
+             rtol: float = CLUSTER_RTOL, tol: float = 1e-8, auto_symmetry: bool = True) -> Classification:
     """Classify the modes of a lumped gear system.
 
     Parameters
@@ -193,7 +164,7 @@ def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_
         d, defect = phase_indices(md.shapes, R, n_planets)
     ts, rs, ps = _shares(system, md.shapes)
     mult = np.zeros(md.n_modes, int)
-    for g in clusters(md.omega, rtol):
+    for g in frequency_clusters(md.omega, rtol):
         mult[g] = len(g)
     rows = []
     for i in range(md.n_modes):
@@ -202,7 +173,7 @@ def classify(system, modes: Modes | None = None, R: np.ndarray | None = None, n_
             cat = "rigid"
         elif d is not None:
             di = int(d[i])
-            cat = "rotational" if di == 0 else "translational" if di in (1 % n_planets, n_planets - 1) else "planet"
+            cat = category_of(di, n_planets)
             if cat == "translational" and ts[i] < tol:  # no central translation (torsional model): planet mode
                 cat = "planet"
         elif ts[i] < tol and rs[i] < tol:
@@ -244,23 +215,15 @@ def _planet_shift(labels, stage: str):
 def _stage_planet_phase_indices(system, md: Modes, rows: list, rtol: float):
     """Phase indices of planet modes in trains: within each stage's degenerate cluster, rotate into eigenvectors
     of that stage's planet shift (central members are still, so the shift maps the cluster to itself)."""
-    from dataclasses import replace
-
-    import scipy.linalg as sla
-
     shapes = md.shapes.copy()
     groups: dict = {}
-    for g in clusters(md.omega, rtol):
+    for g in frequency_clusters(md.omega, rtol):
         for i in g:
             if rows[i].category == "planet" and rows[i].stage is not None:
                 groups.setdefault((g[0], rows[i].stage), []).append(i)
     for (_, stage), cols in groups.items():
         S, N = _planet_shift(system.labels, stage)
-        U = shapes[:, cols]
-        W = md.omega[cols[0]] ** 2 * system.M + system.K0
-        T, V = sla.schur(U.conj().T @ W @ S @ U, output="complex")
-        order = np.argsort(np.mod(np.angle(np.diag(T)), 2 * np.pi), kind="stable")
-        shapes[:, cols] = U @ V[:, order]
+        shapes[:, cols] = pure_cluster(system, shapes[:, cols], md.omega[cols[0]], S)
         d, defect = phase_indices(shapes[:, cols], S, N)
         for i, di, de in zip(cols, d, defect):
             rows[i] = replace(rows[i], phase_index=int(di), defect=float(de))

@@ -18,13 +18,103 @@ one per d (:func:`phase_index_blocks`).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg as sla
 
 from ..modal import Modes
 
-__all__ = ["PhaseBlock", "phase_index_blocks", "phase_indices", "resolve_degenerate", "symmetry_defect"]
+__all__ = ["CLUSTER_RTOL", "PhaseBlock", "category_of", "frequency_clusters", "label_symmetry_operator",
+           "phase_index_blocks", "phase_indices", "pure_cluster", "resolve_degenerate", "symmetry_defect"]
+
+#: Relative frequency difference below which modes count as one degenerate cluster (``|w_j - w_i| <=
+#: CLUSTER_RTOL * max(|w_i|, 1)``). Symmetry-degenerate frequencies agree to round-off (1e-12 and below), split
+#: pairs of a spinning system differ by far more than this.
+CLUSTER_RTOL = 1e-7
+
+_CENTRAL = re.compile(r"^(sun|carrier|ring)\.(x|y|u)$")
+_PLANET = re.compile(r"^planet(\d+)\.(\w+)$")
+
+
+def category_of(d: int, n_planets: int) -> str:
+    """Mode category of phase index d (Wang & Parker 2021 Table 4; Lin & Parker 1999).
+
+    ``"rotational"`` for d = 0, ``"translational"`` for d = 1 or N - 1, ``"planet"`` otherwise (for N = 2 the
+    index d = 1 is translational).
+
+    Examples
+    --------
+    >>> [category_of(d, 5) for d in range(5)]
+    ['rotational', 'translational', 'planet', 'planet', 'translational']
+    """
+    n = int(n_planets)
+    d = int(d) % n
+    if d == 0:
+        return "rotational"
+    if d in (1 % n, (n - 1) % n):
+        return "translational"
+    return "planet"
+
+
+def frequency_clusters(omega, rtol: float = CLUSTER_RTOL) -> list:
+    """Index groups of consecutive (numerically) equal frequencies of an ascending array.
+
+    A group starts at its lowest member ``w_i`` and holds every following ``w_j`` with
+    ``|w_j - w_i| <= rtol * max(|w_i|, 1)``.
+
+    Examples
+    --------
+    >>> frequency_clusters([1.0, 2.0, 2.0, 3.0])
+    [[0], [1, 2], [3]]
+    """
+    omega = np.asarray(omega)
+    groups, i = [], 0
+    while i < omega.size:
+        j = i + 1
+        while j < omega.size and abs(omega[j] - omega[i]) <= rtol * max(abs(omega[i]), 1.0):
+            j += 1
+        groups.append(list(range(i, j)))
+        i = j
+    return groups
+
+
+def label_symmetry_operator(labels):
+    """``(R, N)``: the cyclic symmetry operator read from single-stage DOF labels, or None when they allow none.
+
+    The labels are ``sun|carrier|ring.x|y|u`` and ``planetN.<coord>`` for N = 1..n (no other label): planet
+    rows shift cyclically, ``(R q)_planet n = q_planet (n+1 mod N)``, central ``(x, y)`` pairs rotate by
+    ``-2 pi / N``, rotations stay (module docstring). None when fewer than two planets, a gap in their
+    numbering, an ``x`` without its ``y``, or a planet coordinate missing on the next planet. Whether R is a
+    symmetry of a system is a separate question (:func:`symmetry_defect`).
+    """
+    labels = list(labels)
+    idx = {lab: i for i, lab in enumerate(labels)}
+    planets = sorted({int(m.group(1)) for lab in labels if (m := _PLANET.match(lab))})
+    if len(planets) < 2 or planets != list(range(1, len(planets) + 1)):
+        return None
+    if any(not _CENTRAL.match(lab) and not _PLANET.match(lab) for lab in labels):
+        return None
+    N = len(planets)
+    R = np.eye(len(labels))
+    c, s = np.cos(-2 * np.pi / N), np.sin(-2 * np.pi / N)
+    for body in ("sun", "carrier", "ring"):
+        ix, iy = idx.get(f"{body}.x"), idx.get(f"{body}.y")
+        if (ix is None) != (iy is None):
+            return None
+        if ix is not None:
+            R[np.ix_([ix, iy], [ix, iy])] = [[c, -s], [s, c]]
+    for lab in labels:
+        m = _PLANET.match(lab)
+        if m:
+            target = f"planet{int(m.group(1)) % N + 1}.{m.group(2)}"
+            if target not in idx:
+                return None
+            i = idx[lab]
+            R[i, :] = 0.0
+            R[i, idx[target]] = 1.0
+    return R, N
 
 
 def symmetry_defect(system, R: np.ndarray) -> float:
@@ -52,7 +142,7 @@ def phase_indices(U: np.ndarray, R: np.ndarray, n_planets: int):
     return d, defect
 
 
-def resolve_degenerate(system, md: Modes, R: np.ndarray, n_planets: int, rtol: float = 1e-8) -> Modes:
+def resolve_degenerate(system, md: Modes, R: np.ndarray, n_planets: int, rtol: float = CLUSTER_RTOL) -> Modes:
     """Rotate each cluster of (numerically) equal frequencies into pure phase-index modes.
 
     Within a cluster of frequency w the modes are orthonormal in ``W = w^2 M + K0`` (that is
@@ -61,23 +151,23 @@ def resolve_degenerate(system, md: Modes, R: np.ndarray, n_planets: int, rtol: f
     unitary V, so ``U V`` are pure-d modes that stay A-orthonormal. Needed at zero speed, where the d and
     N - d families are degenerate.
     """
-    import scipy.linalg as sla
-
     om = md.omega
     shapes = md.shapes.copy()
-    i = 0
-    while i < om.size:
-        j = i + 1
-        while j < om.size and abs(om[j] - om[i]) <= rtol * max(abs(om[i]), 1.0):
-            j += 1
-        if j - i > 1:
-            Uc = shapes[:, i:j]
-            W = om[i] ** 2 * system.M + system.K0 if om[i] > 0 else system.M
-            T, V = sla.schur(Uc.conj().T @ W @ R @ Uc, output="complex")
-            order = np.argsort(np.mod(np.angle(np.diag(T)), 2 * np.pi), kind="stable")
-            shapes[:, i:j] = Uc @ V[:, order]
-        i = j
+    for group in frequency_clusters(om, rtol):
+        if len(group) > 1:
+            shapes[:, group] = pure_cluster(system, shapes[:, group], om[group[0]], R)
     return Modes(md.omega, shapes, md.krein, md.growth, md.rigid, md.residual, md.method, md.labels)
+
+
+def pure_cluster(system, U: np.ndarray, omega: float, R: np.ndarray) -> np.ndarray:
+    """The modes ``U`` of one degenerate cluster at frequency ``omega`` rotated into eigenvectors of R.
+
+    See :func:`resolve_degenerate`; the columns come out ordered by the angle of their R eigenvalue in [0, 2 pi).
+    """
+    W = omega ** 2 * system.M + system.K0 if omega > 0 else system.M
+    T, V = sla.schur(U.conj().T @ W @ R @ U, output="complex")
+    order = np.argsort(np.mod(np.angle(np.diag(T)), 2 * np.pi), kind="stable")
+    return U @ V[:, order]
 
 
 @dataclass(frozen=True, eq=False)

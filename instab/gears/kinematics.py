@@ -2,7 +2,7 @@
 
 Willis relation, absolute speeds (rad/s, counter-clockwise positive): ``Z_s (Omega_s - Omega_c) =
 -Z_r (Omega_r - Omega_c)``. Mesh frequency ``omega_m = Z_r |Omega_r - Omega_c| = Z_s |Omega_s - Omega_c|``.
-Unit conversions live here too (rpm at the edges only; DESIGN.md §2).
+Unit conversions live here too (rpm at the edges only; docs/conventions.md).
 """
 
 from __future__ import annotations
@@ -13,7 +13,21 @@ import numpy as np
 
 from ..errors import ModelError
 
-__all__ = ["StageSpeeds", "rad_s_to_rpm", "rpm_to_rad_s", "stage_speeds"]
+__all__ = ["StageSpeeds", "rad_s_to_rpm", "rotation_sign", "rpm_to_rad_s", "stage_speeds"]
+
+
+def rotation_sign(carrier_speed: float, ring_speed: float) -> int:
+    """Direction of the carrier relative to the ring, which picks the mesh-phase formula.
+
+    +1 when ``Omega_c >= Omega_r`` (Wang & Parker 2021 Eq. 25; a stage at rest uses this convention too),
+    -1 when ``Omega_c < Omega_r`` (Eq. 26). Speeds in rad/s, counter-clockwise positive.
+
+    Examples
+    --------
+    >>> rotation_sign(0.0, -10.0), rotation_sign(0.0, 10.0), rotation_sign(0.0, 0.0)
+    (1, -1, 1)
+    """
+    return 1 if carrier_speed >= ring_speed else -1
 
 
 def rpm_to_rad_s(speed_rpm):
@@ -40,8 +54,8 @@ class StageSpeeds:
 
     @property
     def rotation(self) -> int:
-        """+1 when Omega_c > Omega_r (Wang & Parker 2021 Eq. 25), -1 otherwise (Eq. 26)."""
-        return 1 if self.carrier >= self.ring else -1
+        """:func:`rotation_sign` of the carrier and ring speeds."""
+        return rotation_sign(self.carrier, self.ring)
 
     @property
     def ratio(self) -> float:

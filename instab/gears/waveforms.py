@@ -27,6 +27,7 @@ __all__ = [
     "RectangularWave",
     "TrapezoidalWave",
     "mesh_harmonic_matrices",
+    "phase_factors",
     "rectangular_coefficients",
     "trapezoidal_coefficients",
 ]
@@ -148,6 +149,13 @@ class FourierWave:
         return 2 * np.real(np.sum(np.asarray(self.values) * np.exp(2j * np.pi * L * (t - phase)), axis=-1))
 
 
+def phase_factors(phases, n_harmonics: int) -> np.ndarray:
+    """``e^{-j 2 pi L gamma_n}`` for L = 1..H, shape (H, N): the factor a mesh lagging by gamma_n mesh periods
+    puts on harmonic L (Wang & Parker 2021 Eq. 27)."""
+    L = np.arange(1, n_harmonics + 1)[:, None]
+    return np.exp(-2j * np.pi * L * np.asarray(phases, dtype=float)[None, :])
+
+
 def mesh_harmonic_matrices(vectors, mean_stiffness: float, coefficients, phases, n_harmonics: int) -> np.ndarray:
     """``K_L = kbar * sum_n c_L e^{-j 2 pi L gamma_n} b_n b_n^T`` per unit eps, L = 1..H (Wang & Parker 2021 Eq. 27).
 
@@ -170,6 +178,4 @@ def mesh_harmonic_matrices(vectors, mean_stiffness: float, coefficients, phases,
     """
     B = np.asarray(vectors, float)
     c = np.asarray(coefficients, complex)[:n_harmonics]
-    L = np.arange(1, n_harmonics + 1)
-    ph = np.exp(-2j * np.pi * np.outer(L, np.asarray(phases, float)))  # (H, N)
-    return mean_stiffness * np.einsum("l,ln,ni,nj->lij", c, ph, B, B)
+    return mean_stiffness * np.einsum("l,ln,ni,nj->lij", c, phase_factors(phases, n_harmonics), B, B)

@@ -124,7 +124,7 @@ def test_relative_ring_inertia_separates_rigid_and_elastic_kinetic_energy():
     z[lab["ring.a2.u"]], z[lab["ring.b2.v"]], z[lab["ring.b2.beta"]] = 1.0, 0.3, 2.0
     assert z @ M @ z == pytest.approx(z @ absolute @ z, rel=1e-12)
     with pytest.raises(ModelError, match="zero-speed"):
-        table1.system(omega_r=1.0)
+        table1.system(ring_speed=1.0)
     with pytest.raises(ModelError, match="ring_body_tie='eq7'"):
         ModelOptions(ring_inertia="relative")
     with pytest.raises(ModelError, match="ring_inertia"):

@@ -33,7 +33,7 @@ class StandIn:
     n_planets: int
 
 
-def lumped_standin(n_planets: int = 5, omega_c: float = 300.0) -> StandIn:
+def lumped_standin(n_planets: int = 5, carrier_speed: float = 300.0) -> StandIn:
     """Mean system, mesh rows B_s, B_r (N, n) and symmetry operator R (planet n+1 -> n)."""
     N = n_planets
     n = 9 + 3 * N
@@ -56,9 +56,9 @@ def lumped_standin(n_planets: int = 5, omega_c: float = 300.0) -> StandIn:
     G = np.zeros((n, n))
     for body in range(n // 3):
         m = mass[3 * body]
-        G[3 * body, 3 * body + 1], G[3 * body + 1, 3 * body] = -2 * m * omega_c, 2 * m * omega_c
-        K[3 * body, 3 * body] -= m * omega_c**2
-        K[3 * body + 1, 3 * body + 1] -= m * omega_c**2
+        G[3 * body, 3 * body + 1], G[3 * body + 1, 3 * body] = -2 * m * carrier_speed, 2 * m * carrier_speed
+        K[3 * body, 3 * body] -= m * carrier_speed**2
+        K[3 * body + 1, 3 * body + 1] -= m * carrier_speed**2
     R = np.zeros((n, n))
     c, s = np.cos(2 * np.pi / N), np.sin(2 * np.pi / N)
     rot = np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]])  # central translations rotated by -2pi/N
@@ -67,17 +67,16 @@ def lumped_standin(n_planets: int = 5, omega_c: float = 300.0) -> StandIn:
     for i in range(N):
         j = (i + 1) % N
         R[p0 + 3 * i:p0 + 3 * i + 3, p0 + 3 * j:p0 + 3 * j + 3] = np.eye(3)
-    sysm = PeriodicSystem(M=np.diag(mass), K0=K, G=G, name=f"rigid-ring stand-in N={N}, Omega_c={omega_c:g}")
+    sysm = PeriodicSystem(M=np.diag(mass), K0=K, G=G, name=f"rigid-ring stand-in N={N}, Omega_c={carrier_speed:g}")
     return StandIn(sysm, B_s, B_r, R, N)
 
 
 def classified_modes(st: StandIn):
     """Modes (degenerate pairs resolved into pure phase indices), phase indices d and categories."""
     from instab import modes
-    from instab.gears.cyclic import phase_indices, resolve_degenerate
+    from instab.gears.cyclic import category_of, phase_indices, resolve_degenerate
 
     md = resolve_degenerate(st.system, modes(st.system), st.R, st.n_planets)
     d, defect = phase_indices(md.shapes, st.R, st.n_planets)
-    N = st.n_planets
-    cat = ["rotational" if x == 0 else "translational" if x in (1, N - 1) else "planet" for x in d]
+    cat = [category_of(x, st.n_planets) for x in d]
     return md, d, cat, defect

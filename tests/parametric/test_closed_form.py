@@ -16,8 +16,8 @@ from instab.gears.parametric.harmonics import wang_parker_2021_table7, with_mesh
 CASES = {"I": (30, 100), "II": (29, 101)}
 
 
-def _table(case, omega_c=300.0, rotation=1, fourier=None):
-    st = lumped_standin(5, omega_c)
+def _table(case, carrier_speed=300.0, rotation=1, fourier=None):
+    st = lumped_standin(5, carrier_speed)
     md, d, cat, defect = classified_modes(st)
     assert np.max(defect) < 1e-10
     f = wang_parker_2021_table7() if fourier is None else fourier
@@ -71,8 +71,8 @@ def test_reversed_rotation_same_chart_with_d_to_N_minus_d():
     waveform k(-t) (what the same gear produces run backwards) the widths are identical too."""
     for case in CASES:
         *_, fwd, f = _table(case)
-        *_, rev, _ = _table(case, omega_c=-300.0, rotation=-1, fourier=f.time_reversed())
-        *_, rev_same, _ = _table(case, omega_c=-300.0, rotation=-1)
+        *_, rev, _ = _table(case, carrier_speed=-300.0, rotation=-1, fourier=f.time_reversed())
+        *_, rev_same, _ = _table(case, carrier_speed=-300.0, rotation=-1)
         # degenerate stand-in planet modes (d = 2, 3) tie in frequency: order by the mapped phase indices too
         a = sorted(fwd, key=lambda t: (t.harmonic, round(t.center, 6), sorted({(5 - t.d_l) % 5, (5 - t.d_k) % 5})))
         b, c = (sorted(x, key=lambda t: (t.harmonic, round(t.center, 6), sorted({t.d_l, t.d_k})))

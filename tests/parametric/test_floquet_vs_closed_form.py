@@ -1,8 +1,8 @@
 """Eq. (36) against Floquet boundaries of the elastic-ring model (Wang & Parker 2021 Figs. 8-9; docs/theory/derivations.md §9).
 
 Sources of truth: the multiple-scales error is O(eps^2), so the boundary deviation must fall by 4 when eps
-halves (measured order); the phase-index rule (Eq. 43) for where no tongue may appear; the band check of
-DESIGN.md §3 (widening the retained band must not move the boundaries). Floquet multipliers come from the
+halves (measured order); the phase-index rule (Eq. 43) for where no tongue may appear; the band check
+(widening the retained band must not move the boundaries). Floquet multipliers come from the
 phase-index-split modal engine, itself checked against the core monodromy (test_cyclic_floquet.py).
 """
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...modal import Modes, modes
-from ..cyclic import phase_indices, resolve_degenerate
+from ..cyclic import CLUSTER_RTOL, category_of, frequency_clusters, phase_indices, resolve_degenerate
 
 __all__ = ["ModeClasses", "classify", "multiplicities", "pure_modes", "ring_spectrum", "wave_content"]
 
@@ -54,9 +54,9 @@ class ModeClasses:
         return [f"{short[c]}{d}" for c, d in zip(self.category, self.phase_index)]
 
 
-def pure_modes(model, omega_c: float = 0.0, omega_r: float = 0.0, rtol: float = 1e-7) -> Modes:
-    """Modes of ``model.system(omega_c, omega_r)`` (Hermitian route) with degenerate clusters rotated to pure d."""
-    system = model.system(omega_c, omega_r)
+def pure_modes(model, carrier_speed: float = 0.0, ring_speed: float = 0.0, rtol: float = CLUSTER_RTOL) -> Modes:
+    """Modes of ``model.system(carrier_speed, ring_speed)`` (Hermitian route) with degenerate clusters rotated to pure d."""
+    system = model.system(carrier_speed, ring_speed)
     md = modes(system)
     if model.planets.equally_spaced:
         md = resolve_degenerate(system, md, model.symmetry_operator(), model.n_planets, rtol=rtol)
@@ -76,16 +76,11 @@ def classify(model, md: Modes, ring_tol: float = 1e-7) -> ModeClasses:
     cat = np.empty(d.size, dtype=object)
     forbidden = np.zeros(d.size)
     for k, dk in enumerate(d):
-        if dk == 0 or (N % 2 == 0 and dk == N // 2 and N > 2):
-            pure_ring = disc[k] < ring_tol
-            cat[k] = "ring" if pure_ring else ("rotational" if dk == 0 else "planet")
-            forbidden[k] = trans[k] if dk == 0 else trans[k] + rot[k]
-        elif dk in (1, N - 1):
-            cat[k] = "translational"
-            forbidden[k] = rot[k]
-        else:
-            cat[k] = "planet"
-            forbidden[k] = trans[k] + rot[k]
+        cat[k] = category_of(dk, N)
+        forbidden[k] = {"rotational": trans[k], "translational": rot[k], "planet": trans[k] + rot[k]}[cat[k]]
+        ring_type = dk == 0 or (N % 2 == 0 and dk == N // 2 and N > 2)  # purely ring modes: type 0 or N/2
+        if ring_type and disc[k] < ring_tol:
+            cat[k] = "ring"
     return ModeClasses(cat.astype(str), d, np.maximum(pdef, forbidden), disc)
 
 
@@ -119,14 +114,10 @@ def wave_content(model, shapes: np.ndarray, field: str = "u"):
     return np.stack([p[l > 0].sum(axis=0), p[l < 0].sum(axis=0), p[l == 0].sum(axis=0)]) / tot
 
 
-def multiplicities(omega: np.ndarray, rtol: float = 1e-6) -> np.ndarray:
-    """Size of the cluster of (numerically) equal frequencies each mode belongs to."""
-    out = np.ones(omega.size, dtype=int)
-    i = 0
-    while i < omega.size:
-        j = i + 1
-        while j < omega.size and abs(omega[j] - omega[i]) <= rtol * max(abs(omega[i]), 1.0):
-            j += 1
-        out[i:j] = j - i
-        i = j
+def multiplicities(omega: np.ndarray, rtol: float = CLUSTER_RTOL) -> np.ndarray:
+    """Size of the cluster of (numerically) equal frequencies (:func:`~instab.gears.cyclic.frequency_clusters`)
+    each mode belongs to."""
+    out = np.ones(np.size(omega), dtype=int)
+    for group in frequency_clusters(omega, rtol):
+        out[group] = len(group)
     return out

@@ -30,8 +30,8 @@ class ConvergenceTable:
 
     truncation: np.ndarray
     omega: np.ndarray
-    omega_c: float
-    omega_r: float
+    carrier_speed: float
+    ring_speed: float
 
     @property
     def relative_change(self) -> np.ndarray:
@@ -57,14 +57,14 @@ class ConvergenceTable:
 
 
 def truncation_convergence(model, truncations=(6, 10, 15, 20, 30, 40, 60), n_modes: int = 20,
-                           omega_c: float = 0.0, omega_r: float = 0.0) -> ConvergenceTable:
+                           carrier_speed: float = 0.0, ring_speed: float = 0.0) -> ConvergenceTable:
     """Lowest ``n_modes`` frequencies of ``model`` at each uniform truncation (speeds in rad/s)."""
     truncations = np.array(sorted({int(n) for n in truncations}))
     out = []
     for n in truncations:
-        md = modes(model.with_(truncation=int(n)).system(omega_c, omega_r))
+        md = modes(model.with_(truncation=int(n)).system(carrier_speed, ring_speed))
         w = md.omega[~md.rigid]
         if w.size < n_modes:
             raise ValueError(f"truncation {n} gives only {w.size} elastic modes; n_modes={n_modes} requested")
         out.append(w[:n_modes])
-    return ConvergenceTable(truncations, np.array(out), float(omega_c), float(omega_r))
+    return ConvergenceTable(truncations, np.array(out), float(carrier_speed), float(ring_speed))

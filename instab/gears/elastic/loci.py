@@ -55,8 +55,8 @@ class Loci:
         return int(np.argmin(np.abs(self.speed - speed)))
 
 
-def _by_class(model, omega_c, omega_r):
-    md = pure_modes(model, omega_c, omega_r)
+def _by_class(model, carrier_speed, ring_speed):
+    md = pure_modes(model, carrier_speed, ring_speed)
     cls = classify(model, md)
     w = model.omega_dimless(md.omega)
     groups = {}
@@ -65,14 +65,14 @@ def _by_class(model, omega_c, omega_r):
     return w, cls, groups, md
 
 
-def _paper_keys(model, omega_c, omega_r, n_curves):
+def _paper_keys(model, carrier_speed, ring_speed, n_curves):
     """(d, rank within d) of the lowest ``n_curves`` modes at the given speeds, in ascending order."""
-    w0, _, groups0, _ = _by_class(model, omega_c, omega_r)
+    w0, _, groups0, _ = _by_class(model, carrier_speed, ring_speed)
     rank = {i: (d, k) for d, idx in groups0.items() for k, i in enumerate(idx)}
     return [rank[i] for i in np.argsort(w0, kind="stable")[:n_curves]]
 
 
-def curve_modes(model, mode_index, omega_c_dimless: float = 0.0, omega_r_dimless: float = 0.0,
+def curve_modes(model, mode_index, carrier_speed_dimless: float = 0.0, ring_speed_dimless: float = 0.0,
                 delta: float = 1e-4, swept: str = "ring"):
     """Modes (and their classes) of the curves with the given 1-based paper indices at the given speeds.
 
@@ -80,9 +80,9 @@ def curve_modes(model, mode_index, omega_c_dimless: float = 0.0, omega_r_dimless
     ``(Modes, ModeClasses)`` restricted to the requested curves, in the requested order.
     """
     mode_index = np.atleast_1d(mode_index)
-    start = (omega_c_dimless, -delta) if swept == "ring" else (-delta, omega_r_dimless)
+    start = (carrier_speed_dimless, -delta) if swept == "ring" else (-delta, ring_speed_dimless)
     keys = _paper_keys(model, model.speed_rad_s(start[0]), model.speed_rad_s(start[1]), int(mode_index.max()))
-    _, _, groups, md = _by_class(model, model.speed_rad_s(omega_c_dimless), model.speed_rad_s(omega_r_dimless))
+    _, _, groups, md = _by_class(model, model.speed_rad_s(carrier_speed_dimless), model.speed_rad_s(ring_speed_dimless))
     idx = [groups[keys[i - 1][0]][keys[i - 1][1]] for i in mode_index]
     sub = classify(model, md.subset(idx))
     return md.subset(idx), sub

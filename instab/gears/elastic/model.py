@@ -222,7 +222,7 @@ class ElasticPlanetary:
 
     # -- matrices ---------------------------------------------------------------------------------------------
 
-    def _kinetic_terms(self, omega_c: float, omega_r: float):
+    def _kinetic_terms(self, carrier_speed: float, ring_speed: float):
         n = self.n_full
         terms = []
         bodies = [("sun", self.sun.mass, self.sun.inertia_r2), ("carrier", self.carrier.mass, self.carrier.inertia_r2),
@@ -232,12 +232,12 @@ class ElasticPlanetary:
             i = self.body_index(body)
             P = np.zeros((2, n))
             P[:, i:i + 2] = np.eye(2)
-            terms.append((P, omega_c * _J @ P, mass * np.eye(2)))  # docs/theory/derivations.md §1.2: T = m/2 |q' + Omega_c J q|^2
+            terms.append((P, carrier_speed * _J @ P, mass * np.eye(2)))  # docs/theory/derivations.md §1.2: T = m/2 |q' + Omega_c J q|^2
             Pu = self._unit(i + 2)[None, :]
             terms.append((Pu, 0 * Pu, np.array([[inertia]])))  # in-plane rotations: no speed terms
         f, R = self.fourier, self.ring.radius
         rigid = self._body_fields() if self.options.ring_inertia == "relative" else (0.0, 0.0, 0.0)
-        for (P, A, rho), B in zip(f.velocity_operators(omega_r, omega_r - omega_c), rigid):
+        for (P, A, rho), B in zip(f.velocity_operators(ring_speed, ring_speed - carrier_speed), rigid):
             terms.append((P - B, A, R * rho * f.W))  # "relative": velocity relative to the body's rigid motion
         return terms
 
@@ -284,25 +284,25 @@ class ElasticPlanetary:
         Ev = f.Sv + fd.attachment_offset * f.Sb - body_v
         return f.quadratic(Eu, fd.k_u) + f.quadratic(Ev, fd.k_v)
 
-    def system(self, omega_c: float = 0.0, omega_r: float = 0.0, harmonics=()) -> PeriodicSystem:
-        """Mean system at carrier speed ``omega_c`` and ring speed ``omega_r`` (rad/s, absolute, CCW positive).
+    def system(self, carrier_speed: float = 0.0, ring_speed: float = 0.0, harmonics=()) -> PeriodicSystem:
+        """Mean system at carrier speed ``carrier_speed`` and ring speed ``ring_speed`` (rad/s, absolute, CCW positive).
 
         ``harmonics`` (optional) are the ``K_L`` per unit eps in the system's coordinates, e.g. from
         :meth:`mesh_stiffness` with the L-th mesh Fourier coefficients.
         """
-        for name, val in (("omega_c", omega_c), ("omega_r", omega_r)):
+        for name, val in (("carrier_speed", carrier_speed), ("ring_speed", ring_speed)):
             if not np.isfinite(val):
                 raise ModelError(f"{name} must be finite; got {val!r}")
-        if self.options.ring_inertia == "relative" and (omega_c or omega_r):
+        if self.options.ring_inertia == "relative" and (carrier_speed or ring_speed):
             raise ModelError(f"ring_inertia='relative' is the zero-speed FE/CM comparison (paper Sec. 2.2); got "
-                             f"omega_c={omega_c!r}, omega_r={omega_r!r} rad/s")
-        M, G, Kc = kinetic_matrices(self._kinetic_terms(omega_c, omega_r), self.n_full)
+                             f"carrier_speed={carrier_speed!r}, ring_speed={ring_speed!r} rad/s")
+        M, G, Kc = kinetic_matrices(self._kinetic_terms(carrier_speed, ring_speed), self.n_full)
         K = self._stiffness_full() + Kc
         if self.options.hoop_prestress:
-            K = K + self.fourier.hoop_stiffness(omega_r)
+            K = K + self.fourier.hoop_stiffness(ring_speed)
         T = self.constraint
         return PeriodicSystem(M=T.T @ M @ T, K0=T.T @ K @ T, G=T.T @ G @ T, labels=self.labels,
-                              name=f"{self.name} (Omega_c={omega_c:g}, Omega_r={omega_r:g} rad/s)",
+                              name=f"{self.name} (Omega_c={carrier_speed:g}, Omega_r={ring_speed:g} rad/s)",
                               harmonics=tuple(harmonics))
 
     def symmetry_operator(self) -> np.ndarray:
@@ -349,7 +349,7 @@ class ElasticPlanetary:
     def speed_rad_s(self, speed_dimless):
         return np.asarray(speed_dimless) * self.omega_scale
 
-    def export_matrices(self, path, omega_c: float = 0.0, omega_r: float = 0.0, harmonics=()):
+    def export_matrices(self, path, carrier_speed: float = 0.0, ring_speed: float = 0.0, harmonics=()):
         """Write the system at the given speeds to ``.npz`` or MATLAB ``.mat`` (chosen by the suffix).
 
         Keys as for the lumped models (``M``, ``G``, ``K0``, ``K_L`` (H x n x n, per unit eps), ``labels``, ``name``)
@@ -358,9 +358,9 @@ class ElasticPlanetary:
         """
         from ..export import matrices_dict, write_matrices
 
-        data = matrices_dict(self.system(omega_c, omega_r, harmonics))
+        data = matrices_dict(self.system(carrier_speed, ring_speed, harmonics))
         data["B_s"], data["B_r"] = self.mesh_rows()
-        data["omega_c_rad_s"], data["omega_r_rad_s"] = np.array(omega_c), np.array(omega_r)
+        data["omega_c_rad_s"], data["omega_r_rad_s"] = np.array(carrier_speed), np.array(ring_speed)
         if self.planets.equally_spaced:
             data["R"] = self.symmetry_operator()
         return write_matrices(data, path)

@@ -1,7 +1,6 @@
 """Published numbers of Wang & Parker, J. Sound Vib. 494 (2021) 115828, used as the published-tier oracle.
 
-Transcribed from the paper (Tables 2, Sec. 2.4 text and Fig. 4 caption); see also
-``shared/reference/wang_parker_2021.toml`` of the project notes.
+Transcribed from the paper (Table 2, Sec. 2.4 text and Fig. 4 caption).
 """
 
 from __future__ import annotations

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from ..cyclic import phase_indices
+from ..cyclic import CLUSTER_RTOL, phase_indices
 from .classify import multiplicities
 
 __all__ = ["SplittingSlopes", "splitting_slopes"]
@@ -47,7 +47,7 @@ class SplittingSlopes:
 
 
 def splitting_slopes(model, carrier: float = 0.0, ring: float = 1.0, n_modes: int | None = None,
-                     rtol: float = 1e-7) -> SplittingSlopes:
+                     rtol: float = CLUSTER_RTOL) -> SplittingSlopes:
     """Eqs. (20)-(21) for the lowest ``n_modes`` zero-speed modes of ``model`` (all by default)."""
     s0 = model.system(0.0, 0.0)
     w2, X = sla.eigh(s0.K0, s0.M)  # X^T M X = I: real standing-wave modes (Table 5)

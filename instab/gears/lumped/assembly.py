@@ -18,6 +18,7 @@ import numpy as np
 
 from ...errors import ModelError
 from ...system import PeriodicSystem, PiecewiseSystem
+from ..kinematics import rotation_sign
 
 __all__ = ["Builder", "LumpedModel", "MeshRecord"]
 
@@ -104,6 +105,9 @@ class LumpedModel:
     def matrices(self, carrier_speed: float | None = None):
         """Reduced (M, G, K0, harmonics) at carrier speed Omega_c (default: the model's)."""
         W = self.carrier_speed if carrier_speed is None else float(carrier_speed)
+        if W and (self.info or {}).get("stationary"):
+            raise ModelError(f"carrier_speed={W!r} rad/s: {self.name!r} is a stationary train (its stages' "
+                             "translations are written in different carrier frames); use carrier_speed=0")
         T = self.transform
         M = T.T @ np.diag(self.mass) @ T
         G = W * (T.T @ self.gyro @ T)
@@ -111,8 +115,22 @@ class LumpedModel:
         H = np.einsum("ia,lij,jb->lab", T, self.harmonics, T) if self.harmonics.size else self.harmonics
         return M, G, K0, H
 
-    def system(self, carrier_speed: float | None = None, n_harmonics: int | None = None) -> PeriodicSystem:
-        """The :class:`~instab.system.PeriodicSystem` ``M q'' + Omega_c G q' + [K0 - Omega_c^2 K_Omega + eps ...] q = 0``."""
+    def system(self, carrier_speed: float | None = None, ring_speed: float | None = None,
+               n_harmonics: int | None = None) -> PeriodicSystem:
+        """The :class:`~instab.system.PeriodicSystem` ``M q'' + Omega_c G q' + [K0 - Omega_c^2 K_Omega + eps ...] q = 0``.
+
+        Parameters
+        ----------
+        carrier_speed : float, optional
+            Omega_c, rad/s (default: the speed the model was built with).
+        ring_speed : float, optional
+            Omega_r, rad/s. The rigid ring's spin does not enter M, G or K (every rigid body's speed terms use
+            Omega_c, docs/theory/derivations.md §1.2); it only sets the phasing direction of the mesh harmonics,
+            fixed when the model was built, so a ring speed that reverses the relative rotation is an error.
+        n_harmonics : int, optional
+            Number of mesh harmonics K_L to attach (default: all that were built).
+        """
+        self._check_ring_speed(carrier_speed, ring_speed)
         M, G, K0, H = self.matrices(carrier_speed)
         Hn = H.shape[0] if n_harmonics is None else int(n_harmonics)
         if Hn > H.shape[0]:
@@ -120,6 +138,25 @@ class LumpedModel:
                              f"(give the meshes waveforms and the stage tooth numbers)")
         return PeriodicSystem(M=M, K0=K0, G=G if np.any(G) else None, harmonics=tuple(H[:Hn]),
                               labels=self.labels, name=self.name)
+
+    def _check_ring_speed(self, carrier_speed, ring_speed):
+        built = (self.info or {}).get("rotation")
+        if ring_speed is None or built is None or not self.harmonics.size:
+            return
+        wc = self.carrier_speed if carrier_speed is None else float(carrier_speed)
+        if rotation_sign(wc, ring_speed) != built:
+            raise ModelError(f"ring_speed={ring_speed!r} rad/s with carrier_speed={wc!r} rad/s reverses the relative "
+                             f"rotation the mesh phases of {self.name!r} were built for (rotation={built:+d}); "
+                             "rebuild the model with these speeds")
+
+    def mesh_rows(self):
+        """Sun-planet and ring-planet deflection rows ``(B_s, B_r)`` in the independent DOFs, one row per mesh.
+
+        ``delta_n = B[n] @ q`` (Lin & Parker 1999, compression positive); the meshes of every stage are stacked
+        in stage order.
+        """
+        rows = {kind: [r.vectors @ self.transform for r in self.meshes if r.kind == kind] for kind in ("sun", "ring")}
+        return tuple(np.vstack(rows[k]) if rows[k] else np.zeros((0, self.n_dof)) for k in ("sun", "ring"))
 
     def piecewise_system(self, stage: str = "", carrier_speed: float | None = None) -> PiecewiseSystem:
         """Exact rectangular-wave model of one stage's meshes as a :class:`~instab.system.PiecewiseSystem`.

@@ -64,7 +64,7 @@ def zhang_2016_train(n1: int = 3, n2: int = 4, k_ru: float = 1.5e10, k_rx: float
     sun (input) and both rings free in rotation, stage-2 carrier held (``k_cu = 1e9``), so one rigid-body mode.
     Stiffnesses follow the legible entries of Table 1 (meshes 4.5e9 / 5e9, bearings 1.2e9 / 1.3e9 / 1e9 N/m);
     masses and inertias come from Table 2's tooth numbers (module 3 mm, 20 deg) as solid steel blanks, because
-    Table 1 is too garbled to trust (seeds/INDEX.md). Frequencies therefore differ from Tables 3-5; the modal
+    the text of Table 1 available to this project is too garbled to trust. Frequencies therefore differ from Tables 3-5; the modal
     structure and the coupling-stiffness findings do not depend on these values.
     """
     mod, a = 3e-3, 20.0

@@ -138,4 +138,5 @@ def train_model(train: Train, n_harmonics: int = 0, excited_stage: str | None = 
                 continue  # both already held (e.g. translations of a torsional model): nothing to connect
             b.constrain(f"{c.b}.{q}", {f"{c.a}.{q}": (rb / ra if q == "u" else 1.0)})
     info["central_members"] = CENTRAL
+    info["stationary"] = True
     return b.finish(name=train.name or f"{len(train.stages)}-stage train", info=info)

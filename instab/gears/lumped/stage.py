@@ -17,21 +17,18 @@ from __future__ import annotations
 import numpy as np
 
 from ...errors import ModelError
+from ..cyclic import label_symmetry_operator
 from ..geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
+from ..kinematics import rotation_sign
 from ..phasing import mesh_phases
 from .assembly import Builder, LumpedModel
 from .components import Stage
 
-__all__ = ["CENTRAL", "add_stage", "rotation_sign", "stage_model", "symmetry_matrix"]
+__all__ = ["CENTRAL", "add_stage", "stage_model"]
 
 CENTRAL = ("sun", "carrier", "ring")
 _C = ("x", "y", "u")
 _P = ("zeta", "eta", "u")
-
-
-def rotation_sign(carrier_speed: float, ring_speed: float) -> int:
-    """``sign(Omega_c - Omega_r)``: +1 when the carrier turns counter-clockwise relative to the ring (or at rest)."""
-    return -1 if carrier_speed < ring_speed else 1
 
 
 def _lab(prefix: str, body: str, coord: str) -> str:
@@ -113,27 +110,6 @@ def add_stage(b: Builder, stage: Stage, prefix: str = "", n_harmonics: int = 0, 
     return info
 
 
-def symmetry_matrix(labels, n_planets: int, prefix: str = "") -> np.ndarray:
-    """Cyclic symmetry operator R (module docstring of :mod:`instab.gears.cyclic`) on the full coordinates.
-
-    ``(R q)_planet n = q_planet (n+1)``; central translations rotated by ``-2 pi / N``; rotations unchanged.
-    """
-    idx = {lab: i for i, lab in enumerate(labels)}
-    R = np.eye(len(labels))
-    th = -2 * np.pi / n_planets
-    c, s = np.cos(th), np.sin(th)
-    for name in CENTRAL:
-        ix, iy = idx[_lab(prefix, name, "x")], idx[_lab(prefix, name, "y")]
-        R[np.ix_([ix, iy], [ix, iy])] = [[c, -s], [s, c]]
-    for n in range(n_planets):
-        for coord in _P:
-            i = idx[_lab(prefix, f"planet{n + 1}", coord)]
-            j = idx[_lab(prefix, f"planet{(n + 1) % n_planets + 1}", coord)]
-            R[i, :] = 0.0
-            R[i, j] = 1.0
-    return R
-
-
 def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.0, n_harmonics: int = 0,
                 rotation: int | None = None) -> LumpedModel:
     """Assemble one stage.
@@ -161,6 +137,6 @@ def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.
     if stage.teeth is not None:
         info["mesh_frequency"] = stage.teeth.ring * abs(ring_speed - carrier_speed)
     N = stage.planets.count
-    R = symmetry_matrix(b.labels, N) if (stage.planets.equally_spaced and N >= 2) else None
+    R = label_symmetry_operator(b.labels)[0] if (stage.planets.equally_spaced and N >= 2) else None
     return b.finish(name=stage.name or f"{N}-planet stage ({stage.fidelity})", carrier_speed=carrier_speed,
                     symmetry=R, n_planets=N, info=info)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import ModelError
+from ..kinematics import rotation_sign
 from .closed_form import ClosedFormTable, closed_form_tongues
 from .harmonics import MeshFourier, wang_parker_2021_table7, with_mesh_harmonics
 from .identify import NamedModes, named_modes
@@ -24,11 +25,11 @@ __all__ = ["PAPER_MODES", "ParametricCase", "parametric_case", "rotation_of", "w
 PAPER_MODES = ("w29", "w30", "w31", "w32", "w33")
 
 
-def rotation_of(omega_c: float, omega_r: float) -> int:
+def rotation_of(carrier_speed: float, ring_speed: float) -> int:
     """+1 when Omega_c > Omega_r (Eq. 25), -1 when Omega_c < Omega_r (Eq. 26)."""
-    if omega_c == omega_r:
-        raise ModelError(f"omega_c = omega_r = {omega_c!r}: no relative rotation, so no mesh frequency")
-    return 1 if omega_c > omega_r else -1
+    if carrier_speed == ring_speed:
+        raise ModelError(f"carrier_speed = ring_speed = {carrier_speed!r}: no relative rotation, so no mesh frequency")
+    return rotation_sign(carrier_speed, ring_speed)
 
 
 @dataclass(frozen=True, eq=False)
@@ -44,14 +45,14 @@ class ParametricCase:
     fourier: MeshFourier
     z_sun: int
     z_ring: int
-    omega_c: float
-    omega_r: float
+    carrier_speed: float
+    ring_speed: float
     system: object
     named: NamedModes
 
     @property
     def rotation(self) -> int:
-        return rotation_of(self.omega_c, self.omega_r)
+        return rotation_of(self.carrier_speed, self.ring_speed)
 
     @property
     def n_planets(self) -> int:
@@ -64,7 +65,7 @@ class ParametricCase:
     @property
     def mesh_frequency(self) -> float:
         """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; docs/theory/derivations.md §1.1)."""
-        return self.z_ring * abs(self.omega_r - self.omega_c)
+        return self.z_ring * abs(self.ring_speed - self.carrier_speed)
 
     def tongues(self, names=None, harmonics=None, window=None, fourier: MeshFourier | None = None,
                 include_vanishing: bool = True) -> ClosedFormTable:
@@ -84,14 +85,14 @@ class ParametricCase:
         return with_mesh_harmonics(self.system, Bs, Br, fourier, self.z_sun, self.z_ring, self.rotation)
 
 
-def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, omega_c: float, omega_r: float,
+def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, carrier_speed: float, ring_speed: float,
                     name: str = "", steps: int = 6) -> ParametricCase:
     """Build a :class:`ParametricCase` (mesh phases from the relative rotation direction)."""
-    rot = rotation_of(omega_c, omega_r)
+    rot = rotation_of(carrier_speed, ring_speed)
     Bs, Br = model.mesh_rows()
-    system = with_mesh_harmonics(model.system(omega_c, omega_r), Bs, Br, fourier, z_sun, z_ring, rot)
-    return ParametricCase(name, model, fourier, int(z_sun), int(z_ring), float(omega_c), float(omega_r), system,
-                          named_modes(model, omega_c, omega_r, steps=steps))
+    system = with_mesh_harmonics(model.system(carrier_speed, ring_speed), Bs, Br, fourier, z_sun, z_ring, rot)
+    return ParametricCase(name, model, fourier, int(z_sun), int(z_ring), float(carrier_speed), float(ring_speed), system,
+                          named_modes(model, carrier_speed, ring_speed, steps=steps))
 
 
 def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier_speed_dimless: float = 0.0,

@@ -22,7 +22,8 @@ import numpy as np
 
 from ...errors import ModelError
 from ..phasing import mesh_phases, rule_verdict
-from .harmonics import MeshFourier, _phase_factors
+from ..waveforms import phase_factors
+from .harmonics import MeshFourier
 
 __all__ = ["CSV_COLUMNS", "ClosedFormTable", "ClosedFormTongue", "closed_form_tongues"]
 
@@ -192,7 +193,7 @@ def closed_form_tongues(omega, shapes, B_s, B_r, fourier: MeshFourier, z_sun: in
     H = fourier.n_harmonics
     Ls = range(1, H + 1) if harmonics is None else [int(h) for h in harmonics]
     cs, cr = fourier.per_unit_eps()
-    Ps, Pr = _phase_factors(gamma_s, H), _phase_factors(gamma_r, H)
+    Ps, Pr = phase_factors(gamma_s, H), phase_factors(gamma_r, H)
     out = []
     for L in Ls:
         if not 1 <= L <= H:

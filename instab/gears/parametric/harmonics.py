@@ -23,6 +23,7 @@ import numpy as np
 
 from ...errors import ModelError
 from ..phasing import mesh_phases
+from ..waveforms import mesh_harmonic_matrices
 
 __all__ = ["MeshFourier", "mesh_harmonics", "with_mesh_harmonics"]
 
@@ -107,12 +108,6 @@ class MeshFourier:
         return replace(self, keep=keep)
 
 
-def _phase_factors(gamma, n_harmonics: int) -> np.ndarray:
-    """``e^{-j 2 pi L gamma_n}`` for L = 1..H, shape (H, N) (Eq. 27)."""
-    L = np.arange(1, n_harmonics + 1)[:, None]
-    return np.exp(-2j * np.pi * L * np.asarray(gamma, dtype=float)[None, :])
-
-
 def mesh_harmonics(B_s, B_r, fourier: MeshFourier, gamma_s, gamma_r) -> tuple:
     """Stiffness harmonics ``K_1..K_H`` per unit eps (Eq. 30 with Eqs. 27-28).
 
@@ -137,13 +132,8 @@ def mesh_harmonics(B_s, B_r, fourier: MeshFourier, gamma_s, gamma_r) -> tuple:
             raise ModelError(f"{name} must have one phase per planet ({N}); got shape {np.shape(g)}")
     H = fourier.n_harmonics
     cs, cr = fourier.per_unit_eps()
-    ws = cs[:, None] * _phase_factors(gamma_s, H)  # (H, N) per-unit-eps coefficient of each planet's mesh
-    wr = cr[:, None] * _phase_factors(gamma_r, H)
-    out = []
-    for L in range(H):
-        KL = (B_s.T * ws[L]) @ B_s + (B_r.T * wr[L]) @ B_r
-        out.append(0.5 * (KL + KL.T))
-    return tuple(out)
+    K = mesh_harmonic_matrices(B_s, 1.0, cs, gamma_s, H) + mesh_harmonic_matrices(B_r, 1.0, cr, gamma_r, H)
+    return tuple(0.5 * (KL + KL.T) for KL in K)
 
 
 def with_mesh_harmonics(system, B_s, B_r, fourier: MeshFourier, z_sun: int, z_ring: int, rotation: int = +1):

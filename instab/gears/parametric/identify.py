@@ -18,9 +18,9 @@ import numpy as np
 
 from ...modal import Modes, track_modes
 from ...modal import modes as compute_modes
-from ..cyclic import phase_indices, resolve_degenerate
+from ..cyclic import category_of, frequency_clusters, phase_indices, resolve_degenerate
 
-__all__ = ["NamedModes", "category_of", "named_modes"]
+__all__ = ["NamedModes", "named_modes"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -39,7 +39,7 @@ class NamedModes:
     zero_speed_index : (r,) int
         1-based ascending index at zero speed of the curve each mode lies on (the paper's numbering).
     speed_path : (s, 2) float
-        ``(omega_c, omega_r)`` of the tracking steps, rad/s.
+        ``(carrier_speed, ring_speed)`` of the tracking steps, rad/s.
     """
 
     modes: Modes
@@ -62,25 +62,15 @@ class NamedModes:
         return np.array([lookup[n] for n in names], dtype=int)
 
 
-def category_of(d: int, n_planets: int) -> str:
-    """Table 4 category of phase index d."""
-    d = int(d) % n_planets
-    if d == 0:
-        return "rotational"
-    if d in (1, n_planets - 1):
-        return "translational"
-    return "planet"
-
-
-def named_modes(model, omega_c: float, omega_r: float, steps: int = 6, ring_tol: float = 1e-6) -> NamedModes:
-    """Modes of ``model.system(omega_c, omega_r)`` named by their zero-speed index (paper convention).
+def named_modes(model, carrier_speed: float, ring_speed: float, steps: int = 6, ring_tol: float = 1e-6) -> NamedModes:
+    """Modes of ``model.system(carrier_speed, ring_speed)`` named by their zero-speed index (paper convention).
 
     Parameters
     ----------
     model
-        Provides ``system(omega_c, omega_r)``, ``symmetry_operator()``, ``mesh_rows()`` and ``n_planets``
+        Provides ``system(carrier_speed, ring_speed)``, ``symmetry_operator()``, ``mesh_rows()`` and ``n_planets``
         (e.g. :class:`instab.gears.elastic.ElasticPlanetary`).
-    omega_c, omega_r : float
+    carrier_speed, ring_speed : float
         Target carrier and ring speeds (rad/s).
     steps : int
         Tracking steps from zero speed (more for large speeds or close veering).
@@ -90,12 +80,12 @@ def named_modes(model, omega_c: float, omega_r: float, steps: int = 6, ring_tol:
     N = model.n_planets
     R = model.symmetry_operator()
     Bs, Br = model.mesh_rows()
-    path = np.linspace(0.0, 1.0, max(int(steps), 1) + 1)[:, None] * np.array([omega_c, omega_r])[None, :]
+    path = np.linspace(0.0, 1.0, max(int(steps), 1) + 1)[:, None] * np.array([carrier_speed, ring_speed])[None, :]
     zero_sys = model.system(0.0, 0.0)
     mode_list = [resolve_degenerate(zero_sys, compute_modes(zero_sys), R, N)]
     for wc, wr in path[1:]:
         mode_list.append(compute_modes(model.system(float(wc), float(wr))))
-    mode_list[-1] = resolve_degenerate(model.system(float(omega_c), float(omega_r)), mode_list[-1], R, N)
+    mode_list[-1] = resolve_degenerate(model.system(float(carrier_speed), float(ring_speed)), mode_list[-1], R, N)
     tr = track_modes(path[:, 1] + path[:, 0], mode_list)
     cur = mode_list[-1]
     r = tr.order.shape[1]
@@ -104,15 +94,9 @@ def named_modes(model, omega_c: float, omega_r: float, steps: int = 6, ring_tol:
     # zero-speed index, with degenerate partners ordered by their frequency at the target speed
     w0 = mode_list[0].omega
     idx0 = np.arange(r)
-    i = 0
-    while i < r:
-        j = i + 1
-        while j < r and abs(w0[j] - w0[i]) <= 1e-8 * max(w0[i], 1.0):
-            j += 1
-        if j - i > 1:
-            seg = np.arange(i, j)
-            idx0[seg] = seg[np.argsort(tr.omega[-1, seg], kind="stable")]
-        i = j
+    for group in frequency_clusters(w0[:r]):
+        seg = np.array(group)
+        idx0[seg] = seg[np.argsort(tr.omega[-1, seg], kind="stable")]
     zero_index = np.empty(r, dtype=int)
     zero_index[idx0] = np.arange(1, r + 1)
     keep = curve_of >= 0
@@ -122,6 +106,6 @@ def named_modes(model, omega_c: float, omega_r: float, steps: int = 6, ring_tol:
     mesh0 = np.linalg.norm(np.vstack([Bs, Br]) @ U0, axis=0) / np.maximum(np.linalg.norm(U0, axis=0), 1e-300)
     is_ring0 = mesh0 <= ring_tol * np.max(mesh0)
     curves = curve_of[keep]
-    cat = tuple("ring" if is_ring0[c] and (omega_c == omega_r == 0) else category_of(x, N)
+    cat = tuple("ring" if is_ring0[c] and (carrier_speed == ring_speed == 0) else category_of(x, N)
                 for c, x in zip(curves, d))
     return NamedModes(md, d, defect, cat, zero_index[curves], path)

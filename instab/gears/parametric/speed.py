@@ -1,8 +1,8 @@
 """Physically tied speed sweeps: the mesh frequency follows the speed while the gyroscopic terms change with it.
 
-At each operating speed (carrier ``omega_c``, ring ``omega_r``) the mean system is rebuilt (gyroscopic and
+At each operating speed (carrier ``carrier_speed``, ring ``ring_speed``) the mean system is rebuilt (gyroscopic and
 centripetal terms, docs/theory/derivations.md §1-2), its modes named as in the paper (:mod:`.identify`) and the Eq. (36) tongues
-recomputed; the operating mesh frequency is ``w_m = Z_r |omega_r - omega_c|`` (docs/theory/derivations.md §1.1). A speed is
+recomputed; the operating mesh frequency is ``w_m = Z_r |ring_speed - carrier_speed|`` (docs/theory/derivations.md §1.1). A speed is
 unstable when ``w_m`` falls inside an existing tongue at the amplitude eps (default eps_0).
 
 Damping (optional, modal viscous ratio zeta, decay rates ``mu_k = zeta w_k``) shrinks each tongue: the amplitude
@@ -51,7 +51,7 @@ class SpeedSweep:
 
     Attributes
     ----------
-    omega_c, omega_r : (s,) float
+    carrier_speed, ring_speed : (s,) float
         Speeds, rad/s.
     omega_m : (s,) float
         Operating mesh frequency, rad/s.
@@ -62,8 +62,8 @@ class SpeedSweep:
         Labels of the tongues that hold the operating point at each speed.
     """
 
-    omega_c: np.ndarray
-    omega_r: np.ndarray
+    carrier_speed: np.ndarray
+    ring_speed: np.ndarray
     omega_m: np.ndarray
     tables: tuple
     eps: float
@@ -75,14 +75,14 @@ class SpeedSweep:
         return np.array([bool(x) for x in self.inside])
 
 
-def speed_sweep(case, omega_c, omega_r, eps: float | None = None, zeta: float = 0.0, names=None,
+def speed_sweep(case, carrier_speed, ring_speed, eps: float | None = None, zeta: float = 0.0, names=None,
                 harmonics=None, steps: int = 6) -> SpeedSweep:
     """Sweep the operating speed of ``case``'s gear (same model, excitation and tooth numbers).
 
     Parameters
     ----------
     case : ParametricCase
-    omega_c, omega_r : array_like
+    carrier_speed, ring_speed : array_like
         Carrier and ring speeds (rad/s), broadcast to one path; must keep the same relative rotation sign.
     eps : float, optional
         Default ``case.eps0``.
@@ -92,7 +92,7 @@ def speed_sweep(case, omega_c, omega_r, eps: float | None = None, zeta: float = 
         Restrict to these modes (default all elastic modes).
     """
     eps = case.eps0 if eps is None else float(eps)
-    wc, wr = np.broadcast_arrays(np.asarray(omega_c, float), np.asarray(omega_r, float))
+    wc, wr = np.broadcast_arrays(np.asarray(carrier_speed, float), np.asarray(ring_speed, float))
     tables, inside, wm = [], [], []
     for c_, r_ in zip(wc.ravel(), wr.ravel()):
         here = parametric_case(case.model, case.fourier, case.z_sun, case.z_ring, float(c_), float(r_),
