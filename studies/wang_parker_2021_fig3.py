@@ -29,7 +29,7 @@ from instab.gears.elastic.compare import fig3_statements
 from instab.gears.elastic.loci import speed_loci
 from instab.gears.elastic.modelfile import load_builtin
 from instab.gears.elastic.paper import FIG4
-from instab.gears.elastic.plot import plot_loci
+from instab.plot.elastic_ring import plot_loci
 
 
 def main(argv=None) -> int:

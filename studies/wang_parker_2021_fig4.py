@@ -31,7 +31,7 @@ from instab.gears.elastic.classify import ring_spectrum
 from instab.gears.elastic.loci import curve_modes
 from instab.gears.elastic.modelfile import load_builtin
 from instab.gears.elastic.paper import FIG4
-from instab.gears.elastic.plot import plot_mode_shape, plot_nodal_bars
+from instab.plot.elastic_ring import plot_mode_shape, plot_nodal_bars
 
 
 def main(argv=None) -> int:

@@ -28,7 +28,7 @@ import numpy as np
 
 from instab.gears.elastic.loci import curve_modes
 from instab.gears.elastic.modelfile import load_builtin
-from instab.gears.elastic.plot import plot_mode_shape
+from instab.plot.elastic_ring import plot_mode_shape
 
 SPEED = -0.05
 MODES = (21, 4)

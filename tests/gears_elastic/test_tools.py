@@ -60,7 +60,7 @@ def test_plots(tmp_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from instab.gears.elastic.plot import plot_loci, plot_mode_shape, plot_nodal_bars
+    from instab.plot.elastic_ring import plot_loci, plot_mode_shape, plot_nodal_bars
 
     loci = speed_loci(MODEL, [-0.02, 0.0, 0.02], n_curves=8)
     md, cls = curve_modes(MODEL, [7], 0.0, -0.02)

@@ -3,7 +3,7 @@
 Modules: :mod:`.ring` (ring operators), :mod:`.components` (inputs), :mod:`.model` (assembly into a PeriodicSystem),
 :mod:`.modelfile` (TOML), :mod:`.classify` (categories, phase indices, nodal diameters), :mod:`.loci` (speed sweeps
 with the paper's numbering), :mod:`.perturb` (Eqs. 18-21), :mod:`.convergence`, :mod:`.compare` and :mod:`.paper`
-(published numbers), :mod:`.plot`. Theory: docs/theory/elastic_ring.md.
+(published numbers); its figures are drawn by :mod:`instab.plot.elastic_ring`. Theory: docs/theory/elastic_ring.md.
 """
 
 from .components import CentralBody, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .classify import ring_spectrum
+from ..gears.elastic.classify import ring_spectrum
 
 __all__ = ["plot_loci", "plot_mode_shape", "plot_nodal_bars", "ring_curve"]
 

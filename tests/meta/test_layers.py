@@ -1,0 +1,179 @@
+"""The package's layers hold (docs/architecture.md): imports point down, never up, and never in a circle.
+
+Read statically with ``ast`` from the source files, so nothing is imported. Every ``import`` counts, at module
+level or inside a function (a function-level import of an upper layer is still an upward dependency).
+
+Layers, bottom up:
+
+* generic: ``instab.system``, ``modal``, ``perturbation``, ``floquet``, ``reduction``, ``sweep``, ``chart``,
+  ``refine``, ``errors`` -- they know nothing about gears;
+* gear layer: ``instab.gears`` -- builds systems and names things; it does not run charts, sweeps or
+  boundary searches, build catalog entries or CLI objects, or draw;
+* above both: ``instab.catalog``, ``instab.plot``, ``instab.cli`` and the package root ``instab``.
+
+matplotlib is imported at module level only inside ``instab.plot``; elsewhere only inside the function that
+draws (it is a heavy optional dependency: ``import instab`` must not load it).
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PKG = ROOT / "instab"
+
+GENERIC = ("instab.system", "instab.modal", "instab.perturbation", "instab.floquet", "instab.reduction",
+           "instab.sweep", "instab.chart", "instab.refine", "instab.errors")
+GEARS = ("instab.gears",)
+ABOVE_GEARS = ("instab.chart", "instab.sweep", "instab.refine", "instab.catalog", "instab.cli", "instab.plot")
+ABOVE_GENERIC = ("instab.gears", "instab.catalog", "instab.cli", "instab.plot")
+MATPLOTLIB_MODULES = ("instab.plot",)
+
+#: Known upward imports of main at the time of writing, each removed by a branch in flight. The coordinator
+#: deletes an entry once its branch is merged; an entry that no longer matches anything is harmless.
+KNOWN_OFFENDERS = {
+    # branch arch-core deletes instab/gears/parametric/chart.py (its chart becomes instab.chart.stability_chart)
+    ("instab.gears.parametric.chart", "instab.chart"),
+    ("instab.gears.parametric.chart", "instab.sweep"),
+    ("instab.gears.parametric.chart", "instab.catalog"),
+    # branch arch-core moves the study driver instab/gears/parametric/study.py to studies/
+    ("instab.gears.parametric.study", "instab.plot"),
+    ("instab.gears.parametric.chart", "instab.gears.parametric.study"),  # the circle chart <-> study
+    # lumped model-file chart loader: moves beside the elastic one in arch-core's instab/catalog/ package
+    ("instab.gears.lumped.modelfile", "instab.catalog"),
+}
+
+
+def _within(name: str, prefixes) -> bool:
+    return any(name == p or name.startswith(p + ".") for p in prefixes)
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+MODULES = {_module_name(p): p for p in sorted(PKG.rglob("*.py"))}
+
+
+def _resolve(importer: str, node: ast.ImportFrom) -> str:
+    if not node.level:
+        return node.module or ""
+    is_package = MODULES[importer].name == "__init__.py"
+    base = importer.split(".")
+    base = base[:len(base) - node.level + (1 if is_package else 0)]
+    return ".".join(base + ([node.module] if node.module else []))
+
+
+def imports(name: str):
+    """``(target, line, module_level)`` of every import in module ``name``; a ``from X import y`` whose ``y``
+    is a module of the package counts as an import of ``X.y``."""
+    tree = ast.parse(MODULES[name].read_text(encoding="utf-8"))
+    out = []
+
+    def visit(node, in_function):
+        for child in ast.iter_child_nodes(node):
+            nested = in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda))
+            if isinstance(child, ast.Import):
+                out.extend((a.name, child.lineno, not in_function) for a in child.names)
+            elif isinstance(child, ast.ImportFrom):
+                target = _resolve(name, child)
+                for a in child.names:
+                    sub = f"{target}.{a.name}"
+                    out.append((sub if sub in MODULES else target, child.lineno, not in_function))
+            visit(child, nested)
+
+    visit(tree, False)
+    return out
+
+
+def _graph():
+    graph = {}
+    for name in MODULES:
+        targets = set()
+        for target, _, _ in imports(name):
+            while target and target not in MODULES:  # "instab.floquet.methods.Magnus" -> the module
+                target = target.rpartition(".")[0]
+            if target and target != name and (name, target) not in KNOWN_OFFENDERS:
+                targets.add(target)
+        graph[name] = targets
+    return graph
+
+
+def _upward(rule_from, forbidden, allow=()):
+    bad = []
+    for name in MODULES:
+        if not _within(name, rule_from) or _within(name, allow):
+            continue
+        for target, line, _ in imports(name):
+            if _within(target, forbidden) and (name, _top(target, forbidden)) not in KNOWN_OFFENDERS:
+                bad.append(f"{name}:{line} imports {target}")
+    return bad
+
+
+def _top(target: str, prefixes) -> str:
+    return next(p for p in prefixes if target == p or target.startswith(p + "."))
+
+
+def test_modules_found():
+    assert {"instab.system", "instab.gears.cyclic", "instab.gears.lumped.stage", "instab.plot"} <= set(MODULES)
+    assert any(t == "instab.gears.cyclic" for t, _, _ in imports("instab.gears.classify"))
+
+
+def test_generic_layer_knows_no_gears():
+    bad = _upward(GENERIC, ABOVE_GENERIC)
+    assert not bad, "generic layer imports a layer above it:\n" + "\n".join(bad)
+
+
+def test_gear_layer_builds_and_names_only():
+    bad = _upward(GEARS, ABOVE_GEARS)
+    assert not bad, "gear layer imports chart/sweep/refine/catalog/cli/plot:\n" + "\n".join(bad)
+
+
+def test_matplotlib_only_at_module_level_in_plot():
+    bad = [f"{name}:{line}" for name in MODULES if not _within(name, MATPLOTLIB_MODULES)
+           for target, line, top in imports(name) if top and _within(target, ("matplotlib",))]
+    assert not bad, "module-level matplotlib import outside instab.plot:\n" + "\n".join(bad)
+
+
+def test_no_import_circle():
+    graph = _graph()
+    index, low, stack, on_stack, circles = {}, {}, [], set(), []
+
+    def strongconnect(v):  # Tarjan's strongly connected components
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                strongconnect(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                circles.append(sorted(comp))
+
+    for v in graph:
+        if v not in index:
+            strongconnect(v)
+    assert not circles, "import circles:\n" + "\n".join(" <-> ".join(c) for c in circles)
+
+
+@pytest.mark.parametrize("importer, source, expected", [
+    ("instab.gears.lumped.stage", "from ..cyclic import x", "instab.gears.cyclic"),
+    ("instab.gears.lumped", "from .stage import x", "instab.gears.lumped.stage"),
+    ("instab.gears.lumped.stage", "from ...errors import x", "instab.errors"),
+])
+def test_relative_import_resolution(importer, source, expected):
+    assert _resolve(importer, ast.parse(source).body[0]) == expected
