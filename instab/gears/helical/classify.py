@@ -1,0 +1,131 @@
+"""Mode families of the 3-D model by phase index (Eritenel & Parker 2009, "Modal properties").
+
+With the cyclic operator R (:mod:`.symmetry`) degenerate clusters are rotated into pure phase-index modes
+(:func:`instab.gears.cyclic.resolve_degenerate`) and ``R u = e^{j 2 pi d / N} u`` gives d:
+
+* d = 0: **rotational-axial** (central members move only in beta and z; all planets alike);
+* d = +-1: **translational-tilting** (central members move only in phi, theta, x, y), in degenerate pairs;
+* any other d: **planet** (central members still), multiplicity N - 3 at zero speed.
+
+The phase index, not the central members' participation, decides: for equal pressure angles and symmetric planet
+bearings a planet tilt about its radial axis deflects no mesh, so one rotational-axial mode with still central
+members sits at a planet-mode frequency (the seed's 1537 "R-A" beside 1537 "P"). ``defect`` measures the
+departure from the family's pattern (wrong central coordinates moving, or an impure phase index).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...modal import Modes
+from ...modal import modes as compute_modes
+from ..classify import clusters
+from ..cyclic import phase_indices, resolve_degenerate
+
+__all__ = ["FAMILIES", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of"]
+
+FAMILIES = ("rotational-axial", "translational-tilting", "planet")
+
+_CENTRAL = re.compile(r"^(sun|ring|carrier)\.(phi|theta|beta|x|y|z)$")
+_AXIAL = ("beta", "z")
+
+
+def family_of(d: int, n_planets: int) -> str:
+    """Family of phase index d (module docstring)."""
+    d = int(d) % n_planets
+    if d == 0:
+        return FAMILIES[0]
+    if d in (1 % n_planets, n_planets - 1):
+        return FAMILIES[1]
+    return FAMILIES[2]
+
+
+@dataclass(frozen=True)
+class HelicalModeInfo:
+    """One mode: frequency, family, phase index, multiplicity within its family, pattern defect."""
+
+    index: int
+    omega: float
+    family: str
+    phase_index: int
+    multiplicity: int
+    defect: float
+
+    @property
+    def freq_hz(self) -> float:
+        return self.omega / (2 * np.pi)
+
+
+@dataclass(frozen=True, eq=False)
+class HelicalClassification:
+    """Per-mode families (order of ``modes``, whose degenerate clusters are pure-d)."""
+
+    rows: tuple
+    modes: Modes
+
+    def __iter__(self):
+        return iter(self.rows)
+
+    def __len__(self):
+        return len(self.rows)
+
+    def distinct(self, family: str, rtol: float = 1e-7):
+        """(frequencies Hz, multiplicities) of the distinct frequencies of one family, ascending."""
+        f = np.array([r.freq_hz for r in self.rows if r.family == family])
+        groups = clusters(f, rtol)
+        return np.array([f[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
+
+    def table(self) -> str:
+        out = [f"{'#':>4} {'f [Hz]':>12} {'family':<22} {'d':>3} {'mult':>4} {'defect':>8}"]
+        out += [f"{r.index:>4} {r.freq_hz:>12.6g} {r.family:<22} {r.phase_index:>3} {r.multiplicity:>4} "
+                f"{r.defect:>8.1e}" for r in self.rows]
+        return "\n".join(out)
+
+
+def _pattern_defect(system, U: np.ndarray, families) -> np.ndarray:
+    """Share of the mass-weighted motion in central coordinates that the family forbids."""
+    W = np.abs(np.real(U.conj() * (system.M @ U)))
+    W = W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+    axial = np.zeros(len(system.labels), bool)
+    inplane = np.zeros_like(axial)
+    for i, lab in enumerate(system.labels):
+        m = _CENTRAL.match(lab)
+        if m:
+            (axial if m.group(2) in _AXIAL else inplane)[i] = True
+    out = np.empty(U.shape[1])
+    for k, fam in enumerate(families):
+        forbidden = inplane if fam == FAMILIES[0] else axial if fam == FAMILIES[1] else axial | inplane
+        out[k] = W[forbidden, k].sum()
+    return out
+
+
+def classify_modes(system, R: np.ndarray, n_planets: int, modes: Modes | None = None,
+                   rtol: float = 1e-7) -> HelicalClassification:
+    """Families of the modes of a 3-D single-stage system (module docstring).
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+        From :meth:`HelicalModel.system`.
+    R : (n_dof, n_dof) array
+        ``HelicalModel.symmetry_operator()``.
+    n_planets : int
+    modes : Modes, optional
+        Computed if omitted.
+    rtol : float
+        Relative frequency tolerance of degenerate clusters.
+    """
+    md = resolve_degenerate(system, compute_modes(system) if modes is None else modes, R, n_planets, rtol=rtol)
+    d, sym_defect = phase_indices(md.shapes, R, n_planets)
+    fam = [family_of(di, n_planets) for di in d]
+    defect = np.maximum(sym_defect, _pattern_defect(system, md.shapes, fam))
+    mult = np.ones(md.n_modes, int)
+    for g in clusters(md.omega, rtol):
+        for i in g:
+            mult[i] = sum(fam[j] == fam[i] for j in g)
+    rows = tuple(HelicalModeInfo(i, float(md.omega[i]), fam[i], int(d[i]), int(mult[i]), float(defect[i]))
+                 for i in range(md.n_modes))
+    return HelicalClassification(rows, md)

@@ -1,0 +1,229 @@
+"""Components of the three-dimensional helical planetary gear (Eritenel & Parker 2009), SI units, validated.
+
+Every body is rigid with 6 DOF; compliant elements are bearings and meshes only (seed Eq. 1). Axial
+positions are measured along the gear axis E3 from the datum plane z = 0 at the centre of the active face
+width. A bearing at signed axial position ``z`` is the seed's bearing A at ``z = -L^A`` or B at ``z = +L^B``
+(positive L^A, L^B put the gear between its bearings, seed Eqs. 5-6).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...errors import ModelError
+from ..components import Teeth
+from ..geometry import check_assembly
+from ..phasing import default_sun_ring_phase
+
+__all__ = ["COORDS", "Bearing", "Body", "HelicalGearSet", "HelicalMesh"]
+
+#: Coordinates of every body, in that body's basis (seed Eq. 12): small rotations about e1, e2, e3 (rad)
+#: and translations of the mass centre (m).
+COORDS = ("phi", "theta", "beta", "x", "y", "z")
+
+
+def _finite(owner: str, name: str, value, unit: str, lower: float | None = None, strict: bool = False) -> float:
+    v = float(value)
+    bad = not np.isfinite(v) or (lower is not None and (v <= lower if strict else v < lower))
+    if bad:
+        rule = "finite" if lower is None else f"{'>' if strict else '>='} {lower:g}"
+        raise ModelError(f"{owner}.{name} must be {rule} ({unit}); got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class Bearing:
+    """A bearing at axial position ``z``: translational (radial, axial) and rotational (tilting, torsional) springs.
+
+    Stiffness matrices ``diag(radial, radial, axial)`` and ``diag(tilting, tilting, torsional)`` in the body's
+    basis (seed, text after Eq. 8). Central members are supported to ground, planets to the carrier.
+    """
+
+    z: float
+    radial: float = 0.0
+    axial: float = 0.0
+    tilting: float = 0.0
+    torsional: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "z", _finite("bearing", "z", self.z, "m"))
+        for n, unit in (("radial", "N/m"), ("axial", "N/m"), ("tilting", "N m/rad"), ("torsional", "N m/rad")):
+            object.__setattr__(self, n, _finite("bearing", n, getattr(self, n), unit, 0.0))
+
+
+@dataclass(frozen=True)
+class Body:
+    """A rigid body (sun, ring, carrier, or the template of the N identical planets).
+
+    Parameters
+    ----------
+    mass : float
+        kg.
+    tilt_inertia, polar_inertia : float
+        Jx = Jy (about in-plane axes) and Jz (about the gear axis), kg m^2 (seed Eq. 13).
+    offset : float
+        Axial position e_b of the mass centre, m.
+    bearings : tuple of Bearing
+    fixed : tuple of str
+        Coordinates held at zero (any of :data:`COORDS`), e.g. all six for a clamped ring.
+    """
+
+    mass: float
+    tilt_inertia: float
+    polar_inertia: float
+    offset: float = 0.0
+    bearings: tuple = ()
+    fixed: tuple = ()
+
+    def __post_init__(self):
+        object.__setattr__(self, "mass", _finite("body", "mass", self.mass, "kg", 0.0, strict=True))
+        for n in ("tilt_inertia", "polar_inertia"):
+            object.__setattr__(self, n, _finite("body", n, getattr(self, n), "kg m^2", 0.0, strict=True))
+        object.__setattr__(self, "offset", _finite("body", "offset", self.offset, "m"))
+        bearings = tuple(self.bearings)
+        if not all(isinstance(b, Bearing) for b in bearings):
+            raise ModelError(f"body.bearings must be Bearing objects; got {[type(b).__name__ for b in bearings]}")
+        object.__setattr__(self, "bearings", bearings)
+        fixed = tuple(self.fixed)
+        bad = [c for c in fixed if c not in COORDS]
+        if bad:
+            raise ModelError(f"body.fixed: unknown coordinate(s) {bad}; allowed {list(COORDS)}")
+        object.__setattr__(self, "fixed", fixed)
+
+    @property
+    def mass_diagonal(self) -> np.ndarray:
+        """``diag(Jx, Jx, Jz, m, m, m)`` in :data:`COORDS` order (seed Eq. 13)."""
+        J, Jz, m = self.tilt_inertia, self.polar_inertia, self.mass
+        return np.array([J, J, Jz, m, m, m])
+
+
+@dataclass(frozen=True)
+class HelicalMesh:
+    """One kind of mesh (sun-planet or ring-planet), identical at every planet.
+
+    Parameters
+    ----------
+    stiffness : float
+        Mean translational stiffness k along the tooth normal, N/m.
+    tilting_stiffness : float
+        Mean tilting stiffness kappa, N m/rad.
+    pressure_angle_deg : float
+        Transverse operating pressure angle, degrees in (0, 90).
+    centre : float
+        Axial position c_j of the centre of stiffness, m.
+    waveform : RectangularWave, TrapezoidalWave or FourierWave, optional
+        Fluctuation of the translational stiffness (:mod:`instab.gears.waveforms`).
+    tilt_fluctuates : bool
+        Whether the tilting stiffness fluctuates with the same waveform (the seed uses mean values; the
+        fluctuation of kappa is not known and is off by default).
+    """
+
+    stiffness: float
+    tilting_stiffness: float
+    pressure_angle_deg: float
+    centre: float = 0.0
+    waveform: object = None
+    tilt_fluctuates: bool = False
+
+    def __post_init__(self):
+        object.__setattr__(self, "stiffness", _finite("mesh", "stiffness", self.stiffness, "N/m", 0.0))
+        object.__setattr__(self, "tilting_stiffness",
+                           _finite("mesh", "tilting_stiffness", self.tilting_stiffness, "N m/rad", 0.0))
+        a = float(self.pressure_angle_deg)
+        if not 0.0 < a < 90.0:
+            raise ModelError(f"mesh.pressure_angle_deg must lie in (0, 90) degrees; got {self.pressure_angle_deg!r}")
+        object.__setattr__(self, "pressure_angle_deg", a)
+        object.__setattr__(self, "centre", _finite("mesh", "centre", self.centre, "m"))
+
+    @property
+    def pressure_angle(self) -> float:
+        """Radians."""
+        return float(np.deg2rad(self.pressure_angle_deg))
+
+
+@dataclass(frozen=True)
+class HelicalGearSet:
+    """A single-stage helical planetary gear.
+
+    Parameters
+    ----------
+    sun, ring, carrier, planet : Body
+        ``planet`` is the template of the N identical planets; its bearings connect it to the carrier.
+    n_planets : int
+    sun_radius, planet_radius : float
+        Base radii r_s, r_p (m). The ring base radius follows from the geometry (:attr:`ring_radius`).
+    helix_angle_deg : float
+        Base helix angle psi, degrees in [0, 90).
+    hand : {+1, -1}
+        +1: the sun's hand that reproduces seed Eq. 9 as printed ("right handed"); -1 the mirror image.
+    sun_mesh, ring_mesh : HelicalMesh
+    angles_deg : tuple of float, optional
+        Planet position angles alpha_i, counter-clockwise from planet 1 (default equal spacing).
+    teeth : Teeth, optional
+        Tooth numbers, needed for mesh phasing.
+    sun_ring_phase : float, optional
+        gamma_rs in mesh periods (default from the planet tooth-count parity, Xiao et al. 2016 Eq. 7).
+    name : str
+    """
+
+    sun: Body
+    ring: Body
+    carrier: Body
+    planet: Body
+    n_planets: int
+    sun_radius: float
+    planet_radius: float
+    helix_angle_deg: float
+    sun_mesh: HelicalMesh
+    ring_mesh: HelicalMesh
+    hand: int = 1
+    angles_deg: tuple | None = None
+    teeth: Teeth | None = None
+    sun_ring_phase: float | None = None
+    name: str = ""
+
+    def __post_init__(self):
+        if int(self.n_planets) != self.n_planets or self.n_planets < 1:
+            raise ModelError(f"n_planets must be a positive integer; got {self.n_planets!r}")
+        object.__setattr__(self, "n_planets", int(self.n_planets))
+        for n in ("sun_radius", "planet_radius"):
+            object.__setattr__(self, n, _finite("gear set", n, getattr(self, n), "m", 0.0, strict=True))
+        h = float(self.helix_angle_deg)
+        if not 0.0 <= h < 90.0:
+            raise ModelError(f"helix_angle_deg must lie in [0, 90) degrees; got {self.helix_angle_deg!r}")
+        object.__setattr__(self, "helix_angle_deg", h)
+        if self.hand not in (1, -1):
+            raise ModelError(f"hand must be +1 (seed Eq. 9 as printed) or -1 (mirror image); got {self.hand!r}")
+        if self.angles_deg is not None:
+            object.__setattr__(self, "angles_deg", tuple(float(a) for a in self.angles_deg))
+        if self.teeth is not None:
+            check_assembly(self.n_planets, self.teeth.sun, self.teeth.ring, self.angles_deg)
+
+    @property
+    def helix_angle(self) -> float:
+        return float(np.deg2rad(self.helix_angle_deg))
+
+    @property
+    def centre_distance(self) -> float:
+        """a = (r_s + r_p) / cos Phi_sp (seed Eq. 4)."""
+        return (self.sun_radius + self.planet_radius) / np.cos(self.sun_mesh.pressure_angle)
+
+    @property
+    def ring_radius(self) -> float:
+        """Ring base radius r_r = a cos Phi_rp + r_p (internal mesh at the same centre distance)."""
+        return self.centre_distance * np.cos(self.ring_mesh.pressure_angle) + self.planet_radius
+
+    @property
+    def equally_spaced(self) -> bool:
+        if self.angles_deg is None:
+            return True
+        return bool(np.allclose(self.angles_deg, 360.0 * np.arange(self.n_planets) / self.n_planets, atol=1e-12))
+
+    @property
+    def gamma_rs(self) -> float:
+        """Sun-ring mesh phase gamma_rs in mesh periods (given, or from the planet tooth-count parity)."""
+        if self.sun_ring_phase is not None:
+            return float(self.sun_ring_phase)
+        return default_sun_ring_phase(None if self.teeth is None else self.teeth.planet)

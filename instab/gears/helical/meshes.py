@@ -1,0 +1,60 @@
+"""Helical mesh deflections of the 3-D model as linear forms (Eritenel & Parker 2009).
+
+Sun-planet mesh of planet i (seed Eqs. 9-10): contact at the pitch point
+``P = r_s (tan Phi_sp E1^i - E2^i) + c E3``, tooth normal ``n = cos psi E1^i - h sin psi E3``,
+``delta = n . (u_s(P) - u_p(P))`` (compression positive), tilting deflection ``gamma = E2^i . (omega_p - omega_s)``
+about the axis in the gear plane normal to the line of action.
+
+Ring-planet mesh of planet i (the seed refers to its ref. [23] Eqs. 12, 14; derived here with the same rule):
+line of action ``d_r = cos S E1^i + sin S E2^i``, ``S = Phi_sp + Phi_rp`` (the angle between the two lines of
+action, as psi_sn, psi_rn of Lin & Parker 1999), contact at the ring pitch point
+``P = (a + r_p / cos Phi_rp) e_r + c E3`` on the radial line ``e_r = sin Phi_sp E1^i - cos Phi_sp E2^i``,
+normal ``n_r = cos psi d_r + h sin psi E3`` (axial component opposite to the sun mesh's as seen by the
+planet: the planet meshes the sun and the ring on opposite tooth flanks of one hand),
+``delta = n_r . (u_r(P) - u_p(P))``, tilting ``gamma = (E3 x d_r) . (omega_p - omega_r)``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .components import HelicalGearSet
+from .frames import E3, Frame, difference
+
+__all__ = ["MeshRows", "ring_mesh_rows", "sun_mesh_rows"]
+
+
+@dataclass(frozen=True)
+class MeshRows:
+    """One mesh's translational and tilting deflections as ``{label: coefficient}`` linear forms."""
+
+    translation: dict
+    tilt: dict
+
+
+def sun_mesh_rows(gear: HelicalGearSet, sun: Frame, planet: Frame) -> MeshRows:
+    """Seed Eqs. 9 (delta_j) and 10 (gamma_j) for the planet of ``planet`` (j = 2i - 1)."""
+    E1, E2 = planet.basis[:, 0], planet.basis[:, 1]
+    psi, h = gear.helix_angle, gear.hand
+    P = gear.sun_radius * (np.tan(gear.sun_mesh.pressure_angle) * E1 - E2) + gear.sun_mesh.centre * E3
+    n = np.cos(psi) * E1 - h * np.sin(psi) * E3
+    return MeshRows(difference(sun.translation(P, n), planet.translation(P, n)),
+                    difference(planet.rotation(E2), sun.rotation(E2)))
+
+
+def ring_mesh_rows(gear: HelicalGearSet, ring: Frame, planet: Frame) -> MeshRows:
+    """Ring-planet translational and tilting deflections (module docstring) for mesh j = 2i."""
+    E1, E2 = planet.basis[:, 0], planet.basis[:, 1]
+    psi, h = gear.helix_angle, gear.hand
+    a_sp, a_rp = gear.sun_mesh.pressure_angle, gear.ring_mesh.pressure_angle
+    S = a_sp + a_rp
+    d_r = np.cos(S) * E1 + np.sin(S) * E2
+    e_r = np.sin(a_sp) * E1 - np.cos(a_sp) * E2
+    axis_point = planet.centre - planet.centre[2] * E3
+    P = axis_point + (gear.planet_radius / np.cos(a_rp)) * e_r + gear.ring_mesh.centre * E3
+    n = np.cos(psi) * d_r + h * np.sin(psi) * E3
+    t = np.cross(E3, d_r)
+    return MeshRows(difference(ring.translation(P, n), planet.translation(P, n)),
+                    difference(planet.rotation(t), ring.rotation(t)))

@@ -1,0 +1,44 @@
+"""Eritenel & Parker (2009) Table 1: natural frequencies and families of the 3-D helical example, N = 4 and 5.
+
+    python studies/eritenel_parker_table1.py --out DIR
+
+Writes ``DIR/table1.csv`` (planets,family,multiplicity,frequency_hz,paper_hz; families rotational-axial,
+translational-tilting, planet by phase index) and prints each row's deviation, the RMS and the worst one.
+Model: :func:`instab.gears.helical.eritenel_parker_2009` (readings of the garbled exponents and the inferred
+base radii r_s = 23.861 mm, r_p = 15.859 mm: docs/gears/helical3d.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from instab.gears.helical.compare import table1_comparison
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, type=Path)
+    args = ap.parse_args(argv)
+    rows = table1_comparison()
+    args.out.mkdir(parents=True, exist_ok=True)
+    with (args.out / "table1.csv").open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["planets", "family", "multiplicity", "frequency_hz", "paper_hz"])
+        for r in rows:
+            w.writerow([r.planets, r.family, r.multiplicity, f"{r.frequency_hz:.3f}", f"{r.paper_hz:g}"])
+    dev = np.array([r.deviation_pct for r in rows])
+    for r in rows:
+        print(f"  N={r.planets} {r.family:<22} x{r.multiplicity} {r.frequency_hz:9.2f} Hz  paper {r.paper_hz:6.0f}  "
+              f"{r.deviation_pct:+6.2f} %")
+    k = int(np.argmax(np.abs(dev)))
+    print(f"Table 1: {len(rows)} values, RMS deviation {np.sqrt(np.mean(dev**2)):.3f} %, worst "
+          f"{dev[k]:+.2f} % (N={rows[k].planets}, paper {rows[k].paper_hz:g} Hz)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,64 @@
+"""Eritenel & Parker 2009 Table 1 through the study script: families, multiplicities, frequencies.
+
+The model uses the readings of docs/gears/helical3d.md and base radii r_s = 23.861 mm, r_p = 15.859 mm that
+are INFERRED (the conference text gives no radii); nothing is fitted by the code. Tolerances: 1.5 % per value,
+RMS 1 % (the paper's planet modes differ by 1 Hz between N = 4 and 5, which no model with N-independent planet
+modes can follow, so the residual is at the level of the table's rounding).
+"""
+
+import csv
+import runpy
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from instab.gears.helical.compare import TABLE1
+
+STUDIES = Path(__file__).resolve().parents[2] / "studies"
+
+
+@pytest.fixture(scope="module")
+def table(tmp_path_factory):
+    out = tmp_path_factory.mktemp("table1")
+    argv = sys.argv
+    sys.argv = ["eritenel_parker_table1.py", "--out", str(out)]
+    try:
+        with pytest.raises(SystemExit) as exc:
+            runpy.run_path(str(STUDIES / "eritenel_parker_table1.py"), run_name="__main__")
+    finally:
+        sys.argv = argv
+    assert exc.value.code == 0
+    with (out / "table1.csv").open(encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_columns_and_all_22_values(table):
+    assert list(table[0]) == ["planets", "family", "multiplicity", "frequency_hz", "paper_hz"]
+    assert len(table) == 22
+    for N in (4, 5):
+        rows = [r for r in table if int(r["planets"]) == N]
+        assert [(float(r["paper_hz"]), r["family"]) for r in rows] == [(float(h), f) for h, f in TABLE1[N]]
+
+
+def test_multiplicities(table):
+    """T-T pairs, single R-A, planet modes N - 3 times (also the stationary-centre R-A beside the planet mode)."""
+    expect = {"translational-tilting": lambda N: 2, "rotational-axial": lambda N: 1, "planet": lambda N: N - 3}
+    for r in table:
+        assert int(r["multiplicity"]) == expect[r["family"]](int(r["planets"])), r
+
+
+def test_frequencies_within_tolerance(table):
+    dev = np.array([float(r["frequency_hz"]) / float(r["paper_hz"]) - 1 for r in table])
+    assert np.max(np.abs(dev)) < 0.015
+    assert np.sqrt(np.mean(dev**2)) <= 0.01
+
+
+def test_paper_trends_with_n(table):
+    """Lowest T-T and R-A fall from N = 4 to 5, the second R-A rises, planet modes do not move."""
+    f = {(int(r["planets"]), i): float(r["frequency_hz"]) for i, r in enumerate(table[:11])}
+    f.update({(5, i): float(r["frequency_hz"]) for i, r in enumerate(table[11:])})
+    assert f[(5, 0)] < f[(4, 0)] and f[(5, 1)] < f[(4, 1)] and f[(5, 4)] > f[(4, 4)]
+    for i in (2, 7, 8):
+        assert f[(5, i)] == pytest.approx(f[(4, i)], rel=1e-9)
