@@ -1,0 +1,75 @@
+"""Speed terms of the 3-D model: kinematics, tilt gyroscopic limits, d <-> N - d under reversal of rotation."""
+
+import numpy as np
+import pytest
+
+from instab.gears.cyclic import phase_index_blocks
+from instab.gears.helical import Body, eritenel_parker_2009, helical_model
+from instab.gears.helical.speed import member_spins, speed_matrices
+
+LABELS = tuple(f"b.{c}" for c in ("phi", "theta", "beta", "x", "y", "z"))
+BODY = Body(mass=2.0, tilt_inertia=0.3, polar_inertia=0.5)
+
+
+def _block(G, K, a, b):
+    i, j = LABELS.index(f"b.{a}"), LABELS.index(f"b.{b}")
+    return G[i, j], K[i, i], K[j, j]
+
+
+def test_tilt_terms_in_a_stationary_frame_are_the_disk_gyroscopic_matrix():
+    """Omega_f = 0: G = J_z Omega [[0, 1], [-1, 0]] on the tilts, no speed stiffness (Genta's disk)."""
+    G, K = speed_matrices(LABELS, {"b": BODY}, {"b": 70.0}, 0.0)
+    assert _block(G, K, "phi", "theta") == pytest.approx((0.5 * 70.0, 0.0, 0.0))
+    assert G[LABELS.index("b.theta"), LABELS.index("b.phi")] == pytest.approx(-0.5 * 70.0)
+    assert not np.any(G[3:, :]) and not np.any(K)
+
+
+def test_tilt_terms_in_a_body_fixed_frame():
+    """Omega_f = Omega_b = W: gyroscopic (J_z - 2 J_x) W and stiffness (J_z - J_x) W^2 (seed Eq. 2 expanded);
+    translations 2 m W (Coriolis) and -m W^2 (centripetal); nothing on beta and z."""
+    W = 40.0
+    G, K = speed_matrices(LABELS, {"b": BODY}, {"b": W}, W)
+    assert _block(G, K, "phi", "theta") == pytest.approx(((0.5 - 0.6) * W, (0.5 - 0.3) * W**2, (0.5 - 0.3) * W**2))
+    assert _block(G, K, "x", "y") == pytest.approx((-2 * 2.0 * W, -2.0 * W**2, -2.0 * W**2))
+    for c in ("beta", "z"):
+        i = LABELS.index(f"b.{c}")
+        assert not np.any(G[i]) and K[i, i] == 0.0
+
+
+def test_member_spins_fixed_ring():
+    """Fixed ring: Omega_s / Omega_c = 1 + r_r / r_s; planets spin backwards relative to the carrier."""
+    g = eritenel_parker_2009(4)
+    w = member_spins(g, 100.0, 0.0)
+    assert w["sun"] == pytest.approx(100.0 * (1 + g.ring_radius / g.sun_radius))
+    assert w["planet"] - 100.0 == pytest.approx(-100.0 * g.ring_radius / g.planet_radius)
+    w = member_spins(g, 0.0, 50.0)  # star arrangement: sun and ring turn in opposite senses
+    assert w["sun"] == pytest.approx(-50.0 * g.ring_radius / g.sun_radius)
+
+
+def _spectrum_by_d(model, wc, wr, N):
+    """Signed frequencies Im(lambda) of each phase-index block (complex Hermitian M, G, K blocks)."""
+    s = model.system(carrier_speed=wc, ring_speed=wr)
+    out = {}
+    for blk in phase_index_blocks(s, model.symmetry_operator(), N):
+        n = blk.M.shape[0]
+        A = np.block([[np.zeros((n, n)), np.eye(n)],
+                      [-np.linalg.solve(blk.M, blk.K0), -np.linalg.solve(blk.M, blk.G)]])
+        lam = np.linalg.eigvals(A)
+        assert np.max(np.abs(lam.real)) < 1e-6 * np.max(np.abs(lam))  # stable gyroscopic system
+        out[blk.d] = np.sort(lam.imag)
+    return out
+
+
+@pytest.mark.parametrize("N", [4, 5])
+def test_reversal_maps_d_to_n_minus_d(N):
+    """The spectrum of phase index d at (Omega_c, Omega_r) is that of N - d at (-Omega_c, -Omega_r)."""
+    m = helical_model(eritenel_parker_2009(N, planet_bearings=(0.012, 0.028)))
+    wc, wr = 250.0, -40.0
+    fwd, bwd = _spectrum_by_d(m, wc, wr, N), _spectrum_by_d(m, -wc, -wr, N)
+    split = 0.0
+    for d in range(N):
+        scale = np.max(np.abs(fwd[d]))
+        np.testing.assert_allclose(fwd[d], bwd[(N - d) % N], rtol=0, atol=1e-9 * scale)
+        if d not in (0, N - d):
+            split = max(split, np.max(np.abs(fwd[d] - fwd[N - d])) / scale)
+    assert split > 1e-4  # the speed splits d from N - d (in the T-T family), so the test can fail
