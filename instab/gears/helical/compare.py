@@ -1,4 +1,5 @@
-"""Comparison with Eritenel & Parker 2009 Table 1 (natural frequencies below 3000 Hz, four and five planets).
+"""Comparisons with Eritenel & Parker 2009: Table 1 (natural frequencies below 3000 Hz, N = 4 and 5) and the
+Fig. 6 sweep of the planet bearing positions.
 
 The paper lists frequency and family only (multiplicity not shown). Rows are matched family by family in
 ascending order; the model must have exactly the paper's number of distinct frequencies per family below
@@ -15,7 +16,7 @@ from .classify import FAMILIES, classify_modes
 from .examples import eritenel_parker_2009
 from .model import helical_model
 
-__all__ = ["TABLE1", "Table1Row", "table1_comparison"]
+__all__ = ["TABLE1", "Fig6Row", "Table1Row", "fig6_sweep", "table1_comparison"]
 
 _RA, _TT, _P = FAMILIES
 #: Eritenel & Parker 2009 Table 1: planets -> ((Hz, family), ...) in the paper's order.
@@ -59,4 +60,31 @@ def table1_comparison(planets=(4, 5)) -> tuple:
         for hz, fam in TABLE1[N]:
             f, m = next(matched[fam])
             out.append(Table1Row(N, fam, int(m), float(f), float(hz)))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Fig6Row:
+    """One mode at one planet-bearing position of the Fig. 6 sweep."""
+
+    bearing_b: float
+    family: str
+    phase_index: int
+    multiplicity: int
+    frequency_hz: float
+    defect: float
+
+
+def fig6_sweep(bearing_b, n_planets: int = 4, limit_hz: float = LIMIT_HZ) -> tuple:
+    """Eritenel & Parker 2009 Fig. 6: planet bearings moved out together, L^A = 40 mm - L^B.
+
+    Bearing B at z = +L^B, bearing A at z = -L^A = L^B - 0.04 m (both on one side, overhung, for L^B > 40 mm).
+    Every mode below ``limit_hz`` at every position, classified by phase index with its pattern defect.
+    """
+    out = []
+    for lb in np.atleast_1d(np.asarray(bearing_b, float)):
+        model = helical_model(eritenel_parker_2009(n_planets, planet_bearings=(0.04 - lb, lb)))
+        cls = classify_modes(model.system(), model.symmetry_operator(), n_planets)
+        out += [Fig6Row(float(lb), r.family, r.phase_index, r.multiplicity, r.freq_hz, r.defect)
+                for r in cls if r.freq_hz < limit_hz]
     return tuple(out)
