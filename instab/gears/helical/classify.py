@@ -25,12 +25,16 @@ from ...modal import modes as compute_modes
 from ..classify import clusters
 from ..cyclic import phase_indices, resolve_degenerate
 
-__all__ = ["FAMILIES", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of"]
+__all__ = ["FAMILIES", "MOTIONS", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of",
+           "motion_shares"]
 
 FAMILIES = ("rotational-axial", "translational-tilting", "planet")
 
 _CENTRAL = re.compile(r"^(sun|ring|carrier)\.(phi|theta|beta|x|y|z)$")
 _AXIAL = ("beta", "z")
+
+#: Kinds of motion of a mode, by coordinate (every body): the share of ``|Re(conj(u) M u)|`` in each.
+MOTIONS = {"tilting": ("phi", "theta"), "rotation": ("beta",), "translation": ("x", "y"), "axial": ("z",)}
 
 
 def family_of(d: int, n_planets: int) -> str:
@@ -83,6 +87,14 @@ class HelicalClassification:
         out += [f"{r.index:>4} {r.freq_hz:>12.6g} {r.family:<22} {r.phase_index:>3} {r.multiplicity:>4} "
                 f"{r.defect:>8.1e}" for r in self.rows]
         return "\n".join(out)
+
+
+def motion_shares(system, U: np.ndarray) -> dict:
+    """Share of each kind of motion (:data:`MOTIONS`) in the mass-weighted modal motion, per column of U."""
+    W = np.abs(np.real(U.conj() * (system.M @ U)))
+    W = W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+    coord = np.array([lab.rsplit(".", 1)[-1] for lab in system.labels])
+    return {kind: W[np.isin(coord, cs)].sum(axis=0) for kind, cs in MOTIONS.items()}
 
 
 def _pattern_defect(system, U: np.ndarray, families) -> np.ndarray:

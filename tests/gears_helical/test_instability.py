@@ -1,0 +1,119 @@
+"""Helical 3-D parametric instability (studies/helical_3d_instability.py --quick): the phasing rule family by
+family, suppressed couplings zero to round-off, no Floquet tongue where suppressed up to 2x the nominal eps,
+an existing tongue of tilting/axial motion confirmed by Floquet."""
+
+import csv
+import re
+import runpy
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from instab.gears.helical.classify import family_of
+from instab.gears.helical.tongues import CSV_COLUMNS
+from instab.gears.phasing import rule_verdict
+
+STUDIES = Path(__file__).resolve().parents[2] / "studies"
+N = 4
+Z_RING = {"in-phase": 72, "sequential": 70}
+
+
+def _read(path):
+    with path.open(encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    out = tmp_path_factory.mktemp("helical_instability")
+    argv = sys.argv
+    sys.argv = ["helical_3d_instability.py", "--out", str(out), "--quick"]
+    try:
+        with pytest.raises(SystemExit) as exc:
+            runpy.run_path(str(STUDIES / "helical_3d_instability.py"), run_name="__main__")
+    finally:
+        sys.argv = argv
+    assert exc.value.code == 0
+    assert (out / "charts.png").stat().st_size > 0
+    return {"tongues": _read(out / "tongues.csv"), "checks": _read(out / "checks.csv"),
+            "charts": {c: _read(out / f"chart_{c}.csv") for c in Z_RING}}
+
+
+def test_tongue_table_schema_families_and_phase_indices(study):
+    rows = study["tongues"]
+    assert tuple(rows[0]) == CSV_COLUMNS
+    assert {r["case"] for r in rows} == set(Z_RING)
+    for r in rows:
+        for s in "lk":
+            assert r[f"category_{s}"] == family_of(int(r[f"d_{s}"]), N)
+
+
+def test_rule_suppressed_couplings_are_zero_to_roundoff(study):
+    """Every coupling the rule (d_l + d_k - L Z_r)/N suppresses is at round-off; every other one is not."""
+    for case, zr in Z_RING.items():
+        rows = [r for r in study["tongues"] if r["case"] == case]
+        for r in rows:
+            v = rule_verdict(int(r["d_l"]), int(r["d_k"]), int(r["harmonic"]), N, zr, 1)
+            assert int(r["rule_exists"]) == int(v.exists)
+        sup = [float(r["relative_coupling"]) for r in rows if r["rule_exists"] == "0"]
+        ex = [float(r["relative_coupling"]) for r in rows if r["rule_exists"] == "1"]
+        assert sup and ex
+        assert max(sup) < 1e-15
+        assert min(ex) > 1e-9
+        fams = {(r["category_l"], r["category_k"], r["harmonic"]) for r in rows if r["rule_exists"] == "0"}
+        assert ("rotational-axial", "translational-tilting", "1") in fams or \
+            ("translational-tilting", "rotational-axial", "1") in fams
+
+
+def test_sequential_phasing_suppresses_the_rotational_axial_tongue_at_l1(study):
+    """Z_r = 70 (sequential): (0 + 0 - 70)/4 is not an integer, so 2w(R-A) at L = 1 vanishes; Z_r = 72 keeps it."""
+    for case, expect in (("sequential", "0"), ("in-phase", "1")):
+        ra = [r for r in study["tongues"] if r["case"] == case and r["harmonic"] == "1"
+              and r["category_l"] == r["category_k"] == "rotational-axial"]
+        assert ra and {r["rule_exists"] for r in ra} == {expect}
+
+
+def test_no_floquet_tongue_where_suppressed(study):
+    sup = [c for c in study["checks"] if c["kind"] == "suppressed"]
+    assert {c["case"] for c in sup} == set(Z_RING)
+    for c in sup:
+        assert float(c["eps"]) == pytest.approx(0.2)  # 2x the nominal eps
+        assert float(c["rho_minus_1"]) < 1e-9
+
+
+def test_an_axial_or_tilting_tongue_exists_and_is_named(study):
+    ax = [c for c in study["checks"] if c["kind"] == "axial-tilting"]
+    assert {c["case"] for c in ax} == set(Z_RING)
+    for c in ax:
+        assert re.search(r"\((tilting|axial)\).*\((tilting|axial)\)", c["name"])
+        floquet, closed = float(c["rho_minus_1"]), float(c["closed_form_rho_minus_1"])
+        assert floquet > 1e-5
+        assert floquet == pytest.approx(closed, rel=0.02)  # first-order multiple scales vs monodromy
+
+
+def _clusters(rows):
+    """Mode name -> names of the modes with the same frequency (degenerate T-T pairs at zero speed)."""
+    omega = {}
+    for r in rows:
+        omega[r["mode_l"]], omega[r["mode_k"]] = float(r["omega_l"]), float(r["omega_k"])
+    return {a: {b for b in omega if abs(omega[b] - omega[a]) <= 1e-7 * omega[a]} for a in omega}
+
+
+def test_every_unstable_chart_point_belongs_to_a_rule_allowed_tongue(study):
+    """The Floquet chart's unstable points are labelled by tongues of real modes; each must be a pair (up to the
+    degenerate partner) that the rule allows."""
+    for case in Z_RING:
+        rows = [r for r in study["tongues"] if r["case"] == case]
+        cl = _clusters(rows)
+        allowed = {(r["mode_l"], r["mode_k"], r["harmonic"]) for r in rows if r["rule_exists"] == "1"}
+        unstable = [p for p in study["charts"][case] if p["unstable"] == "1"]
+        assert unstable
+        for p in unstable:
+            m = re.fullmatch(r"(?:2ω(\d+)|ω(\d+)\+ω(\d+)), L=(\d)", p["label"])
+            assert m, p["label"]
+            a, b = (m.group(1), m.group(1)) if m.group(1) else (m.group(2), m.group(3))
+            ok = any((x, y, m.group(4)) in allowed or (y, x, m.group(4)) in allowed
+                     for x in cl[f"w{a}"] for y in cl[f"w{b}"])
+            assert ok, (case, p["label"])
