@@ -2,7 +2,7 @@
 
 :func:`lin_parker_stage` uses the parameter magnitudes of the Lin & Parker (1999) example system as commonly
 reproduced in the literature (masses, inertias/r^2, 24.6 deg pressure angle, 5e8 N/m meshes, 1e8 N/m bearings).
-They are recalled, not transcribed from the paper ([R] in physics.md's sense): they produce a well-conditioned
+They are recalled, not transcribed from the paper ([R] in the sense of docs/theory/derivations.md): they produce a well-conditioned
 system with Lin & Parker's modal structure, which is what the tests check; no published frequency is asserted.
 """
 
@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..waveforms import RectangularWave, TrapezoidalWave
 from .components import Member, Mesh, Planets, Stage, Support, Teeth
 from .multistage import Connection, Coupling, Train
-from .waveforms import RectangularWave, TrapezoidalWave
 
 __all__ = ["lin_parker_stage", "xiao_2016_train", "zhang_2016_train"]
 
@@ -27,7 +27,7 @@ def lin_parker_stage(n_planets: int = 4, fidelity: str = "translational", teeth:
     ----------
     n_planets : int
     fidelity : str
-        See :data:`~instab.gears.components.FIDELITIES`.
+        See :data:`~instab.gears.lumped.components.FIDELITIES`.
     teeth : Teeth, optional
         Tooth numbers (needed for time-varying meshes).
     contact_ratios : (float, float)

@@ -3,7 +3,7 @@
 Every coupling of a lumped gear model is a spring acting on a linear deflection ``delta = b . q`` (mesh,
 bearing, support, inter-stage spring); its stiffness contributes ``k b b^T`` to K0 and, if it fluctuates,
 ``kbar c_L e^{-j 2 pi L gamma} b b^T`` to K_L (Wang & Parker 2021 Eq. 27). Bodies translating in the carrier
-frame contribute ``Omega_c G`` and ``-Omega_c^2 K_Omega`` (physics.md §1.2; Zhang et al. 2016 Eq. 13,
+frame contribute ``Omega_c G`` and ``-Omega_c^2 K_Omega`` (docs/theory/derivations.md §1.2; Zhang et al. 2016 Eq. 13,
 Appendix A): ``G = [[0, -2m], [2m, 0]]`` and ``K_Omega = diag(m, m)`` on (x, y) or (zeta, eta).
 
 Constraints ``q_dep = sum_i a_i q_i`` (a fixed coordinate has no terms; rigid connections; planets pinned to the
@@ -16,15 +16,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ModelError
-from ..system import PeriodicSystem, PiecewiseSystem
+from ...errors import ModelError
+from ...system import PeriodicSystem, PiecewiseSystem
 
 __all__ = ["Builder", "LumpedModel", "MeshRecord"]
 
 
 @dataclass(frozen=True, eq=False)
 class MeshRecord:
-    """The N meshes of one kind in one stage, for time-domain use (:mod:`instab.gears.response`).
+    """The N meshes of one kind in one stage, for time-domain use (:mod:`instab.gears.lumped.response`).
 
     ``vectors`` (N, n_full): deflections ``delta_n = vectors[n] . q_full``; ``phases`` gamma_n (mesh periods,
     Wang & Parker 2021 Eq. 24); ``first_phase``: the planet-1 phase of this mesh (gamma_rs for ring meshes).
@@ -125,11 +125,11 @@ class LumpedModel:
         """Exact rectangular-wave model of one stage's meshes as a :class:`~instab.system.PiecewiseSystem`.
 
         The stiffness is constant between consecutive jumps of all the stage's meshes (two-pair intervals
-        ``[gamma_n + gamma_1, gamma_n + gamma_1 + c - 1)``, physics.md §4.1), so the exact-exponential Floquet
+        ``[gamma_n + gamma_1, gamma_n + gamma_1 + c - 1)``, docs/theory/derivations.md §4.1), so the exact-exponential Floquet
         method applies. On each interval ``dK = sum_n kbar w_n b_n b_n^T`` per unit eps; its Fourier series is
         the ``K_L`` of :meth:`system` (tested).
         """
-        from .waveforms import RectangularWave
+        from ..waveforms import RectangularWave
 
         recs = [r for r in self.meshes if r.stage == stage]
         if not recs:
@@ -264,7 +264,7 @@ class Builder:
             KO[iy, iy] += m
         H = max((c.size for _, _, c, _ in self.fluct), default=0)
         KL = np.zeros((H, n, n), complex)
-        from .waveforms import mesh_harmonic_matrices
+        from ..waveforms import mesh_harmonic_matrices
 
         for kbar, bs, coeffs, phases in self.fluct:
             h = coeffs.size
