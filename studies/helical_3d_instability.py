@@ -37,7 +37,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from instab import check_reduction, monodromy, reduce_to_modes, stability_chart  # noqa: E402
-from instab.gears.components import Teeth  # noqa: E402
+from instab.gears.lumped.components import Teeth  # noqa: E402
 from instab.gears.helical import eritenel_parker_2009, helical_model  # noqa: E402
 from instab.gears.helical.classify import classify_modes  # noqa: E402
 from instab.gears.helical.tongues import CSV_COLUMNS, named_tongues  # noqa: E402

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import ModelError
-from ..components import Teeth
+from ..lumped.components import Teeth
 from ..geometry import check_assembly
 from ..phasing import default_sun_ring_phase
 

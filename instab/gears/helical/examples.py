@@ -14,7 +14,7 @@ Readings of the conference text (docs/gears/helical3d.md gives the reasons):
 
 from __future__ import annotations
 
-from ..components import Teeth
+from ..lumped.components import Teeth
 from .components import Bearing, Body, HelicalGearSet, HelicalMesh
 
 __all__ = ["INFERRED_RADII", "eritenel_parker_2009"]

@@ -14,7 +14,7 @@ Public API (stable)::
 Labels ``<body>.<coord>`` with bodies ``sun ring carrier planet1 .. planetN`` and coords
 ``phi theta beta x y z`` (seed Eq. 12); fixed coordinates (e.g. a clamped ring) are eliminated.
 K = sum_j k_j b_j b_j^T over every bearing and mesh spring (:mod:`.bearings`, :mod:`.meshes`) through the
-labelled builder of :mod:`instab.gears.assembly`; the block structure of seed Eqs. 14, 18, 21 follows from it.
+labelled builder of :mod:`instab.gears.lumped.assembly`; the block structure of seed Eqs. 14, 18, 21 follows from it.
 Speed terms: :mod:`.speed`. Time-varying translational mesh stiffness (and optionally the tilting one):
 ``K_L = kbar sum_n c_L e^{-j 2 pi L gamma_n} b_n b_n^T`` (Wang & Parker 2021 Eq. 27) with the planet mesh
 phases of :func:`instab.gears.phasing.mesh_phases`.
@@ -28,9 +28,9 @@ import numpy as np
 
 from ...errors import ModelError
 from ...system import PeriodicSystem
-from ..assembly import Builder, LumpedModel
 from ..geometry import planet_angles
-from ..lumped import rotation_sign
+from ..lumped.assembly import Builder, LumpedModel
+from ..lumped.stage import rotation_sign
 from ..phasing import mesh_phases
 from .bearings import central_bearing_springs, planet_bearing_springs
 from .components import COORDS, HelicalGearSet
