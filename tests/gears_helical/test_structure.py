@@ -1,18 +1,22 @@
 """Structure of the 3-D helical model: seed equations term by term, rigid-body invariance, cyclic symmetry,
 family counts, the helix hand (Eritenel & Parker 2009)."""
 
+import inspect
 from dataclasses import replace
 
 import numpy as np
 import pytest
 import scipy.linalg as sla
 
+from instab.errors import ModelError
 from instab.gears.cyclic import symmetry_defect
 from instab.gears.helical import Bearing, Body, eritenel_parker_2009, helical_model
 from instab.gears.helical.bearings import central_bearing_springs, planet_bearing_springs
 from instab.gears.helical.classify import FAMILIES, classify_modes
 from instab.gears.helical.frames import central_frame, planet_frame
 from instab.gears.helical.meshes import ring_mesh_rows, sun_mesh_rows
+from instab.gears.lumped.components import Teeth
+from instab.gears.waveforms import RectangularWave
 from instab.modal import modes
 
 RA, TT, P = FAMILIES
@@ -249,3 +253,21 @@ def test_modes_have_small_residuals():
     s = helical_model(eritenel_parker_2009(5)).system()
     md = modes(s)
     assert np.max(md.residual) < 1e-8
+
+
+def test_gear_model_contract():
+    """system(carrier_speed, ring_speed) by position and keyword, labels, n_planets, R, mesh rows (B R = roll B)."""
+    m = helical_model(eritenel_parker_2009(5, teeth=Teeth(30, 70, 20), sun_waveform=RectangularWave(1.6),
+                                           ring_waveform=RectangularWave(1.6)), carrier_speed=20.0, n_harmonics=1)
+    params = list(inspect.signature(m.system).parameters.values())
+    assert [p.name for p in params[:2]] == ["carrier_speed", "ring_speed"]
+    assert all(p.default is not inspect.Parameter.empty for p in params)
+    s = m.system(30.0, 0.0)
+    assert s.labels == m.labels and s.n_dof == len(m.labels) == 6 * 5 + 12 and m.n_planets == 5
+    R = m.symmetry_operator()
+    assert symmetry_defect(s, R) < 1e-13
+    for B in (*m.mesh_rows(), *m.tilt_rows()):
+        assert B.shape == (5, s.n_dof)
+        np.testing.assert_allclose(B @ R, np.roll(B, -1, axis=0), atol=1e-14 * np.abs(B).max())
+    with pytest.raises(ModelError, match="ring_speed=40.0"):
+        m.system(carrier_speed=20.0, ring_speed=40.0)
