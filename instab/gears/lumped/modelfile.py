@@ -63,10 +63,10 @@ from .stage import stage_model
 __all__ = ["chart_spec", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
            "stage_to_dict", "train_to_dict"]
 
-_UNITS = ("_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
+_UNITS = ("_n_m_per_rad", "_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
           "_n_per_mm", "_kg_mm2")
 
-_NUM, _INT, _STR, _LIST = "number", "integer", "string", "list"
+_NUM, _INT, _STR, _LIST, _BOOL = "number", "integer", "string", "list", "boolean"
 
 _TABLES = {
     "model": {"type": _STR, "name": _STR, "fidelity": _STR, "harmonics": _INT, "excited_stage": _STR,
@@ -103,10 +103,11 @@ def _stem(key: str) -> str:
     return key
 
 
-def _check_table(where: str, kind: str, table, allowed_subtables=()) -> dict:
+def _check_table(where: str, kind: str, table, allowed_subtables=(), tables=None, required=None) -> dict:
+    """Check one table against ``tables[kind]`` (default: this schema); also used by the 3-D model files."""
     if not isinstance(table, dict):
         raise ModelError(f"{where}: expected a table, got {type(table).__name__}")
-    spec = _TABLES[kind]
+    spec = (_TABLES if tables is None else tables)[kind]
     for key, val in table.items():
         if key in allowed_subtables:
             continue
@@ -119,12 +120,12 @@ def _check_table(where: str, kind: str, table, allowed_subtables=()) -> dict:
         t = spec[key]
         ok = {_NUM: isinstance(val, (int, float)) and not isinstance(val, bool),
               _INT: isinstance(val, int) and not isinstance(val, bool),
-              _STR: isinstance(val, str), _LIST: isinstance(val, list)}[t]
+              _STR: isinstance(val, str), _LIST: isinstance(val, list), _BOOL: isinstance(val, bool)}[t]
         if not ok:
             raise ModelError(f"{where}.{key}: expected a {t}, got {val!r}")
         if t == _NUM and not math.isfinite(val):
             raise ModelError(f"{where}.{key}: must be finite; got {val!r}")
-    for key in _REQUIRED.get(kind, ()):
+    for key in (_REQUIRED if required is None else required).get(kind, ()):
         if key not in table:
             raise ModelError(f"{where}: required key {key!r} is missing")
     return table
@@ -153,6 +154,11 @@ def _planets(where, t) -> Planets:
 
 def _mesh(where, t) -> Mesh:
     _check_table(where, "mesh", t)
+    return _wrap(where, Mesh, t["stiffness_n_per_m"], t["pressure_angle_deg"], _waveform(where, t))
+
+
+def _waveform(where, t):
+    """The waveform a mesh table describes (keys waveform, contact_ratio, ramp_periods, coefficients_re/_im)."""
     kind = t.get("waveform", "none")
     need = {"none": (), "rectangular": ("contact_ratio",), "trapezoidal": ("contact_ratio", "ramp_periods"),
             "fourier": ("coefficients_re",)}
@@ -176,7 +182,7 @@ def _mesh(where, t) -> Mesh:
         wave = _wrap(where, FourierWave, [complex(a, b) for a, b in zip(re_, im_)])
     else:
         wave = None
-    return _wrap(where, Mesh, t["stiffness_n_per_m"], t["pressure_angle_deg"], wave)
+    return wave
 
 
 def _stage(where, t, fidelity, name="") -> Stage:
