@@ -4,6 +4,7 @@ an existing tongue of tilting/axial motion confirmed by Floquet."""
 
 import csv
 import re
+from dataclasses import replace
 import runpy
 import sys
 from pathlib import Path
@@ -11,9 +12,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from instab.errors import ModelError
+from instab.gears.helical import eritenel_parker_2009, helical_model
 from instab.gears.helical.classify import family_of
+from instab.gears.helical.meshes import helical_mesh_wave
 from instab.gears.helical.tongues import CSV_COLUMNS
+from instab.gears.lumped.components import Teeth
 from instab.gears.phasing import rule_verdict
+from instab.gears.waveforms import RectangularWave, TrapezoidalWave
 
 STUDIES = Path(__file__).resolve().parents[2] / "studies"
 N = 4
@@ -117,3 +123,28 @@ def test_every_unstable_chart_point_belongs_to_a_rule_allowed_tongue(study):
             ok = any((x, y, m.group(4)) in allowed or (y, x, m.group(4)) in allowed
                      for x in cl[f"w{a}"] for y in cl[f"w{b}"])
             assert ok, (case, p["label"])
+
+
+def test_helical_mesh_wave_from_the_total_contact_ratio():
+    """eps_gamma = 2.45: 2 or 3 pairs, 3 during 45 % of the period -> the 1/2-pair rectangle of ratio 1.45."""
+    L = np.arange(1, 6)
+    np.testing.assert_allclose(helical_mesh_wave(2.45).coefficients(L), RectangularWave(1.45).coefficients(L))
+    np.testing.assert_allclose(helical_mesh_wave(3.3, ramp=0.1).coefficients(L),
+                               TrapezoidalWave(1.3, 0.1).coefficients(L), atol=1e-15)
+    with pytest.raises(ModelError, match="total_contact_ratio=2 is an integer"):
+        helical_mesh_wave(2.0)
+
+
+def test_tilting_stiffness_fluctuation_option():
+    """tilt_fluctuates adds kappa sum_n c_L e^{-j 2 pi L gamma_n} t_n t_n^T to K_L (Wang & Parker 2021 Eq. 27 form)."""
+    g = eritenel_parker_2009(4, teeth=Teeth(30, 70, 20), sun_waveform=RectangularWave(1.6),
+                             ring_waveform=RectangularWave(1.7))
+    off = helical_model(g, n_harmonics=2)
+    on = helical_model(replace(g, sun_mesh=replace(g.sun_mesh, tilt_fluctuates=True)), n_harmonics=2)
+    Ts, _ = off.tilt_rows()
+    gs = np.array(off.info["gamma_s"])
+    for L in (1, 2):
+        c = RectangularWave(1.6).coefficients([L])[0]
+        expect = g.sun_mesh.tilting_stiffness * np.einsum("n,ni,nj->ij", c * np.exp(-2j * np.pi * L * gs), Ts, Ts)
+        diff = on.system().harmonics[L - 1] - off.system().harmonics[L - 1]
+        np.testing.assert_allclose(diff, expect, atol=1e-12 * np.abs(expect).max())

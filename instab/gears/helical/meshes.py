@@ -20,10 +20,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...errors import ModelError
+from ..waveforms import RectangularWave, TrapezoidalWave
 from .components import HelicalGearSet
 from .frames import E3, Frame, difference
 
-__all__ = ["MeshRows", "ring_mesh_rows", "sun_mesh_rows"]
+__all__ = ["MeshRows", "helical_mesh_wave", "ring_mesh_rows", "sun_mesh_rows"]
 
 
 @dataclass(frozen=True)
@@ -58,3 +60,22 @@ def ring_mesh_rows(gear: HelicalGearSet, ring: Frame, planet: Frame) -> MeshRows
     t = np.cross(E3, d_r)
     return MeshRows(difference(ring.translation(P, n), planet.translation(P, n)),
                     difference(planet.rotation(t), ring.rotation(t)))
+
+
+def helical_mesh_wave(total_contact_ratio: float, ramp: float = 0.0):
+    """Mesh-stiffness waveform of a helical mesh of total contact ratio eps_gamma (profile + overlap).
+
+    The number of tooth pairs in contact alternates between floor(eps_gamma) and floor(eps_gamma) + 1, the
+    larger number during the fraction frac(eps_gamma) of the mesh period: the one/two-pair rectangle of
+    :class:`~instab.gears.waveforms.RectangularWave` with contact ratio ``1 + frac(eps_gamma)`` (with linear ramps of
+    ``ramp`` periods: :class:`~instab.gears.waveforms.TrapezoidalWave`); eps is then one pair's stiffness over the
+    mean. The stiffness along the contact lines is taken as uniform (a lumped idealization).
+    """
+    c = float(total_contact_ratio)
+    if not np.isfinite(c) or c < 1.0:
+        raise ModelError(f"total_contact_ratio must be >= 1; got {total_contact_ratio!r}")
+    frac = c - np.floor(c)
+    if frac == 0.0:
+        raise ModelError(f"total_contact_ratio={c:g} is an integer: the number of pairs in contact is constant and "
+                         "this waveform has no fluctuation; give the fluctuation as a FourierWave instead")
+    return TrapezoidalWave(1.0 + frac, ramp) if ramp else RectangularWave(1.0 + frac)
