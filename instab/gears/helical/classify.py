@@ -22,8 +22,7 @@ import numpy as np
 
 from ...modal import Modes
 from ...modal import modes as compute_modes
-from ..classify import clusters
-from ..cyclic import phase_indices, resolve_degenerate
+from ..cyclic import CLUSTER_RTOL, frequency_clusters, phase_indices, resolve_degenerate
 
 __all__ = ["FAMILIES", "MOTIONS", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of",
            "motion_shares"]
@@ -76,10 +75,10 @@ class HelicalClassification:
     def __len__(self):
         return len(self.rows)
 
-    def distinct(self, family: str, rtol: float = 1e-7):
+    def distinct(self, family: str, rtol: float = CLUSTER_RTOL):
         """(frequencies Hz, multiplicities) of the distinct frequencies of one family, ascending."""
         f = np.array([r.freq_hz for r in self.rows if r.family == family])
-        groups = clusters(f, rtol)
+        groups = frequency_clusters(f, rtol)
         return np.array([f[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
 
     def table(self) -> str:
@@ -115,7 +114,7 @@ def _pattern_defect(system, U: np.ndarray, families) -> np.ndarray:
 
 
 def classify_modes(system, R: np.ndarray, n_planets: int, modes: Modes | None = None,
-                   rtol: float = 1e-7) -> HelicalClassification:
+                   rtol: float = CLUSTER_RTOL) -> HelicalClassification:
     """Families of the modes of a 3-D single-stage system (module docstring).
 
     Parameters
@@ -135,7 +134,7 @@ def classify_modes(system, R: np.ndarray, n_planets: int, modes: Modes | None = 
     fam = [family_of(di, n_planets) for di in d]
     defect = np.maximum(sym_defect, _pattern_defect(system, md.shapes, fam))
     mult = np.ones(md.n_modes, int)
-    for g in clusters(md.omega, rtol):
+    for g in frequency_clusters(md.omega, rtol):
         for i in g:
             mult[i] = sum(fam[j] == fam[i] for j in g)
     rows = tuple(HelicalModeInfo(i, float(md.omega[i]), fam[i], int(d[i]), int(mult[i]), float(defect[i]))
