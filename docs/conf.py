@@ -8,7 +8,8 @@ or the index:
 * ``index.md`` contains the line ``<!-- section toctrees -->``; it is replaced by one ``:glob:`` toctree per
   folder of :data:`SECTIONS` that holds at least one page (an empty glob would be a warning).
 * ``api.rst`` contains the directive ``instab-api``; it expands to one ``automodule`` per entry of
-  :data:`API_MODULES` that exists. Documenting a new module is one line in that list.
+  :data:`API_MODULES` that exists. Documenting a new module is one line in that list; a public module of the
+  package (no name part starting with ``_``) missing from it is a warning, so ``-W`` fails the build.
 """
 
 import importlib.util
@@ -20,9 +21,11 @@ from pathlib import Path
 from docutils import nodes
 from docutils.parsers.rst import Directive
 from docutils.statemachine import StringList
+from sphinx.util import logging
 from sphinx.util.nodes import nested_parse_with_titles
 
 HERE = Path(__file__).resolve().parent
+LOG = logging.getLogger(__name__)
 sys.path.insert(0, str(HERE.parent))
 os.environ.setdefault("MPLBACKEND", "Agg")
 
@@ -47,7 +50,11 @@ autodoc_default_options = {"member-order": "bysource"}
 autodoc_typehints = "none"  # numpydoc sections carry the types
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
-numpydoc_validation_checks = set()
+#: numpydoc validation: every check except those listed, which the docstrings do not follow yet (short
+#: docstrings without See Also / Examples / extended summary / full Parameters and Returns sections, summaries
+#: on two lines, lower-case starts). A failed check is a warning, so ``-W`` fails the build.
+numpydoc_validation_checks = {"all", "SA01", "EX01", "ES01", "PR01", "PR02", "PR04", "PR07", "PR08", "RT01", "RT03",
+                              "SS02", "SS05", "SS06", "GL02", "YD01"}
 
 html_theme = "alabaster"
 html_static_path = []
@@ -79,7 +86,15 @@ API_MODULES = [
     "instab.plot.loci",
     "instab.plot.elastic_ring",
     "instab.errors",
+    "instab.cli",
+    "instab.cli.main",
+    "instab.cli.chart",
+    "instab.cli.modes",
+    "instab.cli.phasing",
+    "instab.cli.matrices",
+    "instab.cli.convergence",
     "instab.gears",
+    "instab.gears.contract",
     "instab.gears.geometry",
     "instab.gears.phasing",
     "instab.gears.waveforms",
@@ -111,6 +126,13 @@ API_MODULES = [
     "instab.gears.parametric.cases",
     "instab.gears.parametric.harmonics",
     "instab.gears.parametric.closed_form",
+    "instab.gears.parametric.selection",
+    "instab.gears.parametric.speed",
+    "instab.gears.parametric.boundaries",
+    "instab.gears.parametric.chart",
+    "instab.gears.parametric.cyclic_floquet",
+    "instab.gears.parametric.method",
+    "instab.gears.parametric.study",
 ]
 
 SECTION_MARK = "<!-- section toctrees -->"
@@ -177,6 +199,18 @@ def existing_modules(names):
     return out
 
 
+def public_modules(package: Path = HERE.parent / "instab") -> list[str]:
+    """Dotted names of the package's public modules: every ``.py`` file with no name part starting with ``_``."""
+    out = []
+    for path in sorted(package.rglob("*.py")):
+        parts = list(path.relative_to(package.parent).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts.pop()
+        if not any(p.startswith("_") for p in parts):
+            out.append(".".join(parts))
+    return out
+
+
 def section_toctrees(srcdir: Path) -> str:
     blocks = []
     for folder, caption in SECTIONS:
@@ -196,6 +230,8 @@ class InstabApi(Directive):
     has_content = False
 
     def run(self):
+        for name in sorted(set(public_modules()) - set(API_MODULES)):
+            LOG.warning(f"public module {name} is missing from API_MODULES in docs/conf.py")
         lines = []
         for name in existing_modules(API_MODULES):
             # a package's page is its docstring; its re-exported names are documented in their own modules

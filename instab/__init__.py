@@ -3,7 +3,7 @@
 The generic layer (:mod:`instab.system`, :mod:`instab.modal`, :mod:`instab.perturbation`,
 :mod:`instab.floquet`, :mod:`instab.chart`) knows nothing about gears; the gear layer
 (:mod:`instab.gears`) builds :class:`PeriodicSystem` objects. Importing instab changes no global state
-(matplotlib is imported only by :mod:`instab.plot`).
+(importing instab never imports matplotlib; :mod:`instab.plot` draws).
 """
 
 from .chart import StabilityChart, stability_chart

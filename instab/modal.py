@@ -169,6 +169,15 @@ def modes(system, rigid_tol: float = 1e-10) -> Modes:
     -------
     Modes
         Sorted by frequency (rigid-body modes first); see :class:`Modes`.
+
+    Examples
+    --------
+    >>> from instab import mathieu_system, random_gyroscopic_system
+    >>> modes(mathieu_system(omega0=2.0)).omega
+    array([2.])
+    >>> md = modes(random_gyroscopic_system(3, seed=3))
+    >>> md.omega.round(4), md.krein
+    (array([1.7371, 3.8179, 5.273 ]), array([1, 1, 1]))
     """
     M, G, K = system.M, system.G, system.K0
     n = M.shape[0]

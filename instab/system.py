@@ -155,10 +155,6 @@ class PeriodicSystem(_MeanSystem):
         Mass matrix, symmetric positive definite.
     K0 : (n, n) array
         Mean stiffness, symmetric (may be singular or indefinite).
-    harmonics : sequence of (n, n) complex arrays
-        ``K_1 ... K_H``: the L-th complex Fourier coefficient of the stiffness, per unit eps,
-        complex symmetric (``K_L.T == K_L``, Wang & Parker 2021 Eq. 30). The physical stiffness is
-        ``K0 + eps * sum_L 2 Re(K_L exp(j L w_m t))``.
     G : (n, n) array, optional
         Gyroscopic matrix, skew-symmetric.
     C : (n, n) array, optional
@@ -167,6 +163,10 @@ class PeriodicSystem(_MeanSystem):
         DOF names (unique).
     name : str
         Free-text description, used in plots and reports.
+    harmonics : sequence of (n, n) complex arrays
+        ``K_1 ... K_H``: the L-th complex Fourier coefficient of the stiffness, per unit eps,
+        complex symmetric (``K_L.T == K_L``, Wang & Parker 2021 Eq. 30). The physical stiffness is
+        ``K0 + eps * sum_L 2 Re(K_L exp(j L w_m t))``.
     """
 
     harmonics: tuple = field(default_factory=tuple)

@@ -58,7 +58,10 @@ def mesh_phases(n_planets: int, z_sun: int, z_ring: int, rotation: int = +1, ang
 
     Returns
     -------
-    gamma_s, gamma_r : (N,) float arrays
+    gamma_s : (N,) float array
+        Sun-planet phases gamma_sn.
+    gamma_r : (N,) float array
+        Ring-planet phases gamma_rn.
     """
     n = _check_planets(n_planets)
     rot = _check_rotation(rotation)
@@ -97,7 +100,7 @@ class RuleVerdict:
 
 def rule_verdict(d_l: int, d_k: int, L: int, n_planets: int, z_ring: int, rotation: int = +1,
                  gyroscopic: bool = True) -> RuleVerdict:
-    """Does the instability between phase indices d_l, d_k at harmonic L exist (module docstring)?"""
+    """Verdict of the suppression rule (module docstring) on the instability of phase indices d_l, d_k at harmonic L."""
     n = _check_planets(n_planets)
     rot = _check_rotation(rotation)
     if int(L) != L or L < 1:

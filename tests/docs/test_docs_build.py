@@ -51,3 +51,13 @@ def test_plain_text_formulas_made_valid_rest():
 def test_api_list_skips_missing_modules():
     conf = _conf()
     assert conf.existing_modules(["instab.system", "instab.no_such_module", "no_such_pkg.mod"]) == ["instab.system"]
+
+
+@pytest.mark.skipif(bool(MISSING), reason="docs extra not installed")
+def test_api_lists_every_public_module():
+    conf = _conf()
+    public = conf.public_modules()
+    assert {"instab.system", "instab.gears.lumped.stage", "instab.gears.contract"} <= set(public)
+    assert not any(part.startswith("_") for name in public for part in name.split("."))
+    missing = sorted(set(public) - set(conf.API_MODULES))
+    assert not missing, f"public modules missing from API_MODULES in docs/conf.py: {missing}"

@@ -11,11 +11,14 @@ Layers, bottom up:
   boundary searches, build catalog entries or CLI objects, or draw;
 * above both: ``instab.catalog``, ``instab.plot``, ``instab.cli`` and the package root ``instab``.
 
-matplotlib is imported at module level only inside ``instab.plot``; elsewhere only inside the function that
-draws (it is a heavy optional dependency: ``import instab`` must not load it).
+matplotlib is imported at module level nowhere, and inside functions only by ``instab.plot`` and the CLI
+commands that write figures (a heavy dependency: ``import instab`` must not load it).
 """
 
 import ast
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -39,6 +42,7 @@ KNOWN_OFFENDERS = {
     ("instab.gears.parametric.chart", "instab.catalog"),
     # branch arch-core moves the study driver instab/gears/parametric/study.py to studies/
     ("instab.gears.parametric.study", "instab.plot"),
+    ("instab.gears.parametric.study", "matplotlib"),
     ("instab.gears.parametric.chart", "instab.gears.parametric.study"),  # the circle chart <-> study
     # lumped model-file chart loader: moves beside the elastic one in arch-core's instab/catalog/ package
     ("instab.gears.lumped.modelfile", "instab.catalog"),
@@ -133,10 +137,15 @@ def test_gear_layer_builds_and_names_only():
     assert not bad, "gear layer imports chart/sweep/refine/catalog/cli/plot:\n" + "\n".join(bad)
 
 
-def test_matplotlib_only_at_module_level_in_plot():
-    bad = [f"{name}:{line}" for name in MODULES if not _within(name, MATPLOTLIB_MODULES)
-           for target, line, top in imports(name) if top and _within(target, ("matplotlib",))]
-    assert not bad, "module-level matplotlib import outside instab.plot:\n" + "\n".join(bad)
+def test_matplotlib_only_where_figures_are_drawn():
+    bad = []
+    for name in MODULES:
+        for target, line, top in imports(name):
+            if not _within(target, ("matplotlib",)) or (name, "matplotlib") in KNOWN_OFFENDERS:
+                continue
+            if top or not _within(name, MATPLOTLIB_MODULES + ("instab.cli",)):
+                bad.append(f"{name}:{line} ({'module level' if top else 'in a function'})")
+    assert not bad, "matplotlib imported outside a drawing function of instab.plot / instab.cli:\n" + "\n".join(bad)
 
 
 def test_no_import_circle():
@@ -177,3 +186,10 @@ def test_no_import_circle():
 ])
 def test_relative_import_resolution(importer, source, expected):
     assert _resolve(importer, ast.parse(source).body[0]) == expected
+
+
+def test_import_instab_does_not_load_matplotlib():
+    code = "import sys, instab, instab.gears.lumped.stage, instab.gears.elastic; print('matplotlib' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True,
+                         env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert out.stdout.strip() == "False"

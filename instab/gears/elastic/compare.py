@@ -22,6 +22,13 @@ class Table2Comparison:
     Pairing: within each category the k-th distinct frequency of the model (purely ring modes excluded, as in
     the paper's impulse tests) is paired with the k-th row of that category in Table 2. ``multiplicity`` is the
     model's own cluster size, compared with the paper's.
+
+    Attributes
+    ----------
+    m1_extension_fraction : (19,) float or None
+        Share of each mode's potential energy stored in the ring's extension of Fourier harmonic 1 (the
+        elastic, non-rigid part of the m = 1 motion). With ``ring_inertia="absolute"`` the four Table 2 misses
+        are the translational modes with the largest shares (docs/theory/elastic_ring.md, "Table 2").
     """
 
     index: np.ndarray
@@ -32,9 +39,6 @@ class Table2Comparison:
     paper_analytical_hz: np.ndarray
     paper_fecm_hz: np.ndarray
     m1_extension_fraction: np.ndarray | None = None
-    """Share of each mode's potential energy stored in the ring's extension of Fourier harmonic 1 (the elastic,
-    non-rigid part of the m = 1 motion). With ``ring_inertia="absolute"`` the four Table 2 misses are the
-    translational modes with the largest shares (docs/theory/elastic_ring.md, "Table 2")."""
 
     @property
     def deviation_pct(self) -> np.ndarray:

@@ -68,7 +68,21 @@ class ElasticPlanetary:
 
     Use :meth:`system` for the mean :class:`~instab.system.PeriodicSystem` at given speeds, :meth:`mesh_rows` for
     the mesh deflection rows (issue-5 hook: ``K_L = sum_n k_sn^(L) b_sn b_sn^T + k_rn^(L) b_rn b_rn^T``),
-    :meth:`symmetry_operator` for :mod:`instab.gears.cyclic`.
+    :meth:`symmetry_operator` for :mod:`instab.gears.cyclic`. Built from a model file by
+    :func:`instab.gears.elastic.modelfile.load_model` or :func:`~instab.gears.elastic.modelfile.load_builtin`.
+
+    Examples
+    --------
+    Wang & Parker 2021 Table 3 (six planets) with the ring spinning at ``-0.05 sqrt(k_zeta/m_p)``:
+
+    >>> from instab import modes
+    >>> from instab.gears.elastic.modelfile import load_builtin
+    >>> model = load_builtin("wang_parker_2021_table3")
+    >>> model.n_planets, model.system().n_dof
+    (6, 390)
+    >>> md = modes(model.system(carrier_speed=0.0, ring_speed=model.speed_rad_s(-0.05)))
+    >>> model.omega_dimless(md.omega[:3]).round(4)
+    array([0.1982, 0.2089, 0.2094])
     """
 
     sun: CentralBody

@@ -118,6 +118,18 @@ def train_model(train: Train, n_harmonics: int = 0, excited_stage: str | None = 
         Stage whose mesh fluctuations enter K_L (required when n_harmonics > 0).
     rotation : {+1, -1}
         Phasing direction of that stage (Wang & Parker 2021 Eqs. 25/26).
+
+    Returns
+    -------
+    LumpedModel
+        Labels prefixed by stage name; no cyclic symmetry (``n_planets`` is None).
+
+    Examples
+    --------
+    >>> from instab.gears.lumped.examples import zhang_2016_train
+    >>> model = train_model(zhang_2016_train())
+    >>> model.system().n_dof, model.labels[:2], model.n_planets
+    (39, ('stage1.sun.x', 'stage1.sun.y'), None)
     """
     if n_harmonics and excited_stage not in train.names:
         raise ModelError(f"excited_stage must name one of the stages {train.names} when n_harmonics > 0; "

@@ -129,6 +129,18 @@ def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.
     -------
     LumpedModel
         ``.system()`` gives the PeriodicSystem; ``.symmetry_operator()`` the cyclic R (equal spacing).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from instab import modes
+    >>> from instab.gears.lumped.examples import lin_parker_stage
+    >>> model = stage_model(lin_parker_stage(n_planets=4))
+    >>> model.system().n_dof, model.labels[:3]
+    (21, ('sun.x', 'sun.y', 'sun.u'))
+    >>> f_hz = modes(model.system()).omega / (2 * np.pi)
+    >>> f_hz[:2].round(2)  # the lowest translational pair, degenerate at rest
+    array([727.27, 727.27])
     """
     rot = rotation_sign(carrier_speed, ring_speed) if rotation is None else rotation
     b = Builder()

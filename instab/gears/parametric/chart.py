@@ -185,9 +185,9 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
 
 
 def load_case(data: dict, path) -> ParametricCase:
-    """A :class:`.cases.ParametricCase` from a parsed model file: an elastic-ring model file plus
+    """A :class:`.cases.ParametricCase` from a parsed model file.
 
-    ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
+    The file is an elastic-ring model file plus ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
     L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0);
     tooth numbers from ``[gear]``.
     """
