@@ -13,9 +13,9 @@ Public API (stable)::
 
 Labels ``<body>.<coord>`` with bodies ``sun ring carrier planet1 .. planetN`` and coords
 ``phi theta beta x y z`` (seed Eq. 12); fixed coordinates (e.g. a clamped ring) are eliminated.
-K = sum_j k_j b_j b_j^T over every bearing and mesh spring (:mod:`.bearings`, :mod:`.meshes`) through the
+K = sum_j k_j b_j b_j^T over every bearing and mesh spring (:mod:`instab.gears.helical.bearings`, :mod:`instab.gears.helical.meshes`) through the
 labelled builder of :mod:`instab.gears.lumped.assembly`; the block structure of seed Eqs. 14, 18, 21 follows from it.
-Speed terms: :mod:`.speed`. Time-varying translational mesh stiffness (and optionally the tilting one):
+Speed terms: :mod:`instab.gears.helical.speed`. Time-varying translational mesh stiffness (and optionally the tilting one):
 ``K_L = kbar sum_n c_L e^{-j 2 pi L gamma_n} b_n b_n^T`` (Wang & Parker 2021 Eq. 27) with the planet mesh
 phases of :func:`instab.gears.phasing.mesh_phases`.
 """
@@ -85,7 +85,7 @@ class HelicalModel:
         return out
 
     def spins(self, carrier_speed: float | None = None, ring_speed: float | None = None) -> dict:
-        """Absolute member spins (rad/s) at the model's or the given speeds (:func:`.speed.member_spins`)."""
+        """Absolute member spins (rad/s) at the model's or the given speeds (:func:`instab.gears.helical.speed.member_spins`)."""
         wc = self.carrier_speed if carrier_speed is None else float(carrier_speed)
         wr = self.ring_speed if ring_speed is None else float(ring_speed)
         return member_spins(self.gear, wc, wr)
@@ -120,7 +120,7 @@ class HelicalModel:
                               labels=self.labels, name=self.name)
 
     def symmetry_operator(self) -> np.ndarray:
-        """Cyclic symmetry operator R on :attr:`labels` (:mod:`.symmetry`)."""
+        """Cyclic symmetry operator R on :attr:`labels` (:mod:`instab.gears.helical.symmetry`)."""
         return self.assembled.symmetry_operator()
 
     def mesh_rows(self):
@@ -159,7 +159,7 @@ def helical_model(gear: HelicalGearSet, carrier_speed: float = 0.0, ring_speed: 
     gear : HelicalGearSet
     carrier_speed, ring_speed : float
         Absolute speeds Omega_c, Omega_r (rad/s, counter-clockwise positive); the sun and planet spins follow
-        from the kinematics (:func:`.speed.member_spins`). ``sign(Omega_c - Omega_r)`` sets the phasing direction.
+        from the kinematics (:func:`instab.gears.helical.speed.member_spins`). ``sign(Omega_c - Omega_r)`` sets the phasing direction.
     n_harmonics : int
         Mesh-stiffness harmonics K_L to build (needs mesh waveforms and tooth numbers).
     rotation : {+1, -1}, optional

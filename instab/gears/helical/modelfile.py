@@ -118,7 +118,7 @@ def _bodies(source, data) -> dict:
 
 
 def model_from_dict(data: dict, source: str = "<dict>") -> HelicalModel:
-    """Build the :class:`~.model.HelicalModel` a parsed model file describes (module docstring)."""
+    """Build the :class:`~instab.gears.helical.model.HelicalModel` a parsed model file describes (module docstring)."""
     if not isinstance(data, dict) or "model" not in data:
         raise ModelError(f"{source}: missing [model] table")
     model = _check(f"{source} [model]", "model", data["model"])
@@ -226,7 +226,7 @@ def gear_to_dict(gear: HelicalGearSet) -> dict:
 
 
 def regenerate_examples(directory=None) -> None:
-    """Write the shipped model files ``instab/data/helical/*.toml`` from :func:`.examples.eritenel_parker_2009`."""
+    """Write the shipped model files ``instab/data/helical/*.toml`` from :func:`instab.gears.helical.examples.eritenel_parker_2009`."""
     out = Path(__file__).resolve().parents[2] / "data" / "helical" if directory is None else Path(directory)
     regen = ('Regenerate: python -c "from instab.gears.helical.modelfile import regenerate_examples; '
              'regenerate_examples()"')

@@ -47,7 +47,7 @@ def speed_matrices(labels, bodies: dict, spins: dict, carrier_speed: float):
     labels : sequence of str
         Full coordinate labels ``<body>.<coord>``.
     bodies : dict
-        Body name -> :class:`~.components.Body` (planets as ``planet1`` ... ``planetN``).
+        Body name -> :class:`~instab.gears.helical.components.Body` (planets as ``planet1`` ... ``planetN``).
     spins : dict
         Body name -> absolute spin Omega_b (planets under the key ``planet``).
     carrier_speed : float
