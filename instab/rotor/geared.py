@@ -1,0 +1,248 @@
+"""Planetary geared rotor: input and output shafts joined through a 3-D helical planetary gearbox (seed 004).
+
+The gearbox is :mod:`instab.gears.helical` (Eritenel & Parker 2009), used only through its public API and
+handed to the rotor assembly as a :class:`~instab.rotor.gearbox.GearboxBlock`. Everything the seed leaves
+open (its ref. [63] is confidential) is an explicit field of :class:`GearedRotorSpec`, set in the model file
+(``instab/data/rotor/*.toml``): which shaft node each gearbox member is tied to, the connection springs,
+the shaft-bearing positions, the gearbox-bearing positions, the gear radii (pitch diameters of Table 1) and
+the member inertias (annuli of the Table 1 dimensions).
+
+Arrangements: ``"star"`` (carrier held by its torsional bearing, seed 004: ring to the output shaft) and
+``"planetary"`` (ring held, carrier to the output shaft). The speed terms are those of stationary coordinates
+with the carrier at rest, so only the star arrangement has a Campbell diagram here; an orbiting carrier makes
+the system time-periodic in stationary coordinates.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..errors import ModelError
+from ..gears.helical import Bearing as GearBearing
+from ..gears.helical import Body, HelicalGearSet, HelicalMesh, helical_model
+from ..gears.helical.speed import member_spins
+from .assembly import RotorModel, assemble
+from .components import Bearing, Shaft, Spring6
+from .gearbox import GearboxBlock
+from .timoshenko import NODE_DOFS, Section
+
+__all__ = ["ARRANGEMENTS", "GearMember", "GearedRotor", "GearedRotorSpec", "ShaftSpec", "build_geared_rotor"]
+
+ARRANGEMENTS = ("star", "planetary")
+
+
+@dataclass(frozen=True)
+class ShaftSpec:
+    """A shaft of the line: section, mesh and bearings (node index -> (radial, axial, tilting, torsional))."""
+
+    name: str
+    length: float
+    outer_diameter: float
+    inner_diameter: float
+    n_elements: int
+    density: float
+    youngs_modulus: float
+    shear_modulus: float
+    bearings: tuple = ()  # ((node_index, radial, axial, tilting, torsional), ...)
+
+    def shaft(self) -> Shaft:
+        sec = Section(self.outer_diameter, self.inner_diameter, self.density, self.youngs_modulus,
+                      self.shear_modulus)
+        return Shaft(self.name, sec, self.length, self.n_elements)
+
+
+@dataclass(frozen=True)
+class GearMember:
+    """A gearbox member as an annulus of the seed's Table 1 (width, diameters, density) with one bearing at its
+    centre plane (planets: to the carrier; the others: to ground)."""
+
+    width: float
+    outer_diameter: float
+    inner_diameter: float
+    density: float
+    radial: float = 0.0
+    axial: float = 0.0
+    tilting: float = 0.0
+    torsional: float = 0.0
+
+    @property
+    def mass(self) -> float:
+        return self.density * math.pi * (self.outer_diameter**2 - self.inner_diameter**2) / 4.0 * self.width
+
+    @property
+    def polar_inertia(self) -> float:
+        """``m (R^2 + r^2) / 2`` of an annulus."""
+        return self.mass * (self.outer_diameter**2 + self.inner_diameter**2) / 8.0
+
+    @property
+    def tilt_inertia(self) -> float:
+        """``m [3 (R^2 + r^2) + w^2] / 12`` about a diameter through the mass centre."""
+        return self.mass * (3.0 * (self.outer_diameter**2 + self.inner_diameter**2) / 4.0 + self.width**2) / 12.0
+
+    def body(self) -> Body:
+        return Body(mass=self.mass, tilt_inertia=self.tilt_inertia, polar_inertia=self.polar_inertia,
+                    bearings=(GearBearing(z=0.0, radial=self.radial, axial=self.axial, tilting=self.tilting,
+                                          torsional=self.torsional),))
+
+
+@dataclass(frozen=True)
+class GearedRotorSpec:
+    """All inputs of a geared rotor (SI units); see the module docstring for what is assumed.
+
+    ``connections`` maps a gearbox member (``"sun"``, ``"ring"``, ``"carrier"``) to ``(shaft name, node index)``;
+    each is a :class:`~instab.rotor.components.Spring6` of ``connection_stiffness`` = (radial, axial, tilting,
+    torsional). Gear radii are pitch radii; base radii and the base helix angle follow from the transverse
+    pressure angle alpha_t: ``r_b = r cos alpha_t``, ``tan psi_b = tan psi cos alpha_t``. ``planet_angles_deg``
+    (default equal spacing) moves planets (position mistuning); ``planet_mass_factors`` scales one planet's mass
+    and inertias and ``planet_mesh_factors`` its two mesh stiffnesses (mass and stiffness mistuning).
+    """
+
+    name: str
+    arrangement: str
+    n_planets: int
+    helix_angle_deg: float
+    pressure_angle_deg: float
+    sun_mesh_stiffness: float
+    ring_mesh_stiffness: float
+    sun_pitch_radius: float
+    planet_pitch_radius: float
+    sun: GearMember
+    ring: GearMember
+    carrier: GearMember
+    planet: GearMember
+    shafts: tuple
+    connections: dict
+    connection_stiffness: tuple
+    input_shaft: str
+    output_shaft: str
+    connection_owner: str = "split"
+    hand: int = 1
+    planet_angles_deg: tuple | None = None
+    planet_mass_factors: dict = field(default_factory=dict)
+    planet_mesh_factors: dict = field(default_factory=dict)
+    sun_teeth: int | None = None
+    variant: str = ""
+
+    def __post_init__(self):
+        if self.arrangement not in ARRANGEMENTS:
+            raise ModelError(f"arrangement={self.arrangement!r}: must be one of {ARRANGEMENTS}")
+        output_member = "ring" if self.arrangement == "star" else "carrier"
+        need = {"sun", output_member}
+        if set(self.connections) != need:
+            raise ModelError(f"connections {sorted(self.connections)}: the {self.arrangement} arrangement ties "
+                             f"exactly {sorted(need)} to shafts")
+        names = [s.name for s in self.shafts]
+        for shaft in (self.input_shaft, self.output_shaft):
+            if shaft not in names:
+                raise ModelError(f"shaft {shaft!r}: not among the shafts {names}")
+        if self.connections["sun"][0] != self.input_shaft or self.connections[output_member][0] != self.output_shaft:
+            raise ModelError(f"connections {self.connections}: the sun goes to the input shaft "
+                             f"{self.input_shaft!r}, the {output_member} to the output shaft {self.output_shaft!r}")
+        if len(self.connection_stiffness) != 4 or min(self.connection_stiffness) < 0:
+            raise ModelError(f"connection_stiffness={self.connection_stiffness!r}: four values >= 0 "
+                             "(radial N/m, axial N/m, tilting N m/rad, torsional N m/rad)")
+        for key in ("planet_mass_factors", "planet_mesh_factors"):
+            for i, f in getattr(self, key).items():
+                if not (1 <= int(i) <= self.n_planets) or not (math.isfinite(f) and f > 0):
+                    raise ModelError(f"{key}[{i!r}]={f!r}: planet index in 1..{self.n_planets}, factor > 0")
+
+    @property
+    def output_member(self) -> str:
+        return "ring" if self.arrangement == "star" else "carrier"
+
+    def with_changes(self, **changes) -> GearedRotorSpec:
+        return replace(self, **changes)
+
+
+@dataclass(frozen=True, eq=False)
+class GearedRotor:
+    """A built geared rotor: the assembled :class:`RotorModel` and what the analyses need to know about it."""
+
+    spec: GearedRotorSpec
+    model: RotorModel
+    gear: HelicalGearSet
+    gearbox: GearboxBlock
+
+    @property
+    def mesh_order(self) -> float | None:
+        """Mesh frequency per unit input speed, ``Z_s |Omega_s - Omega_c| / Omega_s`` (None without teeth)."""
+        if self.spec.sun_teeth is None:
+            return None
+        return float(self.spec.sun_teeth) * abs(1.0 - self.gearbox.speed_ratios["carrier"])
+
+    @property
+    def output_speed_ratio(self) -> float:
+        return self.model.speed_ratios[self.spec.output_shaft]
+
+
+def _gear_set(spec: GearedRotorSpec) -> HelicalGearSet:
+    a_t = math.radians(spec.pressure_angle_deg)
+    helix_base = math.degrees(math.atan(math.tan(math.radians(spec.helix_angle_deg)) * math.cos(a_t)))
+    ring, carrier = spec.ring.body(), spec.carrier.body()
+    return HelicalGearSet(
+        sun=spec.sun.body(), ring=ring, carrier=carrier, planet=spec.planet.body(), n_planets=spec.n_planets,
+        sun_radius=spec.sun_pitch_radius * math.cos(a_t), planet_radius=spec.planet_pitch_radius * math.cos(a_t),
+        helix_angle_deg=helix_base, hand=spec.hand,
+        sun_mesh=HelicalMesh(stiffness=spec.sun_mesh_stiffness, tilting_stiffness=0.0,
+                             pressure_angle_deg=spec.pressure_angle_deg),
+        ring_mesh=HelicalMesh(stiffness=spec.ring_mesh_stiffness, tilting_stiffness=0.0,
+                              pressure_angle_deg=spec.pressure_angle_deg),
+        angles_deg=spec.planet_angles_deg, name=f"{spec.name} gearbox")
+
+
+def _spin_ratios(spec: GearedRotorSpec, gear: HelicalGearSet) -> dict:
+    """Member spins per unit sun speed from the no-slip kinematics (:func:`member_spins`)."""
+    if spec.arrangement == "star":
+        per_ring = member_spins(gear, 0.0, 1.0)
+    else:
+        per_ring = member_spins(gear, 1.0, 0.0)
+    return {k: v / per_ring["sun"] for k, v in per_ring.items()}
+
+
+def gearbox_block(spec: GearedRotorSpec, gear: HelicalGearSet) -> GearboxBlock:
+    """The helical gearbox of ``gear`` at rest, with the spec's single-planet mistuning, as a GearboxBlock."""
+    hm = helical_model(gear)
+    M, _, K, _ = hm.matrices(0.0, 0.0)
+    M, K = M.copy(), K.copy()
+    labels = hm.labels
+    idx = {lab: i for i, lab in enumerate(labels)}
+    for i, f in spec.planet_mass_factors.items():
+        for d in NODE_DOFS:
+            j = idx[f"planet{int(i)}.{d}"]
+            M[j, j] *= f
+    if spec.planet_mesh_factors:
+        B_s, B_r = hm.mesh_rows()
+        for i, f in spec.planet_mesh_factors.items():
+            n = int(i) - 1
+            K += (f - 1.0) * (spec.sun_mesh_stiffness * np.outer(B_s[n], B_s[n])
+                              + spec.ring_mesh_stiffness * np.outer(B_r[n], B_r[n]))
+    spins = _spin_ratios(spec, gear)
+    kinds = {}
+    ratios = {}
+    for body in dict.fromkeys(lab.rpartition(".")[0] for lab in labels):
+        kind = "planet" if body.startswith("planet") else body
+        kinds[body] = kind
+        ratios[body] = spins[kind]
+    return GearboxBlock(labels, M, K, kinds, ratios, name=gear.name)
+
+
+def build_geared_rotor(spec: GearedRotorSpec) -> GearedRotor:
+    """Assemble shafts, shaft bearings, connection springs and the gearbox of ``spec``."""
+    gear = _gear_set(spec)
+    block = gearbox_block(spec, gear)
+    shafts = [s.shaft() for s in spec.shafts]
+    by_name = {s.name: s for s in shafts}
+    bearings = []
+    for s_spec, s in zip(spec.shafts, shafts):
+        for node, radial, axial, tilting, torsional in s_spec.bearings:
+            bearings.append(Bearing(s.node(int(node)), radial, axial, tilting, torsional))
+    radial, axial, tilting, torsional = spec.connection_stiffness
+    springs = [Spring6(member, by_name[shaft].node(int(node)), radial, axial, tilting, torsional)
+               for member, (shaft, node) in spec.connections.items()]
+    ratios = {spec.input_shaft: 1.0, spec.output_shaft: block.speed_ratios[spec.output_member]}
+    model = assemble(shafts, bearings=bearings, springs=springs, gearbox=block, shaft_speed_ratios=ratios,
+                     connection_owner=spec.connection_owner, name=spec.name)
+    return GearedRotor(spec, model, gear, block)

@@ -1,0 +1,94 @@
+"""Pairing of baseline and changed modes by identity (shape and type), MAC and frequency shift (seed 004).
+
+* MAC (seed 004 Eq. 8) with conjugate transposes for complex modes: :func:`instab.modal.mac_matrix`.
+  Degenerate modes (the lateral pairs at rest) come out as an arbitrary basis of their plane, so modes are
+  compared with the *subspace* of a cluster of (near-)equal frequencies, ``|Q^H a|^2 / |a|^2`` with ``Q`` an
+  orthonormal basis of the cluster (:func:`subspace_mac`); for single modes this is Eq. 8 itself.
+* Pairing: the assignment (Hungarian algorithm) that maximizes ``MAC - TYPE_PENALTY [types differ]
+  - FREQ_WEIGHT |w_b - w_c| / w_b``, so a mode keeps its identity when the changed frequencies reorder (seed
+  Tables 3-4 are paired this way, not by ascending index).
+* Frequency shift (Eq. 9): ``|w_i - w_f| / w_i * 100`` with ``w_i`` the baseline (0 for a rigid-body mode).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ..gears.classify import clusters
+from ..modal import mac_matrix
+
+__all__ = ["CLUSTER_RTOL", "FREQ_WEIGHT", "TYPE_PENALTY", "ModePair", "frequency_shift_pct", "pair_modes",
+           "subspace_mac"]
+
+CLUSTER_RTOL = 1e-6
+TYPE_PENALTY = 0.5
+FREQ_WEIGHT = 0.1
+
+
+@dataclass(frozen=True)
+class ModePair:
+    """Baseline mode ``index`` paired with changed mode ``partner``."""
+
+    index: int
+    partner: int
+    baseline_hz: float
+    changed_hz: float
+    shift_pct: float
+    mac: float
+
+
+def frequency_shift_pct(baseline, changed) -> np.ndarray:
+    """Seed 004 Eq. (9); 0 where the baseline frequency is 0."""
+    b = np.asarray(baseline, dtype=float)
+    c = np.asarray(changed, dtype=float)
+    safe = np.where(b > 0, b, 1.0)
+    return np.where(b > 0, np.abs(b - c) / safe * 100.0, 0.0)
+
+
+def _projection(Q: np.ndarray, U: np.ndarray) -> np.ndarray:
+    """Fraction of each column of ``U`` inside span(Q) (Q orthonormal)."""
+    return np.linalg.norm(Q.conj().T @ U, axis=0) ** 2 / np.einsum("ik,ik->k", U.conj(), U).real
+
+
+def subspace_mac(Ua: np.ndarray, wa: np.ndarray, Ub: np.ndarray, wb: np.ndarray,
+                 rtol: float = CLUSTER_RTOL) -> np.ndarray:
+    """MAC between the columns of ``Ua`` and ``Ub`` that treats degenerate clusters as subspaces.
+
+    Single modes on both sides: Eq. (8). Where mode j of ``Ub`` belongs to a cluster, the entry is the fraction of
+    mode i of ``Ua`` that lies in that cluster's span; where mode i of ``Ua`` belongs to a cluster, the fraction of
+    mode j that lies in the span of i's cluster (this one wins when both are clusters: a degenerate pair that
+    splits keeps both halves in its plane). Every entry is independent of the basis chosen inside a cluster.
+    """
+    out = mac_matrix(Ua, Ub)
+    for group in clusters(np.asarray(wb), rtol):
+        if len(group) > 1:
+            out[:, group] = _projection(np.linalg.qr(Ub[:, group])[0], Ua)[:, None]
+    for group in clusters(np.asarray(wa), rtol):
+        if len(group) > 1:
+            out[group, :] = _projection(np.linalg.qr(Ua[:, group])[0], Ub)[None, :]
+    return out
+
+
+def pair_modes(base_omega, base_shapes, base_types, new_omega, new_shapes, new_types) -> list[ModePair]:
+    """Pair every baseline mode with one changed mode by identity (module docstring).
+
+    Parameters
+    ----------
+    base_omega, new_omega : (r,), (s,) arrays
+        Frequencies (rad/s), s >= r.
+    base_shapes, new_shapes : (n, r), (n, s) arrays
+        Mode shapes on the same DOFs.
+    base_types, new_types : sequences of str
+        Mode types (:data:`~instab.rotor.classify.MODE_TYPES`).
+    """
+    wb, wn = np.asarray(base_omega, float), np.asarray(new_omega, float)
+    mac = subspace_mac(base_shapes, wb, new_shapes, wn)
+    mism = np.array([[tb != tn for tn in new_types] for tb in base_types], dtype=float)
+    dw = np.abs(wn[None, :] - wb[:, None]) / np.maximum(wb[:, None], 1e-12 * max(wb.max(), 1.0))
+    rows, cols = linear_sum_assignment(-(mac - TYPE_PENALTY * mism - FREQ_WEIGHT * dw))
+    shift = frequency_shift_pct(wb[rows], wn[cols])
+    return [ModePair(int(r), int(c), float(wb[r] / (2 * np.pi)), float(wn[c] / (2 * np.pi)), float(s),
+                     float(mac[r, c])) for r, c, s in zip(rows, cols, shift)]
