@@ -6,7 +6,8 @@
   orthonormal basis of the cluster (:func:`subspace_mac`); for single modes this is Eq. 8 itself.
 * Pairing: the assignment (Hungarian algorithm) that maximizes ``MAC - TYPE_PENALTY [types differ]
   - FREQ_WEIGHT |w_b - w_c| / w_b``, so a mode keeps its identity when the changed frequencies reorder (seed
-  Tables 3-4 are paired this way, not by ascending index).
+  Tables 3-4 are paired this way, not by ascending index). The type term only breaks near-ties: a type can
+  change legitimately when a mode crosses a classification threshold.
 * Frequency shift (Eq. 9): ``|w_i - w_f| / w_i * 100`` with ``w_i`` the baseline (0 for a rigid-body mode).
 """
 
@@ -24,7 +25,7 @@ __all__ = ["CLUSTER_RTOL", "FREQ_WEIGHT", "TYPE_PENALTY", "ModePair", "frequency
            "subspace_mac"]
 
 CLUSTER_RTOL = 1e-6
-TYPE_PENALTY = 0.5
+TYPE_PENALTY = 0.1
 FREQ_WEIGHT = 0.1
 
 
