@@ -1,6 +1,6 @@
 """Elastic-discrete planetary gear of Wang & Parker (2021, Sec. 2.1; 2020 MSSP model), assembled as a PeriodicSystem.
 
-Discrete bodies (physics.md §1.2): sun ``s``, carrier ``c``, ring rigid body ``b`` with ``(x, y, u)`` in the
+Discrete bodies (docs/theory/derivations.md §1.2): sun ``s``, carrier ``c``, ring rigid body ``b`` with ``(x, y, u)`` in the
 carrier frame (``u`` = rotation x the body's radius) and N planets ``(zeta, eta, u)``; the elastic ring's real
 Fourier coefficients (:mod:`.ring`). DOF order: ``sun.x sun.y sun.u carrier.* ringbody.* planet1.zeta ...
 planetN.u ring.a0.u ring.a1.u ring.b1.u ... ring.bP.beta``.
@@ -8,14 +8,14 @@ planetN.u ring.a0.u ring.a1.u ring.b1.u ... ring.bP.beta``.
 Energies:
 
 * kinetic: every body and the ring material through the moving-frame form ``T = 1/2 (P q' + A q)^T W (P q' + A q)``
-  (:func:`kinetic_matrices`): rigid translations with ``A = Omega_c [[0, -1], [1, 0]]`` (physics.md §1.2), the
-  ring with the Eulerian velocities of physics.md §2.1 (Omega_r Coriolis/centripetal and Omega_rc transport terms)
+  (:func:`kinetic_matrices`): rigid translations with ``A = Omega_c [[0, -1], [1, 0]]`` (docs/theory/derivations.md §1.2), the
+  ring with the Eulerian velocities of docs/theory/derivations.md §2.1 (Omega_r Coriolis/centripetal and Omega_rc transport terms)
   or, in the FE/CM mode with ``ring_inertia="relative"``, with its velocity relative to the ring body's rigid motion;
-* bearings and supports (physics.md §1.3), carrier-planet bearings ``k_zeta``, ``k_eta``;
+* bearings and supports (docs/theory/derivations.md §1.3), carrier-planet bearings ``k_zeta``, ``k_eta``;
 * mean meshes ``k_sp delta_sn^2 + k_rp delta_rn^2`` with Lin & Parker's sun-planet deflection (Eq. 37a) and the
-  elastic ring-planet deflection at the tooth-contact offset e (Eq. 37b; physics.md §1.6);
-* ring strain energy (Timoshenko), uniform foundation to the ring rigid body (physics.md §1.5), optional hoop
-  prestress (physics.md §2.3, default off);
+  elastic ring-planet deflection at the tooth-contact offset e (Eq. 37b; docs/theory/derivations.md §1.6);
+* ring strain energy (Timoshenko), uniform foundation to the ring rigid body (docs/theory/derivations.md §1.5), optional hoop
+  prestress (docs/theory/derivations.md §2.3, default off);
 * FE/CM comparison mode (paper Sec. 2.2): no foundation, ring-body motions tied to the ring's rigid-body
   components by Eq. (7) (``ring_body_tie="eq7"``), applied as the constraint ``q = T q_reduced``.
 """
@@ -51,7 +51,7 @@ def kinetic_matrices(terms, n: int):
     """``(M, G, K_c)`` of ``T = 1/2 sum (P q' + A q)^T W (P q' + A q)``.
 
     Lagrange's equations give ``M q'' + G q' + K_c q`` with ``M = sum P^T W P``, ``G = sum (P^T W A - A^T W P)``
-    (skew) and the centripetal ``K_c = -sum A^T W A`` (physics.md §1.2, §2.1).
+    (skew) and the centripetal ``K_c = -sum A^T W A`` (docs/theory/derivations.md §1.2, §2.1).
     """
     M, G, K = (np.zeros((n, n)) for _ in range(3))
     for P, A, W in terms:
@@ -222,7 +222,7 @@ class ElasticPlanetary:
 
     # -- matrices ---------------------------------------------------------------------------------------------
 
-    def _kinetic_terms(self, omega_c: float, omega_r: float):
+    def _kinetic_terms(self, carrier_speed: float, ring_speed: float):
         n = self.n_full
         terms = []
         bodies = [("sun", self.sun.mass, self.sun.inertia_r2), ("carrier", self.carrier.mass, self.carrier.inertia_r2),
@@ -232,12 +232,12 @@ class ElasticPlanetary:
             i = self.body_index(body)
             P = np.zeros((2, n))
             P[:, i:i + 2] = np.eye(2)
-            terms.append((P, omega_c * _J @ P, mass * np.eye(2)))  # physics.md §1.2: T = m/2 |q' + Omega_c J q|^2
+            terms.append((P, carrier_speed * _J @ P, mass * np.eye(2)))  # docs/theory/derivations.md §1.2: T = m/2 |q' + Omega_c J q|^2
             Pu = self._unit(i + 2)[None, :]
             terms.append((Pu, 0 * Pu, np.array([[inertia]])))  # in-plane rotations: no speed terms
         f, R = self.fourier, self.ring.radius
         rigid = self._body_fields() if self.options.ring_inertia == "relative" else (0.0, 0.0, 0.0)
-        for (P, A, rho), B in zip(f.velocity_operators(omega_r, omega_r - omega_c), rigid):
+        for (P, A, rho), B in zip(f.velocity_operators(ring_speed, ring_speed - carrier_speed), rigid):
             terms.append((P - B, A, R * rho * f.W))  # "relative": velocity relative to the body's rigid motion
         return terms
 
@@ -264,7 +264,7 @@ class ElasticPlanetary:
         return K
 
     def _body_fields(self):
-        """Maps from the ring body's ``(x_b, y_b, u_b)`` to the ring fields of its rigid motion (physics.md §1.5):
+        """Maps from the ring body's ``(x_b, y_b, u_b)`` to the ring fields of its rigid motion (docs/theory/derivations.md §1.5):
         ``u = x_b cos + y_b sin``, ``v = -x_b sin + y_b cos + R theta_b``, ``beta = theta_b`` (``theta_b = u_b/R_b``)."""
         f, R, Rb = self.fourier, self.ring.radius, self.ring_body.radius
         i = self.body_index("ringbody")
@@ -277,32 +277,32 @@ class ElasticPlanetary:
         return body_u, body_v, body_b
 
     def _foundation_stiffness(self) -> np.ndarray:
-        """physics.md §1.5: ``1/2 int [k_u (u - u_body)^2 + k_v (v + e_o beta - v_body)^2] R dtheta``."""
+        """docs/theory/derivations.md §1.5: ``1/2 int [k_u (u - u_body)^2 + k_v (v + e_o beta - v_body)^2] R dtheta``."""
         f, fd = self.fourier, self.foundation
         body_u, body_v, _ = self._body_fields()
         Eu = f.Su - body_u
         Ev = f.Sv + fd.attachment_offset * f.Sb - body_v
         return f.quadratic(Eu, fd.k_u) + f.quadratic(Ev, fd.k_v)
 
-    def system(self, omega_c: float = 0.0, omega_r: float = 0.0, harmonics=()) -> PeriodicSystem:
-        """Mean system at carrier speed ``omega_c`` and ring speed ``omega_r`` (rad/s, absolute, CCW positive).
+    def system(self, carrier_speed: float = 0.0, ring_speed: float = 0.0, harmonics=()) -> PeriodicSystem:
+        """Mean system at carrier speed ``carrier_speed`` and ring speed ``ring_speed`` (rad/s, absolute, CCW positive).
 
         ``harmonics`` (optional) are the ``K_L`` per unit eps in the system's coordinates, e.g. from
         :meth:`mesh_stiffness` with the L-th mesh Fourier coefficients.
         """
-        for name, val in (("omega_c", omega_c), ("omega_r", omega_r)):
+        for name, val in (("carrier_speed", carrier_speed), ("ring_speed", ring_speed)):
             if not np.isfinite(val):
                 raise ModelError(f"{name} must be finite; got {val!r}")
-        if self.options.ring_inertia == "relative" and (omega_c or omega_r):
+        if self.options.ring_inertia == "relative" and (carrier_speed or ring_speed):
             raise ModelError(f"ring_inertia='relative' is the zero-speed FE/CM comparison (paper Sec. 2.2); got "
-                             f"omega_c={omega_c!r}, omega_r={omega_r!r} rad/s")
-        M, G, Kc = kinetic_matrices(self._kinetic_terms(omega_c, omega_r), self.n_full)
+                             f"carrier_speed={carrier_speed!r}, ring_speed={ring_speed!r} rad/s")
+        M, G, Kc = kinetic_matrices(self._kinetic_terms(carrier_speed, ring_speed), self.n_full)
         K = self._stiffness_full() + Kc
         if self.options.hoop_prestress:
-            K = K + self.fourier.hoop_stiffness(omega_r)
+            K = K + self.fourier.hoop_stiffness(ring_speed)
         T = self.constraint
         return PeriodicSystem(M=T.T @ M @ T, K0=T.T @ K @ T, G=T.T @ G @ T, labels=self.labels,
-                              name=f"{self.name} (Omega_c={omega_c:g}, Omega_r={omega_r:g} rad/s)",
+                              name=f"{self.name} (Omega_c={carrier_speed:g}, Omega_r={ring_speed:g} rad/s)",
                               harmonics=tuple(harmonics))
 
     def symmetry_operator(self) -> np.ndarray:
@@ -349,7 +349,7 @@ class ElasticPlanetary:
     def speed_rad_s(self, speed_dimless):
         return np.asarray(speed_dimless) * self.omega_scale
 
-    def export_matrices(self, path, omega_c: float = 0.0, omega_r: float = 0.0, harmonics=()):
+    def export_matrices(self, path, carrier_speed: float = 0.0, ring_speed: float = 0.0, harmonics=()):
         """Write the system at the given speeds to ``.npz`` or MATLAB ``.mat`` (chosen by the suffix).
 
         Keys as for the lumped models (``M``, ``G``, ``K0``, ``K_L`` (H x n x n, per unit eps), ``labels``, ``name``)
@@ -358,9 +358,9 @@ class ElasticPlanetary:
         """
         from ..export import matrices_dict, write_matrices
 
-        data = matrices_dict(self.system(omega_c, omega_r, harmonics))
+        data = matrices_dict(self.system(carrier_speed, ring_speed, harmonics))
         data["B_s"], data["B_r"] = self.mesh_rows()
-        data["omega_c_rad_s"], data["omega_r_rad_s"] = np.array(omega_c), np.array(omega_r)
+        data["omega_c_rad_s"], data["omega_r_rad_s"] = np.array(carrier_speed), np.array(ring_speed)
         if self.planets.equally_spaced:
             data["R"] = self.symmetry_operator()
         return write_matrices(data, path)

@@ -22,15 +22,18 @@ import numpy as np
 
 from ...modal import Modes
 from ...modal import modes as compute_modes
-from ..classify import clusters
-from ..cyclic import phase_indices, resolve_degenerate
+from ..cyclic import CLUSTER_RTOL, frequency_clusters, phase_indices, resolve_degenerate
 
-__all__ = ["FAMILIES", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of"]
+__all__ = ["FAMILIES", "MOTIONS", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of",
+           "motion_shares"]
 
 FAMILIES = ("rotational-axial", "translational-tilting", "planet")
 
 _CENTRAL = re.compile(r"^(sun|ring|carrier)\.(phi|theta|beta|x|y|z)$")
 _AXIAL = ("beta", "z")
+
+#: Kinds of motion of a mode, by coordinate (every body): the share of ``|Re(conj(u) M u)|`` in each.
+MOTIONS = {"tilting": ("phi", "theta"), "rotation": ("beta",), "translation": ("x", "y"), "axial": ("z",)}
 
 
 def family_of(d: int, n_planets: int) -> str:
@@ -72,10 +75,10 @@ class HelicalClassification:
     def __len__(self):
         return len(self.rows)
 
-    def distinct(self, family: str, rtol: float = 1e-7):
+    def distinct(self, family: str, rtol: float = CLUSTER_RTOL):
         """(frequencies Hz, multiplicities) of the distinct frequencies of one family, ascending."""
         f = np.array([r.freq_hz for r in self.rows if r.family == family])
-        groups = clusters(f, rtol)
+        groups = frequency_clusters(f, rtol)
         return np.array([f[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
 
     def table(self) -> str:
@@ -83,6 +86,14 @@ class HelicalClassification:
         out += [f"{r.index:>4} {r.freq_hz:>12.6g} {r.family:<22} {r.phase_index:>3} {r.multiplicity:>4} "
                 f"{r.defect:>8.1e}" for r in self.rows]
         return "\n".join(out)
+
+
+def motion_shares(system, U: np.ndarray) -> dict:
+    """Share of each kind of motion (:data:`MOTIONS`) in the mass-weighted modal motion, per column of U."""
+    W = np.abs(np.real(U.conj() * (system.M @ U)))
+    W = W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+    coord = np.array([lab.rsplit(".", 1)[-1] for lab in system.labels])
+    return {kind: W[np.isin(coord, cs)].sum(axis=0) for kind, cs in MOTIONS.items()}
 
 
 def _pattern_defect(system, U: np.ndarray, families) -> np.ndarray:
@@ -103,7 +114,7 @@ def _pattern_defect(system, U: np.ndarray, families) -> np.ndarray:
 
 
 def classify_modes(system, R: np.ndarray, n_planets: int, modes: Modes | None = None,
-                   rtol: float = 1e-7) -> HelicalClassification:
+                   rtol: float = CLUSTER_RTOL) -> HelicalClassification:
     """Families of the modes of a 3-D single-stage system (module docstring).
 
     Parameters
@@ -123,7 +134,7 @@ def classify_modes(system, R: np.ndarray, n_planets: int, modes: Modes | None = 
     fam = [family_of(di, n_planets) for di in d]
     defect = np.maximum(sym_defect, _pattern_defect(system, md.shapes, fam))
     mult = np.ones(md.n_modes, int)
-    for g in clusters(md.omega, rtol):
+    for g in frequency_clusters(md.omega, rtol):
         for i in g:
             mult[i] = sum(fam[j] == fam[i] for j in g)
     rows = tuple(HelicalModeInfo(i, float(md.omega[i]), fam[i], int(d[i]), int(mult[i]), float(defect[i]))

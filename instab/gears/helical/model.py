@@ -14,7 +14,7 @@ Public API (stable)::
 Labels ``<body>.<coord>`` with bodies ``sun ring carrier planet1 .. planetN`` and coords
 ``phi theta beta x y z`` (seed Eq. 12); fixed coordinates (e.g. a clamped ring) are eliminated.
 K = sum_j k_j b_j b_j^T over every bearing and mesh spring (:mod:`.bearings`, :mod:`.meshes`) through the
-labelled builder of :mod:`instab.gears.assembly`; the block structure of seed Eqs. 14, 18, 21 follows from it.
+labelled builder of :mod:`instab.gears.lumped.assembly`; the block structure of seed Eqs. 14, 18, 21 follows from it.
 Speed terms: :mod:`.speed`. Time-varying translational mesh stiffness (and optionally the tilting one):
 ``K_L = kbar sum_n c_L e^{-j 2 pi L gamma_n} b_n b_n^T`` (Wang & Parker 2021 Eq. 27) with the planet mesh
 phases of :func:`instab.gears.phasing.mesh_phases`.
@@ -28,9 +28,9 @@ import numpy as np
 
 from ...errors import ModelError
 from ...system import PeriodicSystem
-from ..assembly import Builder, LumpedModel
 from ..geometry import planet_angles
-from ..lumped import rotation_sign
+from ..lumped.assembly import Builder, LumpedModel
+from ..lumped.stage import rotation_sign
 from ..phasing import mesh_phases
 from .bearings import central_bearing_springs, planet_bearing_springs
 from .components import COORDS, HelicalGearSet
@@ -102,9 +102,16 @@ class HelicalModel:
                n_harmonics: int | None = None) -> PeriodicSystem:
         """``M q'' + G q' + [K0 + eps sum_L (K_L e^{j L w_m t} + c.c.)] q = 0`` at the given absolute speeds.
 
-        The mesh phases (and so K_L) are those of the model's rotation sign, fixed at construction.
+        The mesh phases (and so K_L) are those of the model's rotation sign, fixed at construction: speeds that
+        reverse the relative rotation of carrier and ring are refused when the model has mesh harmonics.
         """
-        M, G, K0, H = self.matrices(carrier_speed, ring_speed)
+        wc = self.carrier_speed if carrier_speed is None else float(carrier_speed)
+        wr = self.ring_speed if ring_speed is None else float(ring_speed)
+        if self.assembled.harmonics.size and rotation_sign(wc, wr) != self.rotation:
+            raise ModelError(f"ring_speed={wr!r} rad/s with carrier_speed={wc!r} rad/s reverses the relative rotation "
+                             f"the mesh phases of {self.name!r} were built for (rotation={self.rotation:+d}); "
+                             "rebuild the model with these speeds")
+        M, G, K0, H = self.matrices(wc, wr)
         Hn = H.shape[0] if n_harmonics is None else int(n_harmonics)
         if Hn > H.shape[0]:
             raise ModelError(f"n_harmonics={Hn} requested but the model has {H.shape[0]} mesh harmonics "

@@ -1,6 +1,6 @@
 """Rigid-body planetary-gear components as frozen dataclasses (SI units, validated on construction).
 
-A single stage (Lin & Parker 1999; physics.md §1.2-1.3) is a sun, a carrier, a rigid ring and N identical
+A single stage (Lin & Parker 1999; docs/theory/derivations.md §1.2-1.3) is a sun, a carrier, a rigid ring and N identical
 planets, coupled by sun-planet and ring-planet mesh springs along the lines of action and by the
 carrier-planet bearings. Every central member has supports to ground (translational ``kx``, ``ky`` and
 torsional ``ku`` acting on ``u = r theta``, all in N/m as in Lin & Parker) and may have any of its
@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ModelError
+from ...errors import ModelError
 
 __all__ = ["FIDELITIES", "Member", "Mesh", "Planets", "Stage", "Support", "Teeth"]
 
@@ -207,7 +207,7 @@ class Stage:
     fidelity : {"translational", "torsional", "planet-rotation"}
         See :data:`FIDELITIES`.
     sun_ring_phase : float, optional
-        gamma_rs, ring-planet vs sun-planet mesh phase at one planet in mesh periods (physics.md §4.3).
+        gamma_rs, ring-planet vs sun-planet mesh phase at one planet in mesh periods (docs/theory/derivations.md §4.3).
         Default: Xiao et al. 2016 Eq. (7): 0 for an even, 0.5 for an odd planet tooth number (0 if unknown).
     name : str
     """
@@ -227,7 +227,7 @@ class Stage:
         if self.fidelity not in FIDELITIES:
             raise ModelError(f"stage.fidelity must be one of {FIDELITIES}; got {self.fidelity!r}")
         if self.teeth is not None:
-            from .geometry import check_assembly
+            from ..geometry import check_assembly
 
             check_assembly(self.planets.count, self.teeth.sun, self.teeth.ring, self.planets.angles_deg)
 
