@@ -18,12 +18,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ..gears.classify import clusters
+from ..gears.cyclic import frequency_clusters
 from ..modal import mac_matrix
 
 __all__ = ["CLUSTER_RTOL", "FREQ_WEIGHT", "TYPE_PENALTY", "ModePair", "frequency_shift_pct", "pair_modes",
            "subspace_mac"]
 
+# looser than instab.gears.cyclic.CLUSTER_RTOL: the lateral pairs of a 270-DOF rotor agree to ~1e-9 only
 CLUSTER_RTOL = 1e-6
 TYPE_PENALTY = 0.1
 FREQ_WEIGHT = 0.1
@@ -64,10 +65,10 @@ def subspace_mac(Ua: np.ndarray, wa: np.ndarray, Ub: np.ndarray, wb: np.ndarray,
     splits keeps both halves in its plane). Every entry is independent of the basis chosen inside a cluster.
     """
     out = mac_matrix(Ua, Ub)
-    for group in clusters(np.asarray(wb), rtol):
+    for group in frequency_clusters(wb, rtol):
         if len(group) > 1:
             out[:, group] = _projection(np.linalg.qr(Ub[:, group])[0], Ua)[:, None]
-    for group in clusters(np.asarray(wa), rtol):
+    for group in frequency_clusters(wa, rtol):
         if len(group) > 1:
             out[group, :] = _projection(np.linalg.qr(Ua[:, group])[0], Ub)[None, :]
     return out
