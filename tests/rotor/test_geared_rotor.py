@@ -127,7 +127,7 @@ def test_subspace_mac_does_not_depend_on_the_basis_of_a_degenerate_pair():
 
 def test_deviation_from_seed(rows):
     """Assumed topology: frequencies are within 10 % (median over the 29 elastic modes) of the seed's, the first
-    four (shaft) modes +5.7 % ... +7.0 %, the first torsional(-axial) mode 8 % to 12 % low (docs/gears/geared_rotor.md)."""
+    four (shaft) modes +6.0 % ... +6.9 %, the first torsional(-axial) mode 8 % to 12 % low (docs/gears/geared_rotor.md)."""
     for key, rr in rows.items():
         f = np.array([r.frequency_hz for r in rr])
         p = np.array([r.paper_hz for r in rr])
