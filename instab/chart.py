@@ -333,7 +333,7 @@ def _axis(name: str, values) -> np.ndarray:
 
 def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
                     progress: bool = True, modes: Modes | None = None,
-                    unstable_tol: float = UNSTABLE_TOL) -> StabilityChart:
+                    unstable_tol: float = UNSTABLE_TOL, store=None, pilot=None) -> StabilityChart:
     """Stability chart of ``system`` on the grid ``eps x omega_m``, unstable points labelled by tongue.
 
     Parameters
@@ -358,6 +358,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
         ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
     unstable_tol : float
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
+    store, pilot : optional
+        Incremental, resumable storage of the sweep and a timing hook; see :func:`instab.sweep.run_points`.
 
     Returns
     -------
@@ -375,7 +377,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
     out, info = run_points(_chart_kernel, system, W, E, method=method, executor=executor,
-                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
+                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,),
+                           store=store, pilot=pilot)
     seconds = time.perf_counter() - t0
     defect = np.fmax(out["liouville"], np.nan_to_num(out["symplectic"], nan=0.0))
     if np.max(defect) > DEFECT_WARNING:

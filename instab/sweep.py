@@ -26,22 +26,38 @@ variables are put into the environment the worker process is *started* with: the
 and each worker's ``start()`` sets the variables in ``os.environ`` just for the duration of the
 launch. A dask.distributed cluster is used through ``client.get_executor()``; dask's nanny already
 starts its workers with ``OMP_NUM_THREADS=1`` etc. (its ``distributed.nanny.pre-spawn-environ`` setting).
+
+Interrupts. A KeyboardInterrupt (Ctrl-C; the CLI turns SIGTERM into one) while a sweep runs cancels the
+pending chunks, ends the workers of a :func:`process_pool` and is re-raised as
+:class:`~instab.errors.SweepInterrupted`, which says how many points were done. Pool workers start with
+SIGINT blocked, so a Ctrl-C sent to the whole process group reaches only the parent, which stops them.
+
+Surviving results. With a ``store`` (:class:`instab.io.store.SweepStore`) every finished chunk is written
+as it arrives, with a done mask; a store opened for resuming hands back the chunks already done and only
+the others are computed. The store is keyed by a fingerprint of the sweep (kernel, system, method,
+arguments, points, chunking), so a store of another sweep is refused rather than mixed in.
 """
 
 from __future__ import annotations
 
+import hashlib
 import multiprocessing.context as mpc
 import os
+import pickle
+import signal
+import time
 from concurrent.futures import Executor, ProcessPoolExecutor
 from contextlib import contextmanager
 
 import numpy as np
 from tqdm.auto import tqdm
 
+from .errors import SweepInterrupted
 from .floquet import Magnus
 from .floquet.methods import StateScaling, default_method
 
-__all__ = ["BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE", "blas_threads", "process_pool", "run_points", "step_groups"]
+__all__ = ["BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE", "SweepPool", "blas_threads", "fingerprint", "process_pool",
+           "run_points", "step_groups"]
 
 #: Environment variables that cap the BLAS/OpenMP thread pools of a worker process.
 BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
@@ -66,7 +82,7 @@ def step_groups(system, omega_m, eps, method=None) -> np.ndarray:
 
 def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | None = None,
                chunk_size: int = DEFAULT_CHUNK_SIZE, progress: bool = True, desc: str = "points",
-               args: tuple = (), point_args: tuple = (), threads: int | None = 1):
+               args: tuple = (), point_args: tuple = (), threads: int | None = 1, store=None, pilot=None):
     """Evaluate ``kernel`` on every (omega_m, eps) point, in chunks, through an executor.
 
     Parameters
@@ -96,13 +112,26 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
     threads : int or None
         BLAS threads of this process during a serial sweep (:func:`blas_threads`; None leaves them).
         Workers of :func:`process_pool` start with one thread.
+    store : instab.io.store.SweepStore, optional
+        Receives every finished chunk as it arrives; chunks it already holds (a resumed sweep) are read
+        back instead of computed. Keyed by :func:`fingerprint`.
+    pilot : callable, optional
+        ``pilot(seconds, n_pilot_points, n_remaining_points)``, called after the first chunk to be computed
+        has run in this process (timed); it may raise to stop the sweep before the rest is sent out.
 
     Returns
     -------
     results : dict[str, ndarray]
         Each array has shape ``sweep_shape + trailing``.
     info : dict
-        ``n_points``, ``n_chunks`` and ``method`` (name of the monodromy method).
+        ``n_points``, ``n_chunks``, ``n_resumed`` (points read back from the store) and ``method``
+        (name of the monodromy method).
+
+    Raises
+    ------
+    SweepInterrupted
+        On a KeyboardInterrupt while the sweep runs, after the pending chunks are cancelled and the pool's
+        workers ended; chunks already finished are in ``store``.
     """
     if int(chunk_size) != chunk_size or chunk_size < 1:
         raise ValueError(f"chunk_size must be a positive integer; got {chunk_size!r}")
@@ -122,19 +151,45 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
         idx = np.flatnonzero(group == g)
         tasks += [idx[start:start + chunk_size] for start in range(0, idx.size, chunk_size)]
     parts: list = [None] * len(tasks)
-    with tqdm(total=w.size, disable=not progress, desc=desc, unit="pt") as bar:
-        if executor is None:
-            with blas_threads(threads):
-                for i, idx in enumerate(tasks):
-                    parts[i] = kernel(system, w[idx], e[idx], method, *(a[idx] for a in pts), *args)
-                    bar.update(idx.size)
-        else:
-            futures = {executor.submit(kernel, system, w[idx], e[idx], method, *(a[idx] for a in pts), *args): i
-                       for i, idx in enumerate(tasks)}
-            for fut in _as_completed(futures):
-                i = futures[fut]
-                parts[i] = fut.result()
-                bar.update(tasks[i].size)
+    if store is not None:
+        key = fingerprint(kernel, system, method, args, (w, e, *pts), chunk_size)
+        for i in store.attach(key, tasks, shape):
+            parts[i] = store.read(i)
+    resumed = sum(tasks[i].size for i, p in enumerate(parts) if p is not None)
+    todo = [i for i, p in enumerate(parts) if p is None]
+
+    def call(i):
+        idx = tasks[i]
+        return kernel(system, w[idx], e[idx], method, *(a[idx] for a in pts), *args)
+
+    def finish(i, part):
+        if store is not None:
+            store.write(i, part)
+        parts[i] = part
+        bar.update(tasks[i].size)
+
+    futures: dict = {}
+    with tqdm(total=w.size, initial=resumed, disable=not progress, desc=desc, unit="pt") as bar:
+        try:
+            if pilot is not None and todo:
+                i, todo = todo[0], todo[1:]
+                t0 = time.perf_counter()
+                with blas_threads(threads):
+                    finish(i, call(i))
+                pilot(time.perf_counter() - t0, int(tasks[i].size), int(sum(tasks[j].size for j in todo)))
+            if executor is None:
+                with blas_threads(threads):
+                    for i in todo:
+                        finish(i, call(i))
+            else:
+                futures = {executor.submit(kernel, system, w[tasks[i]], e[tasks[i]], method,
+                                           *(a[tasks[i]] for a in pts), *args): i for i in todo}
+                for fut in _as_completed(futures):
+                    finish(futures[fut], fut.result())
+        except KeyboardInterrupt:
+            _cancel(futures, executor)
+            done = sum(t.size for t, p in zip(tasks, parts) if p is not None)
+            raise SweepInterrupted(done, int(w.size), None if store is None else store.path) from None
     out = {}
     for key in parts[0]:
         first = np.asarray(parts[0][key])
@@ -142,8 +197,35 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
         for idx, part in zip(tasks, parts):
             arr[idx] = part[key]
         out[key] = arr.reshape(shape + first.shape[1:])
-    info = {"n_points": int(w.size), "n_chunks": len(tasks), "method": method.name}
+    info = {"n_points": int(w.size), "n_chunks": len(tasks), "n_resumed": int(resumed), "method": method.name}
     return out, info
+
+
+def fingerprint(kernel, system, method, args, arrays, chunk_size: int) -> str:
+    """SHA-256 of everything that defines a sweep's chunks and their results.
+
+    The kernel's qualified name, the pickled system, method and arguments, the bytes of the per-point
+    arrays and the chunk size: a store written for one sweep is not reused for another.
+    """
+    h = hashlib.sha256(f"{kernel.__module__}.{kernel.__qualname__}|{int(chunk_size)}".encode())
+    try:
+        h.update(pickle.dumps((system, method, args), protocol=4))
+    except (pickle.PicklingError, TypeError, AttributeError) as exc:
+        raise ValueError(f"a sweep written to a store needs a picklable system, method and args: {exc}") from None
+    for a in arrays:
+        a = np.ascontiguousarray(a)
+        h.update(f"{a.dtype.str}{a.shape}".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def _cancel(futures: dict, executor) -> None:
+    """Cancel the pending futures and end the workers of a :class:`SweepPool` (other executors keep theirs)."""
+    for fut in futures:
+        fut.cancel()
+    terminate = getattr(executor, "terminate_workers", None)
+    if terminate is not None:
+        terminate()
 
 
 def _as_completed(futures):
@@ -225,18 +307,47 @@ def _environment(values: dict):
 
 
 class _PinnedSpawnProcess(mpc.SpawnProcess):
-    """Spawned process whose environment caps BLAS threads at one (set only while it is launched)."""
+    """Spawned process whose environment caps BLAS threads at one and that starts with SIGINT blocked.
+
+    Both are set only while it is launched. The signal mask is inherited through fork and exec (and the
+    blocked signal stays pending in the parent until it is unblocked, so none is lost), so a Ctrl-C sent to
+    the process group leaves the workers alone and the parent stops them (:meth:`SweepPool.terminate_workers`).
+    """
 
     def start(self):
-        with _environment({k: "1" for k in BLAS_THREAD_VARIABLES}):
-            super().start()
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            with _environment({k: "1" for k in BLAS_THREAD_VARIABLES}):
+                super().start()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
 
 
 class _PinnedSpawnContext(mpc.SpawnContext):
     Process = _PinnedSpawnProcess
 
 
-def process_pool(max_workers: int | None = None) -> ProcessPoolExecutor:
+class SweepPool(ProcessPoolExecutor):
+    """A :class:`~concurrent.futures.ProcessPoolExecutor` that can end its workers at once."""
+
+    def terminate_workers(self, timeout: float = 2.0) -> None:
+        """Cancel the pending work and end every worker (SIGTERM, then SIGKILL after ``timeout`` s).
+
+        The standard pool gains this method in Python 3.14; until then the worker processes are reached
+        through the pool's ``_processes`` mapping.
+        """
+        procs = list((getattr(self, "_processes", None) or {}).values())
+        self.shutdown(wait=False, cancel_futures=True)
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            p.join(timeout)
+            if p.is_alive():
+                p.kill()
+                p.join()
+
+
+def process_pool(max_workers: int | None = None) -> SweepPool:
     """A process pool for sweeps: ``spawn`` start method, one BLAS thread per worker.
 
     Parameters
@@ -246,9 +357,9 @@ def process_pool(max_workers: int | None = None) -> ProcessPoolExecutor:
 
     Returns
     -------
-    ProcessPoolExecutor
+    SweepPool
         Use it as a context manager (``with process_pool(2) as ex: ...``) so that it shuts down.
     """
     if max_workers is not None and (int(max_workers) != max_workers or max_workers < 1):
         raise ValueError(f"max_workers must be a positive integer; got {max_workers!r}")
-    return ProcessPoolExecutor(max_workers=max_workers, mp_context=_PinnedSpawnContext())
+    return SweepPool(max_workers=max_workers, mp_context=_PinnedSpawnContext())

@@ -7,6 +7,8 @@ import os
 import textwrap
 from pathlib import Path
 
+from instab.cli import _longrun
+
 _QUICK = {"n_omega": 80, "n_eps": 12}
 _GRID = (300, 60)
 _MAX_LABELS = 12
@@ -33,6 +35,7 @@ def register(subparsers) -> None:
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                    help="worker processes (default: the number of CPUs, %(default)s; 1 = serial)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _longrun.add_options(p)
     p.set_defaults(func=run)
 
 
@@ -46,8 +49,10 @@ def run(args: argparse.Namespace) -> int:
 
     from instab import catalog
     from instab.chart import stability_chart
+    from instab.io.atomic import check_output_dir
     from instab.sweep import process_pool
 
+    out = check_output_dir(args.out)
     spec = catalog.load(args.model or catalog.DEFAULT)
     system = spec.system
     lo = spec.omega_window[0] if args.omega_min is None else args.omega_min
@@ -68,16 +73,21 @@ def run(args: argparse.Namespace) -> int:
         _check("--harmonics", bad, not bad, f"harmonics must lie in 1..{n_h} for model {spec.name!r}")
         system = system.with_harmonics([KL if L in args.harmonics else np.zeros_like(KL)
                                         for L, KL in enumerate(system.harmonics, start=1)])
-    out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
-    if args.workers > 1:
-        with process_pool(args.workers) as ex:
-            chart = stability_chart(system, omega, eps, executor=ex, method=spec.method,
-                                    progress=not args.no_progress)
-    else:
-        chart = stability_chart(system, omega, eps, method=spec.method, progress=not args.no_progress)
+    store = _longrun.open_store(out, args.resume, {"model": spec.name, "command": "instab chart"})
+    run = {"method": spec.method, "progress": not args.no_progress, "store": store,
+           "pilot": _longrun.pilot_hook(args.workers, args.yes)}
+    try:
+        if args.workers > 1:
+            with process_pool(args.workers) as ex:
+                chart = stability_chart(system, omega, eps, executor=ex, **run)
+        else:
+            chart = stability_chart(system, omega, eps, **run)
+    except _longrun.RunDeclined as exc:
+        print(f"instab chart: {exc}")
+        return 1
     written = _write(chart, spec, out)
     table = chart.tongues.in_window(lo, hi).existing()
     print(f"{spec.name}: {spec.description}")
@@ -104,6 +114,7 @@ def _write(chart, spec, out: Path) -> list[Path]:
     matplotlib.use("Agg")  # a command-line run draws to files only
     import matplotlib.pyplot as plt
 
+    from instab.io.atomic import atomic_path
     from instab.plot import plot_chart
 
     paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv"]
@@ -111,16 +122,20 @@ def _write(chart, spec, out: Path) -> list[Path]:
     overlay = None if spec.overlay is None else spec.overlay(chart)
     plot_chart(chart, ax=ax, tongues=overlay, omega_scale=spec.freq_scale, omega_unit=spec.freq_unit)
     ax.set_title(textwrap.fill(chart.system_name, 110), fontsize="small")
-    fig.savefig(paths[0], dpi=130)
+    with atomic_path(paths[0]) as tmp:
+        fig.savefig(tmp, dpi=130)
     plt.close(fig)
-    chart.to_csv(paths[1])
+    with atomic_path(paths[1]) as tmp:
+        chart.to_csv(tmp)
     lo, hi = chart.omega_m.min(), chart.omega_m.max()
-    chart.tongues.in_window(lo, hi).to_csv(paths[2])
+    with atomic_path(paths[2]) as tmp:
+        chart.tongues.in_window(lo, hi).to_csv(tmp)
     try:
         import xarray  # noqa: F401
     except ImportError:
         print("xarray not installed: no chart.nc (pip install 'instab[io]')")
     else:
         paths.append(out / "chart.nc")
-        chart.to_netcdf(paths[-1])
+        with atomic_path(paths[-1]) as tmp:
+            chart.to_netcdf(tmp)
     return paths

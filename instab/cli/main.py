@@ -1,5 +1,9 @@
 """``instab`` entry point. Each module ``instab.cli.<name>`` with a ``register(subparsers)`` function
-adds one subcommand; ``register`` sets ``func`` on its parser to the function that runs it."""
+adds one subcommand; ``register`` sets ``func`` on its parser to the function that runs it.
+
+Ctrl-C and SIGTERM end any command with exit code 130 and a one-line message instead of a traceback; a
+sweep stopped that way has cancelled its pending work and ended its workers first
+(:class:`~instab.errors.SweepInterrupted`), and says how many points it kept."""
 
 from __future__ import annotations
 
@@ -14,6 +18,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 import argparse
 import importlib
 import pkgutil
+import signal
 import sys
 
 import instab.cli as _pkg
@@ -32,17 +37,31 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: Exit status of a command stopped by Ctrl-C or SIGTERM (128 + SIGINT, the shells' convention).
+EXIT_INTERRUPTED = 130
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
 def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops a run as Ctrl-C does
     try:
         return int(args.func(args) or 0)
     except (ValueError, FileNotFoundError) as exc:  # invalid input: message names parameter, value, rule
         print(f"instab {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as exc:
+        print(f"\ninstab {args.command}: interrupted" + (f": {exc}" if str(exc) else ""), file=sys.stderr)
+        return EXIT_INTERRUPTED
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

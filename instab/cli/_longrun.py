@@ -1,0 +1,77 @@
+"""Options and hooks shared by the commands that run long sweeps: resumable store, time estimate, confirmation."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+#: Estimated run time (s) above which an interactive run asks before it goes on (``--yes`` skips the question).
+CONFIRM_ABOVE_SECONDS = 600.0
+
+#: Name of the sweep store inside ``--out``.
+STORE_NAME = "sweep.zarr"
+
+
+class RunDeclined(Exception):
+    """The user answered no to the time estimate (nothing is lost: the pilot chunk is in the store)."""
+
+
+def add_options(parser) -> None:
+    """``--resume`` and ``--yes`` on a sweep command's parser."""
+    parser.add_argument("--resume", action="store_true",
+                        help=f"continue an interrupted run from OUT/{STORE_NAME} (same model, grid and options); "
+                             "the result is identical to an uninterrupted run")
+    parser.add_argument("--yes", action="store_true",
+                        help=f"do not ask for confirmation when the estimated time exceeds "
+                             f"{CONFIRM_ABOVE_SECONDS / 60:g} min")
+
+
+def open_store(out: Path, resume: bool, attrs: dict):
+    """The sweep store in ``out`` (``None`` without zarr, with a note; ``--resume`` then is an error)."""
+    if importlib.util.find_spec("zarr") is None:
+        if resume:
+            raise ValueError("--resume needs zarr to keep partial results; install the io extra: "
+                             "pip install 'instab[io]'")
+        print("zarr not installed: partial results are not kept if the run is interrupted "
+              "(pip install 'instab[io]')", file=sys.stderr)
+        return None
+    from instab.io.store import SweepStore
+
+    path = out / STORE_NAME
+    if resume and not path.exists():
+        print(f"--resume: no {path} yet, starting from the beginning", file=sys.stderr)
+    return SweepStore(path, resume=resume, attrs=attrs)
+
+
+def duration(seconds: float) -> str:
+    """``'42 s'``, ``'7.5 min'``, ``'3.2 h'``."""
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.1f} min"
+    return f"{seconds / 3600:.1f} h"
+
+
+def pilot_hook(workers: int, assume_yes: bool, stream=None):
+    """A :func:`instab.sweep.run_points` ``pilot`` that prints the estimated time and may ask to go on.
+
+    The estimate is the pilot chunk's time per point times the remaining points, divided by the workers.
+    Above :data:`CONFIRM_ABOVE_SECONDS` an interactive run (standard input a terminal) asks; ``assume_yes``
+    or a non-interactive run goes on. A "no" raises :class:`RunDeclined`.
+    """
+    stream = sys.stderr if stream is None else stream
+
+    def pilot(seconds: float, n_pilot: int, n_remaining: int) -> None:
+        if n_remaining == 0:
+            return
+        estimate = seconds / max(n_pilot, 1) * n_remaining / max(workers, 1)
+        print(f"estimated time: {duration(estimate)} for {n_remaining} more points on {workers} worker(s) "
+              f"(pilot chunk: {n_pilot} points in {seconds:.2f} s)", file=stream, flush=True)
+        if estimate > CONFIRM_ABOVE_SECONDS and not assume_yes and sys.stdin is not None and sys.stdin.isatty():
+            answer = input(f"continue ({duration(estimate)})? [y/N] ").strip().lower()
+            if answer not in ("y", "yes"):
+                raise RunDeclined(f"stopped after the pilot chunk ({n_pilot} points kept); rerun with --resume "
+                                  "to continue, or with --quick / a smaller grid")
+
+    return pilot
