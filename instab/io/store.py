@@ -16,6 +16,9 @@ is bit-identical to an uninterrupted one.
 from __future__ import annotations
 
 import shutil
+import signal
+import threading
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +27,27 @@ __all__ = ["FORMAT", "SweepStore"]
 
 #: Value of the store's ``format`` attribute; a directory without it is never deleted or reused.
 FORMAT = "instab-sweep-store-1"
+
+
+@contextmanager
+def _signals_deferred():
+    """Hold SIGINT/SIGTERM until the block ends, then deliver them (main thread only).
+
+    Zarr writes through a background event loop; an interrupt raised while the main thread waits for it would
+    leave that write running into interpreter shutdown.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    previous = {s: signal.signal(s, lambda signum, frame: caught.append(signum)) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+        if caught:
+            signal.raise_signal(caught[0])
 
 
 def _zarr():
@@ -108,6 +132,10 @@ class SweepStore:
 
     def write(self, i: int, part: dict) -> None:
         """Store the kernel output of task ``i``, then mark it done."""
+        with _signals_deferred():
+            self._write(i, part)
+
+    def _write(self, i: int, part: dict) -> None:
         n = self._sizes[i]
         chunk = int(self._group.attrs["chunk_size"])
         for name, value in part.items():
