@@ -1,34 +1,41 @@
-"""TOML model files for :class:`~.model.ElasticPlanetary` (units in every key name; converted to SI here).
+"""TOML model files for :class:`~.model.ElasticPlanetary`: SI, the unit in every dimensional key's name.
 
-Layout (see ``instab/data/elastic/*.toml``)::
+The dialect and unit policy are those of every instab model file (:mod:`instab.io.modelschema`); a key in
+another unit (``radius_mm``, ``youngs_modulus_GPa``) is refused with the key to use. Layout (see
+``instab/data/elastic/*.toml``)::
 
     name = "..."
-    [sun] / [carrier] / [ring_body]   mass_kg, inertia_kg_m2 | inertia_over_radius2_kg, radius_mm,
-                                       translational_stiffness_N_m, rotational_stiffness_N_m
+    [sun] / [carrier] / [ring_body]   mass_kg, inertia_kg_m2 (with radius_m) | inertia_over_radius2_kg, radius_m,
+                                       translational_stiffness_n_per_m, rotational_stiffness_n_per_m
                                        ring_body may give mass_including_elastic_ring_kg and
                                        inertia_including_elastic_ring_kg_m2 instead (body = totals minus the
-                                       elastic ring; the earlier Table 1 reading, physics.md §9)
-    [planets]   count, mass_kg, inertia_kg_m2 | inertia_over_radius2_kg, radius_mm, radial_stiffness_N_m,
-                tangential_stiffness_N_m, angles_deg (optional)
-    [ring]      radius_mm, thickness_mm, width_mm, youngs_modulus_GPa, density_kg_m3,
-                kappa_G_GPa | (poisson, shear_coefficient)
-    [meshes]    sun_planet_N_m, ring_planet_N_m, pressure_angle_deg | (sun_pressure_angle_deg, ring_pressure_angle_deg),
-                tooth_offset_mm
-    [foundation] R_times_ku_N_m, R_times_kv_N_m (Table 3 form), attachment_offset_mm (optional)
+                                       elastic ring; the earlier Table 1 reading, docs/theory/elastic_ring.md)
+    [planets]   count, mass_kg, inertia_kg_m2 (with radius_m) | inertia_over_radius2_kg, radial_stiffness_n_per_m,
+                tangential_stiffness_n_per_m, angles_deg (optional)
+    [ring]      radius_m, thickness_m, width_m, youngs_modulus_pa, density_kg_per_m3,
+                kappa_g_pa | (poisson, shear_coefficient)
+    [meshes]    sun_planet_n_per_m, ring_planet_n_per_m, pressure_angle_deg | (sun_pressure_angle_deg,
+                ring_pressure_angle_deg), tooth_offset_m
+    [foundation] r_times_ku_n_per_m, r_times_kv_n_per_m (Table 3 form: R k_u), attachment_offset_m (optional)
     [truncation] n_u, n_v, n_beta      (optional)
     [options]   hoop_prestress, ring_body_tie, tie_surface, ring_inertia   (optional)
     [gear]      sun_teeth, ring_teeth  (optional; assembly checked)
+
+A chart model (``[model] type = "elastic_parametric"``) adds ``[excitation]`` (``sun_planet_n_per_m``,
+``ring_planet_n_per_m``: planet-1 mesh-stiffness Fourier coefficients as ``[re, im]`` pairs, L = 1, 2, ...;
+Wang & Parker 2021 Eq. 23) and ``[operating]`` (``ring_speed_dimless``, ``carrier_speed_dimless``,
+``band_dimless``, ``window_dimless``, ``eps_max``), read by :func:`parametric_inputs`.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import tomllib
 from pathlib import Path
 
 import numpy as np
 
 from ...errors import ModelError
+from ...io.modelschema import Key, check_table
 from .. import geometry
 from .components import CentralBody, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation
 from .model import ElasticPlanetary
@@ -36,127 +43,293 @@ from .ring import RingSection
 
 _DATA = Path(__file__).resolve().parents[2] / "data" / "elastic"
 
-__all__ = ["builtin_names", "load_builtin", "load_model", "read_model_dict"]
+__all__ = ["SCHEMA", "builtin_names", "check_below_critical_speed", "load_builtin", "load_model", "parametric_inputs", "read_model_dict"]
 
 
-def _get(tab: dict, key: str, where: str):
-    if key not in tab:
-        raise ModelError(f"model file [{where}] is missing '{key}'")
-    return float(tab[key])
+_NONNEG = {"low": 0.0}
+_POS = {"low": 0.0, "low_open": True}
 
 
-def _inertia_r2(tab: dict, where: str) -> float:
+def _body_schema(mass_required: bool = True) -> dict:
+    return {"mass_kg": Key("number", "kg", required=mass_required, **_NONNEG),
+            "inertia_kg_m2": Key("number", "kg m^2", **_NONNEG),
+            "inertia_over_radius2_kg": Key("number", "kg", **_NONNEG),
+            "radius_m": Key("number", "m", **_POS),
+            "translational_stiffness_n_per_m": Key("number", "N/m", required=True, **_NONNEG),
+            "rotational_stiffness_n_per_m": Key("number", "N/m", required=True, **_NONNEG)}
+
+
+_PLANETS = {"count": Key("integer", "1", low=1, required=True),
+            "mass_kg": Key("number", "kg", required=True, **_POS),
+            "inertia_kg_m2": Key("number", "kg m^2", **_POS),
+            "inertia_over_radius2_kg": Key("number", "kg", **_POS),
+            "radius_m": Key("number", "m", **_POS),
+            "radial_stiffness_n_per_m": Key("number", "N/m", required=True, **_NONNEG),
+            "tangential_stiffness_n_per_m": Key("number", "N/m", required=True, **_NONNEG),
+            "angles_deg": Key("list", "deg", items="number", low=0.0, high=360.0, high_open=True)}
+_ANGLE = {"low": 0.0, "high": 90.0, "high_open": True}
+
+#: Schema of every table (units in the key names, :mod:`instab.io.modelschema`).
+SCHEMA = {
+    "sun": _body_schema(), "carrier": _body_schema(),
+    "ring_body": {**_body_schema(mass_required=False),
+                  "mass_including_elastic_ring_kg": Key("number", "kg", **_POS),
+                  "inertia_including_elastic_ring_kg_m2": Key("number", "kg m^2", **_POS)},
+    "planets": _PLANETS,
+    "ring": {"radius_m": Key("number", "m", required=True, **_POS),
+             "thickness_m": Key("number", "m", required=True, **_POS),
+             "width_m": Key("number", "m", required=True, **_POS),
+             "youngs_modulus_pa": Key("number", "Pa", required=True, **_POS),
+             "density_kg_per_m3": Key("number", "kg/m^3", required=True, **_POS),
+             "kappa_g_pa": Key("number", "Pa", **_POS),
+             "poisson": Key("number", "1", low=-1.0, high=0.5, low_open=True, high_open=True),
+             "shear_coefficient": Key("number", "1", low=0.0, high=1.0, low_open=True)},
+    "meshes": {"sun_planet_n_per_m": Key("number", "N/m", required=True, **_NONNEG),
+               "ring_planet_n_per_m": Key("number", "N/m", required=True, **_NONNEG),
+               "pressure_angle_deg": Key("number", "deg", **_ANGLE),
+               "sun_pressure_angle_deg": Key("number", "deg", **_ANGLE),
+               "ring_pressure_angle_deg": Key("number", "deg", **_ANGLE),
+               "tooth_offset_m": Key("number", "m", required=True, **_NONNEG)},
+    "foundation": {"r_times_ku_n_per_m": Key("number", "N/m", **_NONNEG),
+                   "r_times_kv_n_per_m": Key("number", "N/m", **_NONNEG),
+                   "attachment_offset_m": Key("number", "m")},
+    # Fourier harmonics of the ring fields (Eq. 4): at least 2 (rigid motion and the first nodal diameter);
+    # the cap keeps a mistyped value from asking for a matrix of millions of rows
+    "truncation": {k: Key("integer", "1", low=2, high=1000) for k in ("n_u", "n_v", "n_beta")},
+    "options": {"hoop_prestress": Key("bool"),
+                "ring_body_tie": Key("string", choices=("foundation", "eq7")),
+                "tie_surface": Key("string", choices=("outer", "neutral")),
+                "ring_inertia": Key("string", choices=("absolute", "relative"))},
+    "gear": {"sun_teeth": Key("integer", "1", low=1, required=True),
+             "ring_teeth": Key("integer", "1", low=1, required=True)},
+    "model": {"type": Key("string", choices=("elastic_parametric",), required=True),
+              "name": Key("string"), "description": Key("string")},
+    "excitation": {"sun_planet_n_per_m": Key("list", "N/m", items="pair", required=True),
+                   "ring_planet_n_per_m": Key("list", "N/m", items="pair", required=True)},
+    "operating": {"ring_speed_dimless": Key("number", "1", required=True),
+                  "carrier_speed_dimless": Key("number", "1"),
+                  "band_dimless": Key("number", "1", **_POS),
+                  "window_dimless": Key("list", "1", items="number", length=2, low=0.0),
+                  "eps_max": Key("number", "1", **_POS)},
+}
+_REQUIRED_TABLES = ("sun", "carrier", "ring_body", "planets", "ring", "meshes")
+
+
+def _wrap(source: str, where: str, fn, *args, **kw):
+    """Call a component constructor; its ModelError gets the file and table in front."""
+    try:
+        return fn(*args, **kw)
+    except ModelError as exc:
+        raise ModelError(f"model file {source} [{where}]: {exc}") from None
+
+
+def _inertia_r2(tab: dict, source: str, where: str) -> float:
+    """``I / r^2`` (kg) from inertia_over_radius2_kg, or from inertia_kg_m2 and radius_m."""
+    head = f"model file {source} [{where}]"
+    if "inertia_over_radius2_kg" in tab and "inertia_kg_m2" in tab:
+        raise ModelError(f"{head}: give inertia_over_radius2_kg (kg) or inertia_kg_m2 (kg m^2), not both")
     if "inertia_over_radius2_kg" in tab:
         return float(tab["inertia_over_radius2_kg"])
     if "inertia_kg_m2" in tab:
-        return float(tab["inertia_kg_m2"]) / (_get(tab, "radius_mm", where) * 1e-3) ** 2
-    raise ModelError(f"model file [{where}] needs inertia_over_radius2_kg or inertia_kg_m2 with radius_mm")
+        if "radius_m" not in tab:
+            raise ModelError(f"{head} inertia_kg_m2 = {tab['inertia_kg_m2']!r}: needs radius_m (m) to give the "
+                             "inertia of u = r theta")
+        return float(tab["inertia_kg_m2"]) / float(tab["radius_m"]) ** 2
+    raise ModelError(f"{head}: required key 'inertia_over_radius2_kg' (kg) or 'inertia_kg_m2' (kg m^2, with "
+                     "radius_m) is missing")
 
 
-def _radius(tab: dict):
-    return float(tab["radius_mm"]) * 1e-3 if "radius_mm" in tab else None
+def _central(tab: dict, source: str, where: str) -> CentralBody:
+    return _wrap(source, where, CentralBody, mass=float(tab["mass_kg"]), inertia_r2=_inertia_r2(tab, source, where),
+                 k_translational=float(tab["translational_stiffness_n_per_m"]),
+                 k_rotational=float(tab["rotational_stiffness_n_per_m"]),
+                 radius=float(tab["radius_m"]) if "radius_m" in tab else None)
 
 
-def _central(tab: dict, where: str) -> CentralBody:
-    return CentralBody(mass=_get(tab, "mass_kg", where), inertia_r2=_inertia_r2(tab, where),
-                       k_translational=_get(tab, "translational_stiffness_N_m", where),
-                       k_rotational=_get(tab, "rotational_stiffness_N_m", where), radius=_radius(tab))
-
-
-def _ring_body(tab: dict, ring: RingSection) -> CentralBody:
+def _ring_body(tab: dict, ring: RingSection, source: str) -> CentralBody:
     """Ring rigid body; with the ``*_including_elastic_ring_*`` keys the elastic ring's own share is removed."""
-    if "mass_including_elastic_ring_kg" not in tab:
-        return _central(tab, "ring_body")
-    rb = _get(tab, "radius_mm", "ring_body") * 1e-3
-    mass = _get(tab, "mass_including_elastic_ring_kg", "ring_body") - ring.mass
-    inertia = _get(tab, "inertia_including_elastic_ring_kg_m2", "ring_body") - ring.polar_inertia
+    head = f"model file {source} [ring_body]"
+    totals = ("mass_including_elastic_ring_kg", "inertia_including_elastic_ring_kg_m2")
+    given = [k for k in totals if k in tab]
+    if not given:
+        if "mass_kg" not in tab:
+            raise ModelError(f"{head}: required key 'mass_kg' (kg) is missing (or give {' and '.join(totals)})")
+        return _central(tab, source, "ring_body")
+    if len(given) == 1 or "radius_m" not in tab or {"mass_kg", "inertia_kg_m2", "inertia_over_radius2_kg"} & set(tab):
+        raise ModelError(f"{head}: the totals form needs {totals[0]} (kg), {totals[1]} (kg m^2) and radius_m (m), "
+                         "and no mass_kg / inertia keys")
+    rb = float(tab["radius_m"])
+    mass = float(tab[totals[0]]) - ring.mass
+    inertia = float(tab[totals[1]]) - ring.polar_inertia
     if mass <= 0 or inertia <= 0:
-        raise ModelError(f"ring gear totals are smaller than the elastic ring's own mass {ring.mass:.4g} kg / "
-                         f"inertia {ring.polar_inertia:.4g} kg m^2")
-    return CentralBody(mass=mass, inertia_r2=inertia / rb**2,
-                       k_translational=_get(tab, "translational_stiffness_N_m", "ring_body"),
-                       k_rotational=_get(tab, "rotational_stiffness_N_m", "ring_body"), radius=rb)
+        raise ModelError(f"{head} {totals[0]} = {tab[totals[0]]!r}, {totals[1]} = {tab[totals[1]]!r}: smaller than "
+                         f"the elastic ring's own mass {ring.mass:.4g} kg / inertia {ring.polar_inertia:.4g} kg m^2 "
+                         "(from [ring]); the totals must exceed them")
+    return _wrap(source, "ring_body", CentralBody, mass=mass, inertia_r2=inertia / rb**2,
+                 k_translational=float(tab["translational_stiffness_n_per_m"]),
+                 k_rotational=float(tab["rotational_stiffness_n_per_m"]), radius=rb)
 
 
-_BODY = {"mass_kg", "inertia_kg_m2", "inertia_over_radius2_kg", "radius_mm", "translational_stiffness_N_m",
-         "rotational_stiffness_N_m"}
-#: Keys each table may hold (units in the names). ``model``, ``excitation`` and ``operating`` belong to the
-#: parametric chart loader (:func:`instab.gears.parametric.chart.load_case`), which checks them itself.
-ALLOWED = {
-    "sun": _BODY, "carrier": _BODY,
-    "ring_body": _BODY | {"mass_including_elastic_ring_kg", "inertia_including_elastic_ring_kg_m2"},
-    "planets": {"count", "mass_kg", "inertia_kg_m2", "inertia_over_radius2_kg", "radius_mm", "radial_stiffness_N_m",
-                "tangential_stiffness_N_m", "angles_deg"},
-    "ring": {"radius_mm", "thickness_mm", "width_mm", "youngs_modulus_GPa", "density_kg_m3", "kappa_G_GPa", "poisson",
-             "shear_coefficient"},
-    "meshes": {"sun_planet_N_m", "ring_planet_N_m", "pressure_angle_deg", "sun_pressure_angle_deg",
-               "ring_pressure_angle_deg", "tooth_offset_mm"},
-    "foundation": {"R_times_ku_N_m", "R_times_kv_N_m", "attachment_offset_mm"},
-    "truncation": {"n_u", "n_v", "n_beta"},
-    "options": None,  # checked by ModelOptions itself
-    "gear": {"sun_teeth", "ring_teeth"},
-    "model": None, "excitation": None, "operating": None,
-}
-
-
-def _check_keys(d: dict) -> None:
+def _check_tables(d, source: str) -> None:
+    if not isinstance(d, dict):
+        raise ModelError(f"model file {source}: expected a TOML document (tables), got {type(d).__name__}")
     for key, value in d.items():
         if key == "name":
+            if not isinstance(value, str):
+                raise ModelError(f"model file {source} name = {value!r}: expected a string")
             continue
-        if key not in ALLOWED:
-            raise ModelError(f"model file: unknown table or key {key!r}; known tables: {', '.join(sorted(ALLOWED))}")
-        if not isinstance(value, dict):
-            raise ModelError(f"model file: {key!r} must be a table [{key}]")
-        allowed = ALLOWED[key]
-        bad = sorted(set(value) - allowed) if allowed is not None else []
-        if bad:
-            raise ModelError(f"model file [{key}]: unknown key(s) {bad}; allowed: {', '.join(sorted(allowed))} "
-                             "(every dimensional key carries its unit, e.g. mass_kg, radius_mm)")
-
-
-def read_model_dict(d: dict) -> ElasticPlanetary:
-    """Build the model from a parsed TOML dictionary (unknown tables or keys raise :class:`ModelError`)."""
-    _check_keys(d)
-    for sec in ("sun", "carrier", "ring_body", "planets", "ring", "meshes"):
+        if key not in SCHEMA:
+            raise ModelError(f"model file {source}: unknown table or key {key!r}; known tables: "
+                             f"{', '.join(sorted(SCHEMA))}")
+        check_table(source, key, value, SCHEMA[key])
+    for sec in _REQUIRED_TABLES:
         if sec not in d:
-            raise ModelError(f"model file is missing the [{sec}] table")
+            raise ModelError(f"model file {source} is missing the [{sec}] table")
+
+
+def _pressure_angles(m: dict, source: str) -> tuple[float, float]:
+    common = "pressure_angle_deg" in m
+    own = [k for k in ("sun_pressure_angle_deg", "ring_pressure_angle_deg") if k in m]
+    if common == bool(own) or (own and len(own) != 2):
+        raise ModelError(f"model file {source} [meshes]: give pressure_angle_deg (deg), or both "
+                         "sun_pressure_angle_deg and ring_pressure_angle_deg (deg); got "
+                         f"{sorted(k for k in m if 'pressure_angle' in k)}")
+    a_s = m["sun_pressure_angle_deg"] if own else m["pressure_angle_deg"]
+    a_r = m["ring_pressure_angle_deg"] if own else m["pressure_angle_deg"]
+    return float(np.deg2rad(a_s)), float(np.deg2rad(a_r))
+
+
+def read_model_dict(d: dict, source: str = "<dict>") -> ElasticPlanetary:
+    """Build the model from a parsed TOML dictionary.
+
+    Parameters
+    ----------
+    d : dict
+        Parsed model file (see the module docstring for the tables and keys).
+    source : str
+        File name for the messages.
+
+    Raises
+    ------
+    ModelError
+        For any invalid input, naming the file, table, key, value, expected unit and rule.
+    """
+    _check_tables(d, source)
     r = d["ring"]
-    kappa_G = float(r["kappa_G_GPa"]) * 1e9 if "kappa_G_GPa" in r else None
-    ring = RingSection.rectangular(radius=_get(r, "radius_mm", "ring") * 1e-3,
-                                   thickness=_get(r, "thickness_mm", "ring") * 1e-3,
-                                   width=_get(r, "width_mm", "ring") * 1e-3,
-                                   youngs_modulus=_get(r, "youngs_modulus_GPa", "ring") * 1e9,
-                                   density=_get(r, "density_kg_m3", "ring"), kappa_G=kappa_G,
+    ring_keys = ("kappa_g_pa", "poisson", "shear_coefficient")
+    if "kappa_g_pa" in r and ("poisson" in r or "shear_coefficient" in r):
+        raise ModelError(f"model file {source} [ring]: give kappa_g_pa (Pa) or poisson and shear_coefficient, not "
+                         f"both; got {[k for k in ring_keys if k in r]}")
+    ring = RingSection.rectangular(radius=float(r["radius_m"]), thickness=float(r["thickness_m"]),
+                                   width=float(r["width_m"]), youngs_modulus=float(r["youngs_modulus_pa"]),
+                                   density=float(r["density_kg_per_m3"]),
+                                   kappa_G=float(r["kappa_g_pa"]) if "kappa_g_pa" in r else None,
                                    poisson=float(r.get("poisson", 0.3)),
                                    kappa=float(r.get("shear_coefficient", 5.0 / 6.0)))
     p = d["planets"]
-    planets = PlanetSet(n=int(p["count"]), mass=_get(p, "mass_kg", "planets"), inertia_r2=_inertia_r2(p, "planets"),
-                        k_radial=_get(p, "radial_stiffness_N_m", "planets"),
-                        k_tangential=_get(p, "tangential_stiffness_N_m", "planets"),
-                        angles_deg=tuple(p["angles_deg"]) if "angles_deg" in p else None)
+    angles = tuple(float(a) for a in p["angles_deg"]) if "angles_deg" in p else None
+    if angles is not None:
+        _wrap(source, "planets", geometry.planet_angles, p["count"], angles)
+    planets = _wrap(source, "planets", PlanetSet, n=p["count"], mass=float(p["mass_kg"]),
+                    inertia_r2=_inertia_r2(p, source, "planets"), k_radial=float(p["radial_stiffness_n_per_m"]),
+                    k_tangential=float(p["tangential_stiffness_n_per_m"]), angles_deg=angles)
     m = d["meshes"]
-    a_s = np.deg2rad(float(m.get("sun_pressure_angle_deg", m.get("pressure_angle_deg", np.nan))))
-    a_r = np.deg2rad(float(m.get("ring_pressure_angle_deg", m.get("pressure_angle_deg", np.nan))))
-    meshes = MeshSet(k_sp=_get(m, "sun_planet_N_m", "meshes"), k_rp=_get(m, "ring_planet_N_m", "meshes"),
-                     alpha_s=a_s, alpha_r=a_r, tooth_offset=_get(m, "tooth_offset_mm", "meshes") * 1e-3)
+    a_s, a_r = _pressure_angles(m, source)
+    meshes = _wrap(source, "meshes", MeshSet, k_sp=float(m["sun_planet_n_per_m"]), k_rp=float(m["ring_planet_n_per_m"]),
+                   alpha_s=a_s, alpha_r=a_r, tooth_offset=float(m["tooth_offset_m"]))
     f = d.get("foundation", {})
     R = ring.radius
-    foundation = Foundation(k_u=float(f.get("R_times_ku_N_m", 0.0)) / R, k_v=float(f.get("R_times_kv_N_m", 0.0)) / R,
-                            attachment_offset=float(f.get("attachment_offset_mm", 0.0)) * 1e-3)
-    t = d.get("truncation", {})
-    trunc = Truncation(**{k: int(v) for k, v in t.items()})
-    try:
-        options = ModelOptions(**d.get("options", {}))
-    except TypeError as exc:
-        raise ModelError(f"model file [options]: {exc}; known options: "
-                         f"{', '.join(f.name for f in dataclasses.fields(ModelOptions))}") from None
+    foundation = _wrap(source, "foundation", Foundation, k_u=float(f.get("r_times_ku_n_per_m", 0.0)) / R,
+                       k_v=float(f.get("r_times_kv_n_per_m", 0.0)) / R,
+                       attachment_offset=float(f.get("attachment_offset_m", 0.0)))
+    trunc = Truncation(**d.get("truncation", {}))
+    options = _wrap(source, "options", ModelOptions, **d.get("options", {}))
     if "gear" in d:
-        geometry.check_assembly(planets.n, int(d["gear"]["sun_teeth"]), int(d["gear"]["ring_teeth"]),
-                                planets.angles_deg)
-    return ElasticPlanetary(sun=_central(d["sun"], "sun"), carrier=_central(d["carrier"], "carrier"),
-                            ring_body=_ring_body(d["ring_body"], ring), planets=planets, ring=ring, meshes=meshes,
-                            foundation=foundation, truncation=trunc, options=options,
+        _wrap(source, "gear", geometry.check_assembly, planets.n, d["gear"]["sun_teeth"], d["gear"]["ring_teeth"],
+              planets.angles_deg)
+    return ElasticPlanetary(sun=_central(d["sun"], source, "sun"), carrier=_central(d["carrier"], source, "carrier"),
+                            ring_body=_ring_body(d["ring_body"], ring, source), planets=planets, ring=ring,
+                            meshes=meshes, foundation=foundation, truncation=trunc, options=options,
                             name=str(d.get("name", "elastic-ring planetary")))
+
+
+def parametric_inputs(d: dict, source: str = "<dict>") -> dict:
+    """The chart tables of an ``elastic_parametric`` model file, checked.
+
+    Returns
+    -------
+    dict
+        ``sun``, ``ring`` (planet-1 Fourier coefficients, complex, N/m, L = 1, 2, ...; Wang & Parker 2021
+        Eq. 23), ``ring_speed``, ``carrier_speed`` (dimensionless, units of sqrt(k_zeta/m_p)), ``band``,
+        ``window`` (dimensionless), ``eps_max`` (None: the model's default) and ``sun_teeth``, ``ring_teeth``.
+    """
+    _check_tables(d, source)
+    for key in ("excitation", "operating", "gear"):
+        if key not in d:
+            raise ModelError(f"model file {source} of type elastic_parametric needs a [{key}] table")
+    ex, op = d["excitation"], d["operating"]
+    if len(ex["sun_planet_n_per_m"]) != len(ex["ring_planet_n_per_m"]) or not ex["sun_planet_n_per_m"]:
+        raise ModelError(f"model file {source} [excitation]: sun_planet_n_per_m and ring_planet_n_per_m need the same "
+                         f"number (>= 1) of harmonics; got {len(ex['sun_planet_n_per_m'])} and "
+                         f"{len(ex['ring_planet_n_per_m'])}")
+    window = tuple(float(x) for x in op.get("window_dimless", (2.2, 5.6)))
+    if not window[0] < window[1]:
+        raise ModelError(f"model file {source} [operating] window_dimless = {list(window)}: expected [lo, hi] with "
+                         "0 <= lo < hi (dimensionless)")
+    return {"sun": tuple(complex(a, b) for a, b in ex["sun_planet_n_per_m"]),
+            "ring": tuple(complex(a, b) for a, b in ex["ring_planet_n_per_m"]),
+            "ring_speed": float(op["ring_speed_dimless"]), "carrier_speed": float(op.get("carrier_speed_dimless", 0.0)),
+            "band": float(op.get("band_dimless", 3.0)), "window": window,
+            "eps_max": float(op["eps_max"]) if "eps_max" in op else None,
+            "sun_teeth": d["gear"]["sun_teeth"], "ring_teeth": d["gear"]["ring_teeth"]}
+
+
+def check_below_critical_speed(model: ElasticPlanetary, system, omega_c: float, omega_r: float, source: str,
+                               speed_text: str) -> None:
+    """Refuse an operating speed at which the mean stiffness has lost positive definiteness.
+
+    The centripetal terms of the kinetic energy (Wang & Parker 2021 Eqs. 9-12) soften the stiffness as
+    ``K0(s) = K0(0) + s^2 D`` along a ray of speeds ``s (omega_c, omega_r)``. Once ``K0`` is indefinite a
+    mode has diverged (its frequency has passed through zero); the state-space modal analysis of the chart
+    methods (A = diag(M, K0) positive definite, Eq. 34) is outside its assumptions there. The message names
+    the speed, the critical speed on the same ray (bisection on the smallest eigenvalue) and the diverging
+    mode's dominant coordinates.
+
+    Parameters
+    ----------
+    model : ElasticPlanetary
+    system : PeriodicSystem
+        The model's system at ``(omega_c, omega_r)`` (rad/s), already built.
+    source, speed_text : str
+        The file and the speed as the file gives it (for the message).
+
+    Raises
+    ------
+    ModelError
+    """
+    K = 0.5 * (system.K0 + system.K0.T)
+    scale = np.max(np.abs(K))
+    lam, vec = np.linalg.eigh(K)
+    if lam[0] > -1e-9 * scale:
+        return
+    K_rest = model.system(0.0, 0.0).K0
+    D = K - K_rest
+
+    def lowest(s):
+        return np.linalg.eigvalsh(K_rest + s * s * D)[0]
+
+    lo, hi = 0.0, 1.0  # lowest(lo) >= -tol > lowest(hi)
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if lowest(mid) > -1e-9 * scale else (lo, mid)
+    v = np.abs(vec[:, 0]) ** 2
+    top = [model.labels[i] for i in np.argsort(-v)[:3]]
+    crit = f"{lo * abs(omega_r) / model.omega_scale:.4g}" if omega_r else f"{lo * abs(omega_c) / model.omega_scale:.4g}"
+    raise ModelError(f"model file {source} [operating] {speed_text}: above the gear set's critical speed: at this "
+                     f"speed the centripetal softening makes the mean stiffness indefinite (lowest eigenvalue "
+                     f"{lam[0]:.3g} N/m): the deformation dominated by {', '.join(top)} has lost its stiffness "
+                     f"(divergence); on this ray of speeds that happens at |{'ring' if omega_r else 'carrier'} speed| = {crit} (dimensionless). "
+                     "The chart methods assume a positive definite mean stiffness: choose a lower speed")
 
 
 def load_model(path) -> ElasticPlanetary:
@@ -165,7 +338,11 @@ def load_model(path) -> ElasticPlanetary:
     if not path.is_file():
         raise FileNotFoundError(f"model file {path} does not exist")
     with path.open("rb") as fh:
-        return read_model_dict(tomllib.load(fh))
+        try:
+            data = tomllib.load(fh)
+        except tomllib.TOMLDecodeError as exc:
+            raise ModelError(f"model file {path} is not valid TOML: {exc}") from None
+    return read_model_dict(data, str(path))
 
 
 def builtin_names() -> list[str]:

@@ -185,39 +185,28 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
 
 
 def load_case(data: dict, path) -> ParametricCase:
-    """A :class:`.cases.ParametricCase` from a parsed model file: an elastic-ring model file plus
-
-    ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
-    L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0);
-    tooth numbers from ``[gear]``.
-    """
-    from ...errors import ModelError
-    from ..elastic.modelfile import read_model_dict
+    """A :class:`.cases.ParametricCase` from a parsed ``elastic_parametric`` model file (the elastic-ring model plus
+    its ``[excitation]``, ``[operating]`` and ``[gear]`` tables, :func:`..elastic.modelfile.parametric_inputs`)."""
+    from ..elastic.modelfile import check_below_critical_speed, parametric_inputs, read_model_dict
     from .cases import parametric_case
     from .harmonics import MeshFourier
 
-    for key in ("excitation", "operating", "gear"):
-        if key not in data:
-            raise ModelError(f"model file {str(path)!r} of type elastic_parametric needs a [{key}] table")
-    model = read_model_dict(data)
-    ex, op, gear = data["excitation"], data["operating"], data["gear"]
-    try:
-        ks = [complex(a, b) for a, b in ex["sun_planet_N_m"]]
-        kr = [complex(a, b) for a, b in ex["ring_planet_N_m"]]
-    except (KeyError, TypeError, ValueError):
-        raise ModelError(f"{path}: [excitation] needs sun_planet_N_m and ring_planet_N_m as lists of [re, im]") \
-            from None
-    f = MeshFourier(tuple(ks), tuple(kr), model.meshes.k_sp, model.meshes.k_rp)
-    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
-    return parametric_case(model, f, int(gear["sun_teeth"]), int(gear["ring_teeth"]), float(model.speed_rad_s(wc)),
-                           float(model.speed_rad_s(wr)), name=str(path))
+    model = read_model_dict(data, str(path))
+    inp = parametric_inputs(data, str(path))
+    f = MeshFourier(inp["sun"], inp["ring"], model.meshes.k_sp, model.meshes.k_rp)
+    wc, wr = float(model.speed_rad_s(inp["carrier_speed"])), float(model.speed_rad_s(inp["ring_speed"]))
+    rest = model.system(wc, wr)
+    check_below_critical_speed(model, rest, wc, wr, str(path), f"ring_speed_dimless = {inp['ring_speed']:g}, "
+                                                              f"carrier_speed_dimless = {inp['carrier_speed']:g}")
+    return parametric_case(model, f, inp["sun_teeth"], inp["ring_teeth"], wc, wr, name=str(path))
 
 
 def load_chart_spec(data: dict, path):
     """Catalog loader (``[model] type = "elastic_parametric"``, :func:`load_case`); ``[operating]`` may also give
     ``band_dimless`` (3.0), ``window_dimless`` ([lo, hi], default (2.2, 5.6)) and ``eps_max``."""
+    from ..elastic.modelfile import parametric_inputs
+
     c = load_case(data, path)
-    op = data["operating"]
-    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
-    return _chart_spec(c, str(path), float(op.get("band_dimless", 3.0)), tuple(op.get("window_dimless", (2.2, 5.6))),
-                       op.get("eps_max"), f"ring speed {wr:g}, carrier speed {wc:g} (dimensionless)")
+    inp = parametric_inputs(data, str(path))
+    return _chart_spec(c, str(path), inp["band"], inp["window"], inp["eps_max"],
+                       f"ring speed {inp['ring_speed']:g}, carrier speed {inp['carrier_speed']:g} (dimensionless)")

@@ -1,0 +1,202 @@
+"""The model-file dialect: TOML tables whose dimensional keys carry their SI unit, checked against a schema.
+
+Unit policy (docs/conventions.md, "Model files"). Every model file is SI, and every dimensional key names
+its unit as a lowercase suffix: ``_m``, ``_kg``, ``_kg_m2``, ``_n_per_m``, ``_pa``, ``_kg_per_m3``, ``_s``.
+Angles in degrees (``_deg``), speeds in ``_rad_s`` or ``_rpm`` and dimensionless numbers (``_dimless``, or
+plain counts such as ``count``) are the only other forms; each still says what it is. A key in another
+unit (``radius_mm``, ``youngs_modulus_GPa``, ``stiffness_N_m``) is refused with the key the reader expects
+and its unit, never converted silently.
+
+:func:`check_table` validates one table: unknown keys, missing required keys, types (an integer must be a
+TOML integer: 5.5 planets is an error, not 5), finiteness and range. Every message names the file, the
+table, the key, the value, the expected unit and the rule.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..errors import ModelError
+
+__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "check_table", "stem"]
+
+#: Unit suffix of a key -> the unit it states (the model-file dialect).
+SI_SUFFIXES = {
+    "_n_per_m": "N/m", "_kg_per_m3": "kg/m^3", "_kg_m2": "kg m^2", "_rad_s": "rad/s", "_dimless": "1",
+    "_periods": "mesh periods", "_rpm": "rpm", "_deg": "deg", "_kg": "kg", "_pa": "Pa", "_m": "m", "_s": "s",
+}
+
+#: Suffixes of other dialects (recognised only to say which key to use instead).
+FOREIGN_SUFFIXES = {
+    "_n_per_mm": "N/mm", "_kg_mm2": "kg mm^2", "_kg_m3": "kg/m^3 (spelled _kg_per_m3)", "_mpa": "MPa",
+    "_gpa": "GPa", "_n_m": "N/m (spelled _n_per_m)", "_mm": "mm", "_cm": "cm", "_hz": "Hz", "_rad": "rad",
+    "_g": "g", "_in": "in", "_lb": "lb",
+}
+
+_ALL = sorted({**SI_SUFFIXES, **FOREIGN_SUFFIXES}, key=len, reverse=True)
+
+
+def stem(key: str) -> str:
+    """The key without its unit suffix, lowercase (``radius_mm`` and ``radius_m`` share the stem ``radius``)."""
+    low = key.lower()
+    for suffix in _ALL:
+        if low.endswith(suffix) and len(low) > len(suffix):
+            return low[: -len(suffix)]
+    return low
+
+
+def _unit_of(key: str) -> str | None:
+    low = key.lower()
+    for suffix in _ALL:
+        if low.endswith(suffix) and len(low) > len(suffix):
+            return SI_SUFFIXES.get(suffix) or FOREIGN_SUFFIXES[suffix]
+    return None
+
+
+@dataclass(frozen=True)
+class Key:
+    """Schema of one key.
+
+    Attributes
+    ----------
+    kind : {"number", "integer", "string", "bool", "list", "table"}
+        TOML type. ``"number"`` accepts integers and floats (not booleans), ``"integer"`` only integers.
+    unit : str
+        Unit stated by the key (``"m"``, ``"N/m"``; ``"1"`` for dimensionless, ``""`` for non-numbers).
+    low, high : float or None
+        Allowed range; ``low_open`` / ``high_open`` make a bound strict.
+    required : bool
+    choices : tuple
+        Allowed values of a string.
+    items : str
+        For a list: the kind of its elements (``"number"``, ``"integer"``, ``"pair"`` = [number, number]).
+    length : int or None
+        For a list: the required length.
+    """
+
+    kind: str
+    unit: str = ""
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+    required: bool = False
+    choices: tuple = ()
+    items: str = ""
+    length: int | None = None
+
+    def rule(self) -> str:
+        """The range, choices or element rule in words (``"> 0"``, ``"one of 'a', 'b'"``)."""
+        parts = []
+        if self.low is not None:
+            parts.append(f"{'>' if self.low_open else '>='} {self.low:g}")
+        if self.high is not None:
+            parts.append(f"{'<' if self.high_open else '<='} {self.high:g}")
+        if self.choices:
+            parts.append("one of " + ", ".join(repr(c) for c in self.choices))
+        if self.kind == "list":
+            what = {"pair": "[re, im] pairs of numbers"}.get(self.items, f"{self.items}s" if self.items else "values")
+            parts.append(f"a list of {what}" + (f" of length {self.length}" if self.length else ""))
+        return " and ".join(parts)
+
+    def expected(self) -> str:
+        unit = f" in {self.unit}" if self.unit and self.unit != "1" else (" (dimensionless)" if self.unit == "1" else "")
+        rule = self.rule()
+        return f"a {self.kind}{unit}" + (f", {rule}" if rule and self.kind != "list" else (f": {rule}" if rule else ""))
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _is_integer(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _in_range(spec: Key, v: float) -> bool:
+    if spec.low is not None and (v < spec.low or (spec.low_open and v == spec.low)):
+        return False
+    return not (spec.high is not None and (v > spec.high or (spec.high_open and v == spec.high)))
+
+
+def _problem(spec: Key, v) -> str | None:
+    """What is wrong with value ``v`` for ``spec`` (None if nothing)."""
+    if spec.kind == "number":
+        if not _is_number(v):
+            return f"not a number ({type(v).__name__})"
+        if not math.isfinite(v):
+            return "not finite"
+        return None if _in_range(spec, v) else "out of range"
+    if spec.kind == "integer":
+        if not _is_integer(v):
+            return f"not an integer ({type(v).__name__})"
+        return None if _in_range(spec, v) else "out of range"
+    if spec.kind == "string":
+        if not isinstance(v, str):
+            return f"not a string ({type(v).__name__})"
+        return None if not spec.choices or v in spec.choices else "not an allowed value"
+    if spec.kind == "bool":
+        return None if isinstance(v, bool) else f"not true/false ({type(v).__name__})"
+    if spec.kind == "table":
+        return None if isinstance(v, dict) else f"not a table ({type(v).__name__})"
+    if not isinstance(v, list):
+        return f"not a list ({type(v).__name__})"
+    if spec.length is not None and len(v) != spec.length:
+        return f"has {len(v)} entries"
+    for x in v:
+        if spec.items == "pair":
+            if not (isinstance(x, list) and len(x) == 2 and all(_is_number(y) and math.isfinite(y) for y in x)):
+                return f"entry {x!r} is not a [re, im] pair of finite numbers"
+        elif spec.items == "number" and not (_is_number(x) and math.isfinite(x)):
+            return f"entry {x!r} is not a finite number"
+        elif spec.items == "integer" and not _is_integer(x):
+            return f"entry {x!r} is not an integer"
+        elif spec.items == "string" and not isinstance(x, str):
+            return f"entry {x!r} is not a string"
+        if spec.items in ("number", "integer") and not _in_range(spec, x):
+            return f"entry {x!r} is out of range"
+    return None
+
+
+def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
+    """Validate one model-file table against ``schema``; return it unchanged.
+
+    Parameters
+    ----------
+    source : str
+        The file (or ``"<dict>"``), for the message.
+    where : str
+        The table's name as written in the file (``"planets"``, ``"stage.sun"``).
+    table : object
+        The parsed table.
+    schema : dict[str, Key]
+
+    Raises
+    ------
+    ModelError
+        Naming the file, table, key, value, expected unit and rule; an unknown key in another unit or
+        spelling names the key to use instead.
+    """
+    head = f"model file {source} [{where}]"
+    if not isinstance(table, dict):
+        raise ModelError(f"{head}: expected a table, got {type(table).__name__} {table!r}")
+    for key, value in table.items():
+        if key not in schema:
+            near = [k for k in schema if stem(k) == stem(key)]
+            if near:
+                unit = _unit_of(key)
+                said = f"is in {unit}" if unit else "states no unit"
+                raise ModelError(f"{head}: unknown key(s) [{key!r}] (= {value!r}): {key!r} has a missing or wrong unit; "
+                                 f"use {' or '.join(f'{k} ({schema[k].unit})' for k in near)} (model files are SI with "
+                                 f"the unit in the key name; {key!r} {said})")
+            raise ModelError(f"{head}: unknown key(s) [{key!r}] (= {value!r}); allowed keys: {', '.join(sorted(schema))}")
+        spec = schema[key]
+        problem = _problem(spec, value)
+        if problem is not None:
+            raise ModelError(f"{head} {key} = {value!r}: {problem}; expected {spec.expected()}")
+    missing = [k for k, s in schema.items() if s.required and k not in table]
+    if missing:
+        k = missing[0]
+        raise ModelError(f"{head}: required key {k!r} is missing; expected {schema[k].expected()}")
+    return table
