@@ -9,7 +9,7 @@ another unit (``radius_mm``, ``youngs_modulus_GPa``) is refused with the key to 
                                        translational_stiffness_n_per_m, rotational_stiffness_n_per_m
                                        ring_body may give mass_including_elastic_ring_kg and
                                        inertia_including_elastic_ring_kg_m2 instead (body = totals minus the
-                                       elastic ring; the earlier Table 1 reading, docs/theory/elastic_ring.md)
+                                       elastic ring; the earlier Table 1 reading, docs/theory/derivations.md §9)
     [planets]   count, mass_kg, inertia_kg_m2 (with radius_m) | inertia_over_radius2_kg, radial_stiffness_n_per_m,
                 tangential_stiffness_n_per_m, angles_deg (optional)
     [ring]      radius_m, thickness_m, width_m, youngs_modulus_pa, density_kg_per_m3,
