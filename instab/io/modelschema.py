@@ -19,12 +19,13 @@ from dataclasses import dataclass
 
 from ..errors import ModelError
 
-__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "check_table", "stem"]
+__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "check_table", "stem"]
 
 #: Unit suffix of a key -> the unit it states (the model-file dialect).
 SI_SUFFIXES = {
     "_n_per_m": "N/m", "_kg_per_m3": "kg/m^3", "_kg_m2": "kg m^2", "_rad_s": "rad/s", "_dimless": "1",
     "_periods": "mesh periods", "_rpm": "rpm", "_deg": "deg", "_kg": "kg", "_pa": "Pa", "_m": "m", "_s": "s",
+    "_n_m_per_rad": "N m/rad",
 }
 
 #: Suffixes of other dialects (recognised only to say which key to use instead).
@@ -200,3 +201,34 @@ def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
         k = missing[0]
         raise ModelError(f"{head}: required key {k!r} is missing; expected {schema[k].expected()}")
     return table
+
+
+#: The dialect's default rules by unit suffix: masses and inertias are positive, stiffnesses non-negative.
+_DEFAULT_RULES = {"_kg": Key("number", "kg", low=0.0, low_open=True),
+                  "_kg_m2": Key("number", "kg m^2", low=0.0, low_open=True),
+                  "_n_per_m": Key("number", "N/m", low=0.0),
+                  "_n_m_per_rad": Key("number", "N m/rad", low=0.0)}
+
+
+def breaches(table: dict) -> list[str]:
+    """The keys of ``table`` that break the dialect's default rules, as ``"key = value (expected ...)"``.
+
+    Used by readers whose range checks live in the model's components (their messages name the component's
+    attribute, e.g. ``support.kx``): appended to such a message, it names the file's key as well. A radius
+    (``radius_m``, ``*_radius_m``) must be positive, a mass (``_kg``) or inertia (``_kg_m2``) positive, a
+    stiffness (``_n_per_m``, ``_n_m_per_rad``) non-negative; every number finite.
+    """
+    out = []
+    for key, value in table.items():
+        if not _is_number(value):
+            continue
+        low = key.lower()
+        rule = next((r for suf, r in _DEFAULT_RULES.items() if low.endswith(suf) and not low.endswith("_per" + suf)),
+                    None)
+        if low == "radius_m" or low.endswith("_radius_m"):
+            rule = Key("number", "m", low=0.0, low_open=True)
+        if rule is not None and _problem(rule, value) is not None:
+            out.append(f"{key} = {value!r} (expected {rule.expected()})")
+        elif rule is None and not math.isfinite(value):
+            out.append(f"{key} = {value!r} (expected a finite number)")
+    return out

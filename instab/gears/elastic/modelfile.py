@@ -72,7 +72,7 @@ _ANGLE = {"low": 0.0, "high": 90.0, "high_open": True}
 #: Schema of every table (units in the key names, :mod:`instab.io.modelschema`).
 SCHEMA = {
     "sun": _body_schema(), "carrier": _body_schema(),
-    "ring_body": {**_body_schema(mass_required=False),
+    "ring_body": {**_body_schema(mass_required=False), "radius_m": Key("number", "m", required=True, **_POS),
                   "mass_including_elastic_ring_kg": Key("number", "kg", **_POS),
                   "inertia_including_elastic_ring_kg_m2": Key("number", "kg m^2", **_POS)},
     "planets": _PLANETS,
@@ -242,11 +242,23 @@ def read_model_dict(d: dict, source: str = "<dict>") -> ElasticPlanetary:
     foundation = _wrap(source, "foundation", Foundation, k_u=float(f.get("r_times_ku_n_per_m", 0.0)) / R,
                        k_v=float(f.get("r_times_kv_n_per_m", 0.0)) / R,
                        attachment_offset=float(f.get("attachment_offset_m", 0.0)))
+    offset = float(m["tooth_offset_m"])
+    if offset >= ring.radius:
+        raise ModelError(f"model file {source} [meshes] tooth_offset_m = {offset!r}: must be below the ring's "
+                         f"[ring] radius_m = {ring.radius!r} (the contact lies inside the ring's neutral axis)")
     trunc = Truncation(**d.get("truncation", {}))
     options = _wrap(source, "options", ModelOptions, **d.get("options", {}))
+    if options.ring_body_tie == "eq7" and (foundation.k_u or foundation.k_v):
+        raise ModelError(f"model file {source} [options] ring_body_tie = 'eq7' is the FE/CM comparison without "
+                         f"foundation (Wang & Parker 2021 Sec. 2.2): [foundation] r_times_ku_n_per_m and "
+                         f"r_times_kv_n_per_m must be 0; got {f.get('r_times_ku_n_per_m')!r}, {f.get('r_times_kv_n_per_m')!r}")
     if "gear" in d:
-        _wrap(source, "gear", geometry.check_assembly, planets.n, d["gear"]["sun_teeth"], d["gear"]["ring_teeth"],
-              planets.angles_deg)
+        g = d["gear"]
+        try:
+            geometry.check_assembly(planets.n, g["sun_teeth"], g["ring_teeth"], planets.angles_deg)
+        except ModelError as exc:
+            raise ModelError(f"model file {source} [gear] sun_teeth = {g['sun_teeth']!r}, ring_teeth = "
+                             f"{g['ring_teeth']!r} with [planets] count = {planets.n}: {exc}") from None
     return ElasticPlanetary(sun=_central(d["sun"], source, "sun"), carrier=_central(d["carrier"], source, "carrier"),
                             ring_body=_ring_body(d["ring_body"], ring, source), planets=planets, ring=ring,
                             meshes=meshes, foundation=foundation, truncation=trunc, options=options,

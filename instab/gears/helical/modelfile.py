@@ -93,19 +93,23 @@ def _check(where, kind, table):
 def _mesh(where, t) -> HelicalMesh:
     _check(where, "mesh", t)
     return _wrap(where, HelicalMesh, t["stiffness_n_per_m"], t["tilting_stiffness_n_m_per_rad"],
-                 t["pressure_angle_deg"], t.get("centre_m", 0.0), _waveform(where, t), t.get("tilt_fluctuates", False))
+                 t["pressure_angle_deg"], t.get("centre_m", 0.0), _waveform(where, t), t.get("tilt_fluctuates", False),
+                 table=t)
 
 
 def _bodies(source, data) -> dict:
     bearings = {b: [] for b in _BODIES}
-    for i, t in enumerate(data.get("bearing", [])):
+    entries = data.get("bearing", [])
+    if not (isinstance(entries, list) and all(isinstance(e, dict) for e in entries)):
+        raise ModelError(f"{source} bearing = {entries!r}: expected an array of tables [[bearing]]")
+    for i, t in enumerate(entries):
         where = f"{source} [[bearing]] #{i + 1}"
         _check(where, "bearing", t)
         if t["body"] not in _BODIES:
             raise ModelError(f"{where}.body: must be one of {list(_BODIES)}; got {t['body']!r}")
         bearings[t["body"]].append(_wrap(where, Bearing, t["z_m"], t.get("radial_n_per_m", 0.0),
                                          t.get("axial_n_per_m", 0.0), t.get("tilting_n_m_per_rad", 0.0),
-                                         t.get("torsional_n_m_per_rad", 0.0)))
+                                         t.get("torsional_n_m_per_rad", 0.0), table=t))
     out = {}
     for b in _BODIES:
         where = f"{source} [{b}]"
@@ -113,7 +117,7 @@ def _bodies(source, data) -> dict:
             raise ModelError(f"{source}: missing table [{b}]")
         t = _check(where, "body", data[b])
         out[b] = _wrap(where, Body, t["mass_kg"], t["tilt_inertia_kg_m2"], t["polar_inertia_kg_m2"],
-                       t.get("offset_m", 0.0), tuple(bearings[b]), tuple(t.get("fixed", ())))
+                       t.get("offset_m", 0.0), tuple(bearings[b]), tuple(t.get("fixed", ())), table=t)
     return out
 
 
@@ -144,7 +148,7 @@ def model_from_dict(data: dict, source: str = "<dict>") -> HelicalModel:
                  sun_mesh=_mesh(f"{source} [sun_mesh]", data["sun_mesh"]),
                  ring_mesh=_mesh(f"{source} [ring_mesh]", data["ring_mesh"]), hand=g.get("hand", 1),
                  angles_deg=tuple(g["angles_deg"]) if "angles_deg" in g else None, teeth=teeth,
-                 sun_ring_phase=phase, name=model.get("name", ""), **_bodies(source, data))
+                 sun_ring_phase=phase, name=model.get("name", ""), **_bodies(source, data), table=g)
     wc, wr, rot = _speed(f"{source} [speed]", data.get("speed", {}))
     return _wrap(source, helical_model, gear, wc, wr, n_h, rot)
 

@@ -53,6 +53,7 @@ import tomllib
 from pathlib import Path
 
 from ...errors import ModelError
+from ...io.modelschema import breaches
 from ..kinematics import rpm_to_rad_s
 from ..waveforms import FourierWave, RectangularWave, TrapezoidalWave
 from .assembly import LumpedModel
@@ -131,30 +132,34 @@ def _check_table(where: str, kind: str, table, allowed_subtables=(), tables=None
     return table
 
 
-def _wrap(where: str, fn, *args, **kw):
+def _wrap(where: str, fn, *args, table: dict | None = None, **kw):
+    """Call a component constructor; its ModelError gets ``where`` in front and, given the file's ``table``,
+    the keys that break the dialect's rules (:func:`instab.io.modelschema.breaches`) behind."""
     try:
         return fn(*args, **kw)
     except ModelError as exc:
-        raise ModelError(f"{where}: {exc}") from None
+        bad = breaches(table) if table is not None else []
+        raise ModelError(f"{where}: {exc}" + (f" (from {'; '.join(bad)})" if bad else "")) from None
 
 
 def _member(where, t) -> Member:
     _check_table(where, "member", t)
     sup = _wrap(where, Support, t.get("support_x_n_per_m", 0.0), t.get("support_y_n_per_m", 0.0),
-                t.get("support_u_n_per_m", 0.0))
-    return _wrap(where, Member, t["mass_kg"], t["inertia_kg_m2"], t["radius_m"], sup, tuple(t.get("fixed", ())))
+                t.get("support_u_n_per_m", 0.0), table=t)
+    return _wrap(where, Member, t["mass_kg"], t["inertia_kg_m2"], t["radius_m"], sup, tuple(t.get("fixed", ())),
+                 table=t)
 
 
 def _planets(where, t) -> Planets:
     _check_table(where, "planets", t)
     return _wrap(where, Planets, t["count"], t["mass_kg"], t["inertia_kg_m2"], t["radius_m"],
                  t["bearing_radial_n_per_m"], t.get("bearing_tangential_n_per_m"),
-                 tuple(t["angles_deg"]) if "angles_deg" in t else None)
+                 tuple(t["angles_deg"]) if "angles_deg" in t else None, table=t)
 
 
 def _mesh(where, t) -> Mesh:
     _check_table(where, "mesh", t)
-    return _wrap(where, Mesh, t["stiffness_n_per_m"], t["pressure_angle_deg"], _waveform(where, t))
+    return _wrap(where, Mesh, t["stiffness_n_per_m"], t["pressure_angle_deg"], _waveform(where, t), table=t)
 
 
 def _waveform(where, t):
@@ -196,7 +201,12 @@ def _stage(where, t, fidelity, name="") -> Stage:
         tt = _check_table(f"{where}[teeth]", "teeth", t["teeth"])
         teeth = _wrap(f"{where}[teeth]", Teeth, tt["sun"], tt["ring"], tt.get("planet"))
         phase = tt.get("sun_ring_phase_periods")
-    return _wrap(where, Stage, teeth=teeth, fidelity=fidelity, sun_ring_phase=phase, name=name, **parts)
+    try:
+        return Stage(teeth=teeth, fidelity=fidelity, sun_ring_phase=phase, name=name, **parts)
+    except ModelError as exc:  # a stage-level rule (assembly, phasing) joins several tables' keys
+        keys = f"[planets] count = {t['planets']['count']!r}" + (
+            f", [teeth] sun = {t['teeth'].get('sun')!r}, ring = {t['teeth'].get('ring')!r}" if teeth is not None else "")
+        raise ModelError(f"{where}: {exc} (from {keys})") from None
 
 
 def _speed(where, t):
@@ -237,6 +247,10 @@ def model_from_dict(data: dict, source: str = "<dict>") -> LumpedModel:
         unknown = set(data) - allowed
         if unknown:
             raise ModelError(f"{source}: unknown table(s) {sorted(unknown)}; allowed: {sorted(allowed)}")
+        for key in ("stage", "coupling", "connection"):
+            entries = data.get(key, [])
+            if not (isinstance(entries, list) and all(isinstance(e, dict) for e in entries)):
+                raise ModelError(f"{source} {key} = {entries!r}: expected an array of tables [[{key}]]")
         stages, names = [], []
         for i, t in enumerate(data.get("stage", [])):
             where = f"{source} [[stage]] #{i + 1}"
@@ -248,7 +262,7 @@ def model_from_dict(data: dict, source: str = "<dict>") -> LumpedModel:
             w = f"{source} [[coupling]] #{i + 1}"
             _check_table(w, "coupling", t)
             cpl.append(_wrap(w, Coupling, t["a"], t["b"], t.get("kx_n_per_m", 0.0), t.get("ky_n_per_m", 0.0),
-                             t.get("ku_n_per_m", 0.0)))
+                             t.get("ku_n_per_m", 0.0), table=t))
         con = []
         for i, t in enumerate(data.get("connection", [])):
             w = f"{source} [[connection]] #{i + 1}"
