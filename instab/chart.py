@@ -30,6 +30,7 @@ from .modal import Modes
 from .modal import modes as compute_modes
 from .perturbation import TongueTable
 from .perturbation import tongues as compute_tongues
+from .rigid import eliminate_rigid_body_modes, numbered_like_full, require_excitation
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PiecewiseSystem
 
@@ -353,7 +354,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     progress : bool
         tqdm progress bar.
     modes : Modes, optional
-        Modes of the mean system (computed when omitted). For a :class:`~instab.system.PiecewiseSystem`
+        Modes of the mean system (computed when omitted or when rigid-body modes are eliminated). For a
+        :class:`~instab.system.PiecewiseSystem`
         the mean system and the tongue table are those of its Fourier equivalent with
         ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
     unstable_tol : float
@@ -366,8 +368,15 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     import time
 
     w_axis, e_axis = _axis("omega_m", omega_m), _axis("eps", eps)
+    require_excitation(system)
+    rigid = eliminate_rigid_body_modes(system)
+    if rigid.reason:
+        warnings.warn(f"stability_chart: {rigid.reason}; their unit multipliers may be flagged unstable",
+                      AccuracyWarning, stacklevel=2)
+    system = rigid.system
     mean = system.fourier_equivalent(PIECEWISE_HARMONICS) if isinstance(system, PiecewiseSystem) else system
-    md = compute_modes(mean) if modes is None else modes
+    md = compute_modes(mean) if modes is None or rigid.n_eliminated else modes
+    md = numbered_like_full(md, rigid.n_eliminated)
     table = compute_tongues(mean, modes=md)
     projector = ModalProjector.from_modes(mean, md)
     if projector.index.size == 0:
