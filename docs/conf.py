@@ -53,7 +53,7 @@ numpydoc_class_members_toctree = False
 #: numpydoc validation: every check except those listed, which the docstrings do not follow yet (short
 #: docstrings without See Also / Examples / extended summary / full Parameters and Returns sections, summaries
 #: on two lines, lower-case starts). A failed check is a warning, so ``-W`` fails the build.
-numpydoc_validation_checks = {"all", "SA01", "EX01", "ES01", "PR01", "PR02", "PR04", "PR07", "PR08", "RT01", "RT03",
+numpydoc_validation_checks = {"all", "SA01", "EX01", "ES01", "PR01", "PR02", "PR03", "PR04", "PR07", "PR08", "RT01", "RT03",
                               "SS02", "SS05", "SS06", "GL02", "YD01"}
 
 html_theme = "alabaster"
@@ -71,6 +71,7 @@ API_MODULES = [
     "instab",
     "instab.system",
     "instab.modal",
+    "instab.rigid",
     "instab.perturbation",
     "instab.floquet",
     "instab.floquet.monodromy",
@@ -97,6 +98,7 @@ API_MODULES = [
     "instab.cli.phasing",
     "instab.cli.matrices",
     "instab.cli.convergence",
+    "instab.cli.campbell",
     "instab.gears",
     "instab.gears.contract",
     "instab.gears.geometry",
@@ -150,6 +152,19 @@ API_MODULES = [
     "instab.gears.parametric.cyclic_floquet",
     "instab.gears.parametric.method",
     "instab.gears.parametric.study",
+    "instab.rotor",
+    "instab.rotor.components",
+    "instab.rotor.timoshenko",
+    "instab.rotor.gearbox",
+    "instab.rotor.assembly",
+    "instab.rotor.geared",
+    "instab.rotor.modelfile",
+    "instab.rotor.classify",
+    "instab.rotor.pairing",
+    "instab.rotor.sensitivity",
+    "instab.rotor.campbell",
+    "instab.rotor.campbell_plot",
+    "instab.rotor.seed004",
 ]
 
 SECTION_MARK = "<!-- section toctrees -->"

@@ -51,6 +51,8 @@ def excitation_orders(rotor: GearedRotor) -> dict:
 
 @dataclass(frozen=True)
 class CriticalSpeed:
+    """A crossing of a Campbell curve with an excitation order: speed, frequency, whirl and mode type."""
+
     curve: int
     order: str
     speed_rpm: float

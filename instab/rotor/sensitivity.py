@@ -69,6 +69,8 @@ class ModalState:
 
 @dataclass(frozen=True)
 class SensitivityRow:
+    """Frequency shift and MAC of one mode when one parameter changes."""
+
     parameter: str
     index: int
     baseline_hz: float

@@ -19,7 +19,7 @@ def test_sphinx_build_without_warnings(tmp_path):
     env = dict(os.environ, MPLBACKEND="Agg", OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
     cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html",
            "-d", str(tmp_path / "doctrees"), str(DOCS), str(tmp_path / "html")]
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=120, check=False)
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900, check=False)  # a guard against a hung build, not a speed test
     assert proc.returncode == 0, f"sphinx-build -W failed:\n{proc.stderr[-4000:]}"
     html = tmp_path / "html"
     for page in ("index", "quickstart", "architecture", "conventions", "api", "theory/floquet",

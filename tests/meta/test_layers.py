@@ -7,7 +7,7 @@ Layers, bottom up:
 
 * generic: ``instab.system``, ``modal``, ``perturbation``, ``floquet``, ``reduction``, ``sweep``, ``chart``,
   ``refine``, ``errors`` -- they know nothing about gears;
-* gear layer: ``instab.gears`` -- builds systems and names things; it does not run charts, sweeps or
+* model layer: ``instab.gears`` and ``instab.rotor`` (geared rotors) -- builds systems and names things; it does not run charts, sweeps or
   boundary searches, build catalog entries or CLI objects, or draw;
 * above both: ``instab.catalog``, ``instab.plot``, ``instab.cli`` and the package root ``instab``.
 
@@ -26,11 +26,11 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 PKG = ROOT / "instab"
 
-GENERIC = ("instab.system", "instab.modal", "instab.perturbation", "instab.floquet", "instab.reduction",
-           "instab.sweep", "instab.chart", "instab.refine", "instab.errors")
-GEARS = ("instab.gears",)
+GENERIC = ("instab.system", "instab.modal", "instab.rigid", "instab.perturbation", "instab.floquet",
+           "instab.reduction", "instab.sweep", "instab.chart", "instab.refine", "instab.errors")
+GEARS = ("instab.gears", "instab.rotor")
 ABOVE_GEARS = ("instab.chart", "instab.sweep", "instab.refine", "instab.catalog", "instab.cli", "instab.plot")
-ABOVE_GENERIC = ("instab.gears", "instab.catalog", "instab.cli", "instab.plot")
+ABOVE_GENERIC = ("instab.gears", "instab.rotor", "instab.catalog", "instab.cli", "instab.plot")
 MATPLOTLIB_MODULES = ("instab.plot",)
 
 #: Known upward imports of main at the time of writing, each removed by a branch in flight. The coordinator
@@ -44,6 +44,8 @@ KNOWN_OFFENDERS = {
     ("instab.gears.parametric.study", "instab.plot"),
     ("instab.gears.parametric.study", "matplotlib"),
     ("instab.gears.parametric.chart", "instab.gears.parametric.study"),  # the circle chart <-> study
+    # the Campbell-diagram figure belongs in instab.plot (branch rotor's module, moved after its merge)
+    ("instab.rotor.campbell_plot", "instab.plot"),
     # lumped model-file chart loader: moves beside the elastic one in arch-core's instab/catalog/ package
     ("instab.gears.lumped.modelfile", "instab.catalog"),
 }
@@ -134,7 +136,7 @@ def test_generic_layer_knows_no_gears():
 
 def test_gear_layer_builds_and_names_only():
     bad = _upward(GEARS, ABOVE_GEARS)
-    assert not bad, "gear layer imports chart/sweep/refine/catalog/cli/plot:\n" + "\n".join(bad)
+    assert not bad, "model layer imports chart/sweep/refine/catalog/cli/plot:\n" + "\n".join(bad)
 
 
 def test_matplotlib_only_where_figures_are_drawn():

@@ -31,6 +31,8 @@ LIMIT_HZ = 3000.0
 
 @dataclass(frozen=True)
 class Table1Row:
+    """One model frequency beside the matching row of Eritenel & Parker's Table 1."""
+
     planets: int
     family: str
     multiplicity: int
