@@ -26,6 +26,7 @@ LOADERS: dict[str, str] = {
     "lumped": "instab.gears.lumped.modelfile:chart_spec",
     "lumped-train": "instab.gears.lumped.modelfile:chart_spec",
     "elastic_parametric": "instab.gears.parametric.chart:load_chart_spec",
+    "helical": "instab.catalog:helical_chart_spec",
 }
 
 
@@ -104,6 +105,13 @@ _BUILTINS = {
     "wang_parker_2021_case_I": lambda: _wang_parker("I"),
     "wang_parker_2021_case_II": lambda: _wang_parker("II"),
 }
+
+
+def helical_chart_spec(data: dict, path) -> ChartSpec:
+    """Loader of ``[model] type = "helical"`` files (:func:`instab.gears.helical.modelfile.chart_fields`)."""
+    from .gears.helical.modelfile import chart_fields
+
+    return ChartSpec(**chart_fields(data, path))
 
 
 def names() -> list[str]:

@@ -56,8 +56,8 @@ HZ = 2 * np.pi
 
 
 def build(teeth: Teeth):
-    gear = eritenel_parker_2009(N, planet_bearings=(0.015, 0.025), teeth=teeth,
-                                sun_waveform=RectangularWave(CONTACT_RATIO), ring_waveform=RectangularWave(CONTACT_RATIO))
+    wave = RectangularWave(CONTACT_RATIO)
+    gear = eritenel_parker_2009(N, planet_bearings=(0.015, 0.025), teeth=teeth, sun_waveform=wave, ring_waveform=wave)
     model = helical_model(gear, n_harmonics=2)
     system = model.system()
     return model, system, classify_modes(system, model.symmetry_operator(), N)

@@ -1,7 +1,8 @@
 """``instab matrices MODEL -o out.npz|out.mat``: export a model's M, G, K0, K_L and DOF labels.
 
-MODEL is a lumped model file (``[model] type = lumped | lumped-train``) or an elastic-ring model file (any
-other): an ``elastic_parametric`` file is exported at its operating speeds with its mesh harmonics
+MODEL is a lumped model file (``[model] type = lumped | lumped-train``), a 3-D helical one (``helical``: adds
+``B_s``, ``B_r``, ``T_s``, ``T_r`` mesh and tilt rows and ``R``) or an elastic-ring model file (any other):
+an ``elastic_parametric`` file is exported at its operating speeds with its mesh harmonics
 (per unit eps), a plain elastic-ring file at rest without harmonics. Elastic exports add ``B_s``, ``B_r`` (mesh
 rows), ``R`` (symmetry operator) and the speeds.
 """
@@ -39,7 +40,14 @@ def run(args) -> int:
         raise FileNotFoundError(f"model file {args.model!r} does not exist")
     data = tomllib.loads(path.read_text())
     kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
-    if kind not in ("lumped", "lumped-train"):
+    if kind == "helical":
+        from instab.gears.export import write_matrices
+        from instab.gears.helical.modelfile import model_from_dict
+
+        model = model_from_dict(data, str(path))
+        out, s = write_matrices(model.matrices_dict(), args.output), model.system()
+        name, where = model.name, f"carrier speed {model.carrier_speed:g} rad/s, ring {model.ring_speed:g} rad/s"
+    elif kind not in ("lumped", "lumped-train"):
         name, s, where, out = _elastic(data, path, args.output)
     else:
         from instab.gears.export import export_matrices

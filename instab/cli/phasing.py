@@ -5,9 +5,9 @@ Example: ``instab phasing --planets 5 --sun 29 --ring 101 --harmonics 1 2`` prin
 phase indices; ``--scan --ratio-tol 0.03 --targets 0,0 1,1`` ranks alternative tooth numbers by how many target
 instabilities they suppress.
 
-With a MODEL (``wang_parker_2021_case_I``, ``wang_parker_2021_case_II`` or an ``elastic_parametric`` model
-file) N, Z_s, Z_r and the rotation come from the model and the Eq. (36) tongues of its modes are listed
-too: ``instab phasing wang_parker_2021_case_II --window 4.5 5.5 --modes w29 w30 w31 w32 w33`` prints the
+With a MODEL (``wang_parker_2021_case_I``, ``wang_parker_2021_case_II``, an ``elastic_parametric`` or a
+``helical`` model file; the latter's window in rad/s) N, Z_s, Z_r and the rotation come from the model and the
+Eq. (36) tongues of its modes are listed too: ``instab phasing wang_parker_2021_case_II --window 4.5 5.5 --modes w29 w30 w31 w32 w33`` prints the
 tongues with centres in the window (dimensionless frequency) with their widths and rule verdicts, and
 ``--scan`` ranks candidate tooth numbers by the largest / total unstable bandwidth in the window at ``--eps``.
 """
@@ -100,8 +100,14 @@ def _model_tongues(args, case) -> None:
 def run(args) -> int:
     from instab.gears.phasing import mesh_phases, pair_table, scan_tooth_numbers
 
-    case = None
-    if args.model is not None:
+    case = helical = None
+    if args.model is not None and _helical_file(args.model):
+        helical = _load_helical(args.model)
+        teeth = helical.gear.teeth
+        args.planets = args.planets or helical.n_planets
+        args.sun, args.ring = args.sun or teeth.sun, args.ring or teeth.ring
+        args.rotation = helical.rotation
+    elif args.model is not None:
         case = _load_case(args.model)
         args.planets = args.planets or case.n_planets
         args.sun, args.ring = args.sun or case.z_sun, args.ring or case.z_ring
@@ -137,4 +143,40 @@ def run(args) -> int:
             print("  no tooth numbers satisfy the assembly condition within the ratio tolerance")
     if case is not None:
         _model_tongues(args, case)
+    if helical is not None:
+        _helical_tongues(args, helical)
     return 0
+
+
+def _helical_file(name: str) -> bool:
+    import tomllib
+    from pathlib import Path
+
+    path = Path(name)
+    if path.suffix != ".toml" or not path.is_file():
+        return False
+    model = tomllib.loads(path.read_text()).get("model")
+    return isinstance(model, dict) and model.get("type") == "helical"
+
+
+def _load_helical(name: str):
+    from instab.gears.helical.modelfile import load_model
+
+    model = load_model(name)
+    if model.gear.teeth is None or not model.system().n_harmonics:
+        raise ValueError(f"MODEL {name!r}: a helical model needs [teeth] and [model] harmonics >= 1 for its tongues")
+    return model
+
+
+def _helical_tongues(args, model) -> None:
+    """The 3-D model's closed-form tongues in a window (rad/s; default: the modes' range) with the rule verdict."""
+    from instab.gears.helical.classify import classify_modes
+    from instab.gears.helical.modelfile import tongue_summary
+
+    system = model.system()
+    cls = classify_modes(system, model.symmetry_operator(), model.n_planets)
+    w = cls.modes.omega
+    lo, hi = args.window or (0.9 * w[0], 2.1 * w[min(5, w.size - 1)])
+    if not 0 < lo < hi:
+        raise ValueError(f"--window {lo:g} {hi:g}: need 0 < LO < HI (rad/s for a helical model)")
+    print("\n" + tongue_summary(model, cls, (lo, hi), 0.1 if args.eps is None else args.eps))

@@ -71,7 +71,8 @@ def test_eq6_eq8_planet_bearing():
     rng = np.random.default_rng(2)
     q = _random_q(g, rng)
     cen, pl, alphas = _frames(g)
-    ec, ep, rsp, t = g.carrier.offset, g.planet.offset, g.sun_radius + g.planet_radius, np.tan(g.sun_mesh.pressure_angle)
+    ec, ep = g.carrier.offset, g.planet.offset
+    rsp, t = g.sun_radius + g.planet_radius, np.tan(g.sun_mesh.pressure_angle)
     c = {k: q[f"carrier.{k}"] for k in ("phi", "theta", "beta", "x", "y", "z")}
     for i, (f, a) in enumerate(zip(pl, alphas)):
         p = {k: q[f"planet{i + 1}.{k}"] for k in ("phi", "theta", "beta", "x", "y", "z")}
@@ -120,7 +121,8 @@ def test_ring_mesh_closed_form():
     g = _asymmetric()
     cen, pl, alphas = _frames(g)
     ep, c, rp, rr = g.planet.offset, g.ring_mesh.centre, g.planet_radius, g.ring_radius
-    psi, S, trp = g.helix_angle, g.sun_mesh.pressure_angle + g.ring_mesh.pressure_angle, np.tan(g.ring_mesh.pressure_angle)
+    psi, trp = g.helix_angle, np.tan(g.ring_mesh.pressure_angle)
+    S = g.sun_mesh.pressure_angle + g.ring_mesh.pressure_angle
     for i, (f, a) in enumerate(zip(pl, alphas)):
         row = ring_mesh_rows(g, cen["ring"], f).translation
         pre = f"planet{i + 1}."

@@ -1,7 +1,7 @@
 """Mode families of the 3-D model by phase index (Eritenel & Parker 2009, "Modal properties").
 
-With the cyclic operator R (:mod:`instab.gears.helical.symmetry`) degenerate clusters are rotated into pure phase-index modes
-(:func:`instab.gears.cyclic.resolve_degenerate`) and ``R u = e^{j 2 pi d / N} u`` gives d:
+With the cyclic operator R (:mod:`instab.gears.helical.symmetry`) degenerate clusters are rotated into pure
+phase-index modes (:func:`instab.gears.cyclic.resolve_degenerate`) and ``R u = e^{j 2 pi d / N} u`` gives d:
 
 * d = 0: **rotational-axial** (central members move only in beta and z; all planets alike);
 * d = +-1: **translational-tilting** (central members move only in phi, theta, x, y), in degenerate pairs;

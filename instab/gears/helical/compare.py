@@ -3,7 +3,8 @@ Fig. 6 sweep of the planet bearing positions.
 
 The paper lists frequency and family only (multiplicity not shown). Rows are matched family by family in
 ascending order; the model must have exactly the paper's number of distinct frequencies per family below
-3000 Hz. Inputs are the readings of :mod:`instab.gears.helical.examples` with the inferred base radii; nothing is fitted here.
+3000 Hz. Inputs are the readings of :mod:`instab.gears.helical.examples` with the inferred base radii; nothing
+is fitted here.
 """
 
 from __future__ import annotations

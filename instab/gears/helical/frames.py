@@ -8,8 +8,8 @@ Planet i's centre is at ``(r_s + r_p)(tan Phi_sp E1^i - E2^i) + e_p E3`` (seed E
 A material point P of body b moves by ``u_b(P) = t_b + omega_b x (P - R_b)`` with ``t_b = B_b (x, y, z)``,
 ``omega_b = B_b (phi, theta, beta)`` (B_b the body basis, R_b its mass centre). So a translational deflection
 ``n . u_b(P)`` is the linear form ``[B^T ((P - R) x n), B^T n]`` on ``(phi, theta, beta, x, y, z)`` and a
-rotational one ``a . omega_b`` is ``[B^T a, 0]``. Bearings and meshes (:mod:`instab.gears.helical.bearings`, :mod:`instab.gears.helical.meshes`) are
-differences of such forms between two bodies.
+rotational one ``a . omega_b`` is ``[B^T a, 0]``. Bearings and meshes (:mod:`instab.gears.helical.bearings`,
+:mod:`instab.gears.helical.meshes`) are differences of such forms between two bodies.
 """
 
 from __future__ import annotations

@@ -13,9 +13,10 @@ Public API (stable)::
 
 Labels ``<body>.<coord>`` with bodies ``sun ring carrier planet1 .. planetN`` and coords
 ``phi theta beta x y z`` (seed Eq. 12); fixed coordinates (e.g. a clamped ring) are eliminated.
-K = sum_j k_j b_j b_j^T over every bearing and mesh spring (:mod:`instab.gears.helical.bearings`, :mod:`instab.gears.helical.meshes`) through the
-labelled builder of :mod:`instab.gears.lumped.assembly`; the block structure of seed Eqs. 14, 18, 21 follows from it.
-Speed terms: :mod:`instab.gears.helical.speed`. Time-varying translational mesh stiffness (and optionally the tilting one):
+K = sum_j k_j b_j b_j^T over every bearing and mesh spring (:mod:`instab.gears.helical.bearings`,
+:mod:`instab.gears.helical.meshes`) through the labelled builder of :mod:`instab.gears.lumped.assembly`; the block
+structure of seed Eqs. 14, 18, 21 follows from it. Speed terms: :mod:`instab.gears.helical.speed`. Time-varying
+translational mesh stiffness (and optionally the tilting one):
 ``K_L = kbar sum_n c_L e^{-j 2 pi L gamma_n} b_n b_n^T`` (Wang & Parker 2021 Eq. 27) with the planet mesh
 phases of :func:`instab.gears.phasing.mesh_phases`.
 """
@@ -28,6 +29,7 @@ import numpy as np
 
 from ...errors import ModelError
 from ...system import PeriodicSystem
+from ..export import matrices_dict
 from ..geometry import planet_angles
 from ..lumped.assembly import Builder, LumpedModel
 from ..lumped.stage import rotation_sign
@@ -85,7 +87,10 @@ class HelicalModel:
         return out
 
     def spins(self, carrier_speed: float | None = None, ring_speed: float | None = None) -> dict:
-        """Absolute member spins (rad/s) at the model's or the given speeds (:func:`instab.gears.helical.speed.member_spins`)."""
+        """Absolute member spins (rad/s) at the model's or the given speeds.
+
+        See :func:`instab.gears.helical.speed.member_spins`.
+        """
         wc = self.carrier_speed if carrier_speed is None else float(carrier_speed)
         wr = self.ring_speed if ring_speed is None else float(ring_speed)
         return member_spins(self.gear, wc, wr)
@@ -129,6 +134,16 @@ class HelicalModel:
         rec = {r.kind: r.vectors for r in self.assembled.meshes}
         return rec["sun"] @ T, rec["ring"] @ T
 
+    def matrices_dict(self) -> dict:
+        """Arrays for :func:`instab.gears.export.write_matrices`: M, G, K0, K_L, labels, R, mesh and tilt rows."""
+        out = matrices_dict(self.system())
+        out["B_s"], out["B_r"] = self.mesh_rows()
+        out["T_s"], out["T_r"] = self.tilt_rows()
+        out["carrier_speed_rad_s"], out["ring_speed_rad_s"] = np.array(self.carrier_speed), np.array(self.ring_speed)
+        if self.assembled.symmetry is not None:
+            out["R"] = self.symmetry_operator()
+        return out
+
     def tilt_rows(self):
         """Tilting mesh deflections ``(T_s, T_r)``, each (N, n_dof): ``gamma_n = T[n] @ q``."""
         T = self.assembled.transform
@@ -159,7 +174,8 @@ def helical_model(gear: HelicalGearSet, carrier_speed: float = 0.0, ring_speed: 
     gear : HelicalGearSet
     carrier_speed, ring_speed : float
         Absolute speeds Omega_c, Omega_r (rad/s, counter-clockwise positive); the sun and planet spins follow
-        from the kinematics (:func:`instab.gears.helical.speed.member_spins`). ``sign(Omega_c - Omega_r)`` sets the phasing direction.
+        from the kinematics (:func:`instab.gears.helical.speed.member_spins`). ``sign(Omega_c - Omega_r)`` sets the
+        phasing direction.
     n_harmonics : int
         Mesh-stiffness harmonics K_L to build (needs mesh waveforms and tooth numbers).
     rotation : {+1, -1}, optional

@@ -1,8 +1,8 @@
 """Closed-form tongues of the 3-D model named by family, phase index and kind of motion, with the rule verdict.
 
 The tongues are those of the generic engine (:func:`instab.perturbation.tongues`, first-order multiple scales)
-computed on pure phase-index modes (:func:`instab.gears.helical.classify.classify_modes`); each is checked against the planet
-phasing rule (Wang & Parker 2021 Eqs. 42-46, :func:`instab.gears.phasing.rule_verdict`): the coupling at
+computed on pure phase-index modes (:func:`instab.gears.helical.classify.classify_modes`); each is checked against
+the planet phasing rule (Wang & Parker 2021 Eqs. 42-46, :func:`instab.gears.phasing.rule_verdict`): the coupling at
 harmonic L of modes with phase indices d_l, d_k carries ``sum_n exp(-j (d_l + d_k - rotation L Z_r) psi_n)``,
 so it vanishes unless ``(d_l + d_k - rotation L Z_r)/N`` is an integer. In 3-D the deflection rows mix
 rotation, translation, tilt and axial motion, but the rule depends only on the phase indices.

@@ -63,7 +63,8 @@ from .stage import stage_model
 __all__ = ["chart_spec", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
            "stage_to_dict", "train_to_dict"]
 
-_UNITS = ("_n_m_per_rad", "_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
+_UNITS = ("_n_m_per_rad",
+          "_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
           "_n_per_mm", "_kg_mm2")
 
 _NUM, _INT, _STR, _LIST, _BOOL = "number", "integer", "string", "list", "boolean"
