@@ -30,6 +30,7 @@ from .modal import Modes
 from .modal import modes as compute_modes
 from .perturbation import TongueTable
 from .perturbation import tongues as compute_tongues
+from .rigid import eliminate_rigid_body_modes, numbered_like_full, require_excitation
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PiecewiseSystem
 
@@ -333,7 +334,7 @@ def _axis(name: str, values) -> np.ndarray:
 
 def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
                     progress: bool = True, modes: Modes | None = None,
-                    unstable_tol: float = UNSTABLE_TOL) -> StabilityChart:
+                    unstable_tol: float = UNSTABLE_TOL, store=None, pilot=None) -> StabilityChart:
     """Stability chart of ``system`` on the grid ``eps x omega_m``, unstable points labelled by tongue.
 
     Parameters
@@ -353,11 +354,14 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     progress : bool
         tqdm progress bar.
     modes : Modes, optional
-        Modes of the mean system (computed when omitted). For a :class:`~instab.system.PiecewiseSystem`
+        Modes of the mean system (computed when omitted or when rigid-body modes are eliminated). For a
+        :class:`~instab.system.PiecewiseSystem`
         the mean system and the tongue table are those of its Fourier equivalent with
         ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
     unstable_tol : float
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
+    store, pilot : optional
+        Incremental, resumable storage of the sweep and a timing hook; see :func:`instab.sweep.run_points`.
 
     Returns
     -------
@@ -366,8 +370,15 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     import time
 
     w_axis, e_axis = _axis("omega_m", omega_m), _axis("eps", eps)
+    require_excitation(system)
+    rigid = eliminate_rigid_body_modes(system)
+    if rigid.reason:
+        warnings.warn(f"stability_chart: {rigid.reason}; their unit multipliers may be flagged unstable",
+                      AccuracyWarning, stacklevel=2)
+    system = rigid.system
     mean = system.fourier_equivalent(PIECEWISE_HARMONICS) if isinstance(system, PiecewiseSystem) else system
-    md = compute_modes(mean) if modes is None else modes
+    md = compute_modes(mean) if modes is None or rigid.n_eliminated else modes
+    md = numbered_like_full(md, rigid.n_eliminated)
     table = compute_tongues(mean, modes=md)
     projector = ModalProjector.from_modes(mean, md)
     if projector.index.size == 0:
@@ -375,7 +386,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
     out, info = run_points(_chart_kernel, system, W, E, method=method, executor=executor,
-                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
+                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,),
+                           store=store, pilot=pilot)
     seconds = time.perf_counter() - t0
     defect = np.fmax(out["liouville"], np.nan_to_num(out["symplectic"], nan=0.0))
     if np.max(defect) > DEFECT_WARNING:
