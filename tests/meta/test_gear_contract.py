@@ -9,6 +9,7 @@ from instab.errors import ModelError
 from instab.gears.contract import GearModel
 from instab.gears.cyclic import symmetry_defect
 from instab.gears.elastic.modelfile import load_builtin
+from instab.gears.helical import eritenel_parker_2009, helical_model
 from instab.gears.lumped.components import Teeth
 from instab.gears.lumped.examples import lin_parker_stage, zhang_2016_train
 from instab.gears.lumped.multistage import train_model
@@ -18,6 +19,7 @@ SYMMETRIC = {
     "lumped stage": lambda: stage_model(lin_parker_stage(n_planets=4)),
     "lumped stage, spinning carrier": lambda: stage_model(lin_parker_stage(n_planets=5), carrier_speed=50.0),
     "elastic ring (Table 3)": lambda: load_builtin("wang_parker_2021_table3"),
+    "helical 3-D, spinning carrier": lambda: helical_model(eritenel_parker_2009(5), carrier_speed=50.0),
 }
 TRAIN = {"lumped two-stage train": lambda: train_model(zhang_2016_train())}
 MODELS = {**SYMMETRIC, **TRAIN}

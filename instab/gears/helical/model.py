@@ -31,8 +31,8 @@ from ...errors import ModelError
 from ...system import PeriodicSystem
 from ..export import matrices_dict
 from ..geometry import planet_angles
+from ..kinematics import rotation_sign
 from ..lumped.assembly import Builder, LumpedModel
-from ..lumped.stage import rotation_sign
 from ..phasing import mesh_phases
 from .bearings import central_bearing_springs, planet_bearing_springs
 from .components import COORDS, HelicalGearSet
