@@ -1,35 +1,19 @@
 """Eritenel & Parker 2009 Fig. 6 sweep (planet bearings moved axially): the study's --quick run and the modes."""
 
 import csv
-import runpy
-import sys
-from pathlib import Path
 
-import numpy as np
 import pytest
 
 from instab.gears.helical.classify import FAMILIES
 from instab.gears.helical.compare import fig6_sweep
 
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
 RA, TT, P = FAMILIES
 
 
-def _run(script, out, *extra):
-    argv = sys.argv
-    sys.argv = [script, "--out", str(out), *extra]
-    try:
-        with pytest.raises(SystemExit) as exc:
-            runpy.run_path(str(STUDIES / script), run_name="__main__")
-    finally:
-        sys.argv = argv
-    assert exc.value.code == 0
-
-
 @pytest.fixture(scope="module")
-def fig6(tmp_path_factory):
+def fig6(tmp_path_factory, run_study):
     out = tmp_path_factory.mktemp("fig6")
-    _run("eritenel_parker_fig6.py", out, "--quick")
+    run_study("eritenel_parker_fig6.py", out, "--quick")
     assert (out / "fig6.png").stat().st_size > 0
     with (out / "fig6.csv").open(encoding="utf-8") as fh:
         return list(csv.DictReader(fh))

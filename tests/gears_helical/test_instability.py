@@ -5,9 +5,6 @@ an existing tongue of tilting/axial motion confirmed by Floquet."""
 import csv
 import re
 from dataclasses import replace
-import runpy
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,7 +18,6 @@ from instab.gears.lumped.components import Teeth
 from instab.gears.phasing import rule_verdict
 from instab.gears.waveforms import RectangularWave, TrapezoidalWave
 
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
 N = 4
 Z_RING = {"in-phase": 72, "sequential": 70}
 
@@ -32,16 +28,9 @@ def _read(path):
 
 
 @pytest.fixture(scope="module")
-def study(tmp_path_factory):
+def study(tmp_path_factory, run_study):
     out = tmp_path_factory.mktemp("helical_instability")
-    argv = sys.argv
-    sys.argv = ["helical_3d_instability.py", "--out", str(out), "--quick"]
-    try:
-        with pytest.raises(SystemExit) as exc:
-            runpy.run_path(str(STUDIES / "helical_3d_instability.py"), run_name="__main__")
-    finally:
-        sys.argv = argv
-    assert exc.value.code == 0
+    run_study("helical_3d_instability.py", out, "--quick")
     assert (out / "charts.png").stat().st_size > 0
     return {"tongues": _read(out / "tongues.csv"), "checks": _read(out / "checks.csv"),
             "charts": {c: _read(out / f"chart_{c}.csv") for c in Z_RING}}

@@ -7,29 +7,17 @@ modes can follow, so the residual is at the level of the table's rounding).
 """
 
 import csv
-import runpy
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from instab.gears.helical.compare import TABLE1
 
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
-
 
 @pytest.fixture(scope="module")
-def table(tmp_path_factory):
+def table(tmp_path_factory, run_study):
     out = tmp_path_factory.mktemp("table1")
-    argv = sys.argv
-    sys.argv = ["eritenel_parker_table1.py", "--out", str(out)]
-    try:
-        with pytest.raises(SystemExit) as exc:
-            runpy.run_path(str(STUDIES / "eritenel_parker_table1.py"), run_name="__main__")
-    finally:
-        sys.argv = argv
-    assert exc.value.code == 0
+    run_study("eritenel_parker_table1.py", out)
     with (out / "table1.csv").open(encoding="utf-8") as fh:
         return list(csv.DictReader(fh))
 

@@ -53,8 +53,8 @@ from ...errors import ModelError
 from ...modal import modes as compute_modes
 from ...reduction import reduce_to_modes
 from ..lumped.components import Teeth
-from ..lumped.modelfile import _check_table, _read, _speed, _waveform, _wrap, dumps
-from ..waveforms import FourierWave, RectangularWave, TrapezoidalWave
+from ..lumped.modelfile import _check_table, _read, _speed, _teeth_dict, _waveform, _waveform_dict, _wrap, dumps
+from ..waveforms import RectangularWave
 from .classify import classify_modes
 from .components import Bearing, Body, HelicalGearSet, HelicalMesh
 from .examples import eritenel_parker_2009
@@ -212,17 +212,6 @@ def tongue_summary(model: HelicalModel, classification, window, eps: float) -> s
 # writing: objects -> dict -> TOML text
 
 
-def _wave_dict(w) -> dict:
-    if isinstance(w, TrapezoidalWave):
-        return {"waveform": "trapezoidal", "contact_ratio": w.contact_ratio, "ramp_periods": w.ramp}
-    if isinstance(w, RectangularWave):
-        return {"waveform": "rectangular", "contact_ratio": w.contact_ratio}
-    if isinstance(w, FourierWave):
-        return {"waveform": "fourier", "coefficients_re": [c.real for c in w.values],
-                "coefficients_im": [c.imag for c in w.values]}
-    return {}
-
-
 def gear_to_dict(gear: HelicalGearSet) -> dict:
     """The tables of a gear set (without [model], [speed], [chart])."""
     g = {"planets": gear.n_planets, "sun_base_radius_m": gear.sun_radius, "planet_base_radius_m": gear.planet_radius,
@@ -242,15 +231,10 @@ def gear_to_dict(gear: HelicalGearSet) -> dict:
     for name in ("sun_mesh", "ring_mesh"):
         m = getattr(gear, name)
         out[name] = {"stiffness_n_per_m": m.stiffness, "tilting_stiffness_n_m_per_rad": m.tilting_stiffness,
-                     "pressure_angle_deg": m.pressure_angle_deg, "centre_m": m.centre, **_wave_dict(m.waveform),
+                     "pressure_angle_deg": m.pressure_angle_deg, "centre_m": m.centre, **_waveform_dict(m.waveform),
                      "tilt_fluctuates": m.tilt_fluctuates}
     if gear.teeth is not None:
-        t = {"sun": gear.teeth.sun, "ring": gear.teeth.ring}
-        if gear.teeth.planet is not None:
-            t["planet"] = gear.teeth.planet
-        if gear.sun_ring_phase is not None:
-            t["sun_ring_phase_periods"] = gear.sun_ring_phase
-        out["teeth"] = t
+        out["teeth"] = _teeth_dict(gear.teeth, gear.sun_ring_phase)
     out["bearing"] = bearings
     return out
 

@@ -335,16 +335,30 @@ def _member_dict(m: Member) -> dict:
 
 
 def _mesh_dict(m: Mesh) -> dict:
-    d = {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": m.pressure_angle_deg}
-    w = m.waveform
+    return {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": m.pressure_angle_deg,
+            **_waveform_dict(m.waveform)}
+
+
+def _waveform_dict(w) -> dict:
+    """The waveform keys of a mesh table (the inverse of :func:`_waveform`); also used by the 3-D model files."""
     if isinstance(w, TrapezoidalWave):
-        d.update(waveform="trapezoidal", contact_ratio=w.contact_ratio, ramp_periods=w.ramp)
-    elif isinstance(w, RectangularWave):
-        d.update(waveform="rectangular", contact_ratio=w.contact_ratio)
-    elif isinstance(w, FourierWave):
-        d.update(waveform="fourier", coefficients_re=[c.real for c in w.values],
-                 coefficients_im=[c.imag for c in w.values])
-    return d
+        return {"waveform": "trapezoidal", "contact_ratio": w.contact_ratio, "ramp_periods": w.ramp}
+    if isinstance(w, RectangularWave):
+        return {"waveform": "rectangular", "contact_ratio": w.contact_ratio}
+    if isinstance(w, FourierWave):
+        return {"waveform": "fourier", "coefficients_re": [c.real for c in w.values],
+                "coefficients_im": [c.imag for c in w.values]}
+    return {}
+
+
+def _teeth_dict(teeth: Teeth, sun_ring_phase) -> dict:
+    """The [teeth] table; also used by the 3-D model files."""
+    t = {"sun": teeth.sun, "ring": teeth.ring}
+    if teeth.planet is not None:
+        t["planet"] = teeth.planet
+    if sun_ring_phase is not None:
+        t["sun_ring_phase_periods"] = sun_ring_phase
+    return t
 
 
 def stage_to_dict(stage: Stage) -> dict:
@@ -357,12 +371,7 @@ def stage_to_dict(stage: Stage) -> dict:
     d = {"sun": _member_dict(stage.sun), "carrier": _member_dict(stage.carrier), "ring": _member_dict(stage.ring),
          "planets": pd, "sun_mesh": _mesh_dict(stage.sun_mesh), "ring_mesh": _mesh_dict(stage.ring_mesh)}
     if stage.teeth is not None:
-        t = {"sun": stage.teeth.sun, "ring": stage.teeth.ring}
-        if stage.teeth.planet is not None:
-            t["planet"] = stage.teeth.planet
-        if stage.sun_ring_phase is not None:
-            t["sun_ring_phase_periods"] = stage.sun_ring_phase
-        d["teeth"] = t
+        d["teeth"] = _teeth_dict(stage.teeth, stage.sun_ring_phase)
     return d
 
 
