@@ -121,6 +121,7 @@ API_MODULES = [
     "instab.gears.helical.meshes",
     "instab.gears.helical.model",
     "instab.gears.helical.speed",
+    "instab.gears.helical.loci",
     "instab.gears.helical.symmetry",
     "instab.gears.helical.classify",
     "instab.gears.helical.tongues",

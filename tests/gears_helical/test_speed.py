@@ -1,10 +1,11 @@
 """Speed terms of the 3-D model: kinematics, tilt gyroscopic limits, d <-> N - d under reversal of rotation."""
 
+import csv
 import numpy as np
 import pytest
 
-from instab.gears.cyclic import phase_index_blocks
 from instab.gears.helical import Body, eritenel_parker_2009, helical_model
+from instab.gears.helical.loci import block_frequencies, speed_loci
 from instab.gears.helical.speed import member_spins, speed_matrices
 
 LABELS = tuple(f"b.{c}" for c in ("phi", "theta", "beta", "x", "y", "z"))
@@ -47,17 +48,7 @@ def test_member_spins_fixed_ring():
 
 
 def _spectrum_by_d(model, wc, wr, N):
-    """Signed frequencies Im(lambda) of each phase-index block (complex Hermitian M, G, K blocks)."""
-    s = model.system(carrier_speed=wc, ring_speed=wr)
-    out = {}
-    for blk in phase_index_blocks(s, model.symmetry_operator(), N):
-        n = blk.M.shape[0]
-        A = np.block([[np.zeros((n, n)), np.eye(n)],
-                      [-np.linalg.solve(blk.M, blk.K0), -np.linalg.solve(blk.M, blk.G)]])
-        lam = np.linalg.eigvals(A)
-        assert np.max(np.abs(lam.real)) < 1e-6 * np.max(np.abs(lam))  # stable gyroscopic system
-        out[blk.d] = np.sort(lam.imag)
-    return out
+    return block_frequencies(model.system(carrier_speed=wc, ring_speed=wr), model.symmetry_operator(), N)
 
 
 @pytest.mark.parametrize("N", [4, 5])
@@ -73,3 +64,31 @@ def test_reversal_maps_d_to_n_minus_d(N):
         if d not in (0, N - d):
             split = max(split, np.max(np.abs(fwd[d] - fwd[N - d])) / scale)
     assert split > 1e-4  # the speed splits d from N - d (in the T-T family), so the test can fail
+
+
+def test_speed_loci_rows():
+    """Loci rows: every phase index at every speed, as many frequencies as the block has DOF (x2 signs)."""
+    m = helical_model(eritenel_parker_2009(4))
+    rows = speed_loci(m, [0.0, 200.0])
+    for w in (0.0, 200.0):
+        at = [r for r in rows if r.carrier_speed == w]
+        assert len(at) == 2 * m.n_dof
+        assert {r.phase_index for r in at} == {0, 1, 2, 3}
+    assert {r.family for r in rows if r.phase_index == 2} == {"planet"}
+
+
+def test_speed_loci_study_quick(tmp_path, run_study):
+    """The loci study: d at +Omega is N - d at -Omega in its CSV; the T-T pair splits with speed."""
+    run_study("eritenel_parker_speed_loci.py", tmp_path, "--quick")
+    with (tmp_path / "loci.csv").open(encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    assert (tmp_path / "loci.png").stat().st_size > 0
+
+    def freqs(w, d):
+        return np.sort([float(r["frequency_hz"]) for r in rows
+                        if float(r["carrier_speed_rad_s"]) == w and int(r["phase_index"]) == d])
+
+    for w in (200.0, 400.0):
+        for d in range(4):
+            np.testing.assert_allclose(freqs(w, d), freqs(-w, (4 - d) % 4), rtol=1e-9)
+        assert np.max(np.abs(freqs(w, 1) - freqs(w, 3))) > 1.0  # Hz: the speed splits the pair

@@ -22,12 +22,13 @@ import numpy as np
 
 from ...modal import Modes
 from ...modal import modes as compute_modes
-from ..cyclic import CLUSTER_RTOL, frequency_clusters, phase_indices, resolve_degenerate
+from ..cyclic import CLUSTER_RTOL, category_of, frequency_clusters, phase_indices, resolve_degenerate
 
 __all__ = ["FAMILIES", "MOTIONS", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of",
            "motion_shares"]
 
 FAMILIES = ("rotational-axial", "translational-tilting", "planet")
+_FAMILY = dict(zip(("rotational", "translational", "planet"), FAMILIES))
 
 _CENTRAL = re.compile(r"^(sun|ring|carrier)\.(phi|theta|beta|x|y|z)$")
 _AXIAL = ("beta", "z")
@@ -37,13 +38,8 @@ MOTIONS = {"tilting": ("phi", "theta"), "rotation": ("beta",), "translation": ("
 
 
 def family_of(d: int, n_planets: int) -> str:
-    """Family of phase index d (module docstring)."""
-    d = int(d) % n_planets
-    if d == 0:
-        return FAMILIES[0]
-    if d in (1 % n_planets, n_planets - 1):
-        return FAMILIES[1]
-    return FAMILIES[2]
+    """Family of phase index d: the 3-D names of :func:`instab.gears.cyclic.category_of`'s categories."""
+    return _FAMILY[category_of(d, n_planets)]
 
 
 @dataclass(frozen=True)

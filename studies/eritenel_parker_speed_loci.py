@@ -1,0 +1,68 @@
+"""Eigenvalue loci of the 3-D helical example against carrier speed (ring fixed), by phase index.
+
+    python studies/eritenel_parker_speed_loci.py --out DIR [--quick]
+
+The Eritenel & Parker 2009 example (N = 4, planet bearings at L^A = 15 mm, L^B = 25 mm) with every gyroscopic and
+centripetal term of :mod:`instab.gears.helical.speed`, carrier speed -400 ... 400 rad/s (``--quick``: 5 speeds
+instead of 41). Writes ``DIR/loci.csv`` (carrier_speed_rad_s,ring_speed_rad_s,phase_index,family,frequency_hz;
+signed frequencies of each phase-index block, below 2000 Hz in magnitude) and ``DIR/loci.png``, and prints the
+largest defect of the reversal symmetry: the spectrum of d at +Omega equals that of N - d at -Omega. The seed
+gives no speed results (its Omega_c = 0); these are predictions of the model.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from instab.gears.helical import eritenel_parker_2009, helical_model
+from instab.gears.helical.loci import speed_loci
+
+N = 4
+LIMIT_HZ = 2000.0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--quick", action="store_true", help="5 speeds instead of 41")
+    args = ap.parse_args(argv)
+    speeds = np.linspace(-400.0, 400.0, 5 if args.quick else 41)
+    model = helical_model(eritenel_parker_2009(N, planet_bearings=(0.015, 0.025)))
+    rows = speed_loci(model, speeds)
+    args.out.mkdir(parents=True, exist_ok=True)
+    with (args.out / "loci.csv").open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["carrier_speed_rad_s", "ring_speed_rad_s", "phase_index", "family", "frequency_hz"])
+        w.writerows((r.carrier_speed, r.ring_speed, r.phase_index, r.family, repr(r.frequency_hz))
+                    for r in rows if abs(r.frequency_hz) < LIMIT_HZ)
+    defect = 0.0
+    for wc in speeds:
+        for d in range(N):
+            a = np.sort([r.frequency_hz for r in rows if r.carrier_speed == wc and r.phase_index == d])
+            b = np.sort([r.frequency_hz for r in rows if r.carrier_speed == -wc and r.phase_index == (N - d) % N])
+            defect = max(defect, float(np.max(np.abs(a - b)) / np.max(np.abs(a))))
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for d in range(N):
+        sel = [r for r in rows if r.phase_index == d and 0 < r.frequency_hz < LIMIT_HZ]
+        ax.plot([r.carrier_speed for r in sel], [r.frequency_hz for r in sel], ".", ms=3, color=f"C{d}",
+                label=f"d = {d} ({sel[0].family})")
+    ax.set(xlabel="carrier speed $\\Omega_c$ [rad/s] (ring fixed)", ylabel="frequency [Hz]",
+           title="3-D helical example (N = 4): loci by phase index")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.out / "loci.png", dpi=130)
+    plt.close(fig)
+    print(f"speed loci: {speeds.size} carrier speeds, largest relative defect of d(+Omega) = N-d(-Omega): {defect:.1e}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
