@@ -273,3 +273,22 @@ def test_gear_model_contract():
         np.testing.assert_allclose(B @ R, np.roll(B, -1, axis=0), atol=1e-14 * np.abs(B).max())
     with pytest.raises(ModelError, match="ring_speed=40.0"):
         m.system(carrier_speed=20.0, ring_speed=40.0)
+
+
+def test_arbitrary_planet_positions():
+    """Unequal spacing: no cyclic operator (a clear error), rigid-body invariance still exact."""
+    g = replace(_free(_asymmetric(4)), angles_deg=(0.0, 80.0, 185.0, 270.0))
+    m = helical_model(g)
+    with pytest.raises(ModelError, match="no cyclic symmetry"):
+        m.symmetry_operator()
+    K = m.system().K0
+    idx = {lab: i for i, lab in enumerate(m.labels)}
+    frames = [central_frame(n, getattr(g, n).offset) for n in ("sun", "ring", "carrier")]
+    frames += [planet_frame(g, i + 1, np.deg2rad(a)) for i, a in enumerate(g.angles_deg)]
+    w = np.array([0.3, -0.7, 0.5])
+    q = np.zeros(m.n_dof)
+    for f in frames:
+        for c, v in zip(("phi", "theta", "beta", "x", "y", "z"),
+                        np.concatenate([f.basis.T @ w, f.basis.T @ np.cross(w, f.centre)])):
+            q[idx[f"{f.name}.{c}"]] = v
+    assert np.linalg.norm(K @ q) <= 1e-14 * np.linalg.norm(K) * np.linalg.norm(q)
