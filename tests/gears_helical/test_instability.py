@@ -11,7 +11,9 @@ import pytest
 
 from instab.errors import ModelError
 from instab.gears.helical import eritenel_parker_2009, helical_model
-from instab.gears.helical.classify import family_of
+from instab import tongues
+from instab.gears.cyclic import frequency_clusters
+from instab.gears.helical.classify import classify_modes, family_of
 from instab.gears.helical.meshes import helical_mesh_wave
 from instab.gears.helical.tongues import CSV_COLUMNS
 from instab.gears.lumped.components import Teeth
@@ -137,3 +139,40 @@ def test_tilting_stiffness_fluctuation_option():
         expect = g.sun_mesh.tilting_stiffness * np.einsum("n,ni,nj->ij", c * np.exp(-2j * np.pi * L * gs), Ts, Ts)
         diff = on.system().harmonics[L - 1] - off.system().harmonics[L - 1]
         np.testing.assert_allclose(diff, expect, atol=1e-12 * np.abs(expect).max())
+
+
+@pytest.mark.parametrize("zs,zr", [(30, 70), (31, 69)])  # N = 5: in-phase, sequential
+def test_pairwise_tongues_on_pure_d_modes_are_the_cluster_tongues(zs, zr):
+    """Degenerate clusters (T-T pairs, planet clusters) at zero speed: the first-order tongue of two clusters is set by
+    the singular values of their coupling block chi = conj(U_a)^T K_L conj(U_b). On pure phase-index modes the rule
+    leaves at most one non-zero entry per row and column, so the singular values are the pairwise |chi_lk| of the
+    generic engine's table: its pairwise tongues are the cluster tongues."""
+    g = eritenel_parker_2009(5, planet_bearings=(0.015, 0.025), teeth=Teeth(zs, zr, (zr - zs) // 2),
+                             sun_waveform=RectangularWave(1.6), ring_waveform=RectangularWave(1.6))
+    m = helical_model(g, n_harmonics=2)
+    s = m.system()
+    md = classify_modes(s, m.symmetry_operator(), 5).modes
+    groups = [c for c in frequency_clusters(md.omega) if md.omega[c[0]] < 2 * np.pi * 2500]
+    assert max(len(c) for c in groups) == 2
+    table = tongues(s, modes=md, include_difference=False)
+    unorm = np.linalg.norm(md.shapes, axis=0)
+    checked = 0
+    for L in (1, 2):
+        KL = s.harmonics[L - 1]
+        for i, a in enumerate(groups):
+            for b in groups[i:]:
+                if len(a) == len(b) == 1:
+                    continue
+                chi = md.shapes[:, a].conj().T @ KL @ md.shapes[:, b].conj()
+                scale = np.linalg.norm(KL, 2) * np.outer(unorm[a], unorm[b])
+                nonzero = np.abs(chi) > 1e-11 * scale
+                assert np.all(nonzero.sum(axis=0) <= 1) and np.all(nonzero.sum(axis=1) <= 1)
+                sv = np.linalg.svd(chi, compute_uv=False)
+                np.testing.assert_allclose(np.sort(sv), np.sort(np.abs(chi[nonzero]).tolist() + [0.0] * (
+                    sv.size - int(nonzero.sum()))), rtol=1e-9, atol=1e-11 * scale.max())
+                for x, l in enumerate(a):
+                    for y, k in enumerate(b):
+                        t = table.find(min(l, k), max(l, k), L)
+                        assert abs(abs(t.coupling) - abs(chi[x, y])) <= 1e-9 * abs(chi[x, y]) + 1e-11 * scale[x, y]
+                checked += 1
+    assert checked > 10
