@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from instab.gears.helical import eritenel_parker_2009, helical_model
-from instab.gears.helical.loci import speed_loci
+from instab.gears.helical.loci import loci_by_phase_index
 
 N = 4
 LIMIT_HZ = 2000.0
@@ -36,7 +36,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     speeds = np.linspace(-400.0, 400.0, 5 if args.quick else 41)
     model = helical_model(eritenel_parker_2009(N, planet_bearings=(0.015, 0.025)))
-    rows = speed_loci(model, speeds)
+    rows = loci_by_phase_index(model, speeds)
     args.out.mkdir(parents=True, exist_ok=True)
     with (args.out / "loci.csv").open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from instab.gears.helical import Body, eritenel_parker_2009, helical_model
-from instab.gears.helical.loci import block_frequencies, speed_loci
+from instab.gears.helical.loci import block_frequencies, loci_by_phase_index
 from instab.gears.helical.speed import member_spins, speed_matrices
 
 LABELS = tuple(f"b.{c}" for c in ("phi", "theta", "beta", "x", "y", "z"))
@@ -69,7 +69,7 @@ def test_reversal_maps_d_to_n_minus_d(N):
 def test_speed_loci_rows():
     """Loci rows: every phase index at every speed, as many frequencies as the block has DOF (x2 signs)."""
     m = helical_model(eritenel_parker_2009(4))
-    rows = speed_loci(m, [0.0, 200.0])
+    rows = loci_by_phase_index(m, [0.0, 200.0])
     for w in (0.0, 200.0):
         at = [r for r in rows if r.carrier_speed == w]
         assert len(at) == 2 * m.n_dof

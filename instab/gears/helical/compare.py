@@ -32,6 +32,8 @@ LIMIT_HZ = 3000.0
 
 @dataclass(frozen=True)
 class Table1Row:
+    """One row of Table 1: the model's frequency of a family matched to the paper's."""
+
     planets: int
     family: str
     multiplicity: int

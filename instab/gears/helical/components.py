@@ -156,9 +156,10 @@ class HelicalGearSet:
         Base radii r_s, r_p (m). The ring base radius follows from the geometry (:attr:`ring_radius`).
     helix_angle_deg : float
         Base helix angle psi, degrees in [0, 90).
+    sun_mesh, ring_mesh : HelicalMesh
+        The sun-planet and ring-planet meshes (identical at every planet).
     hand : {+1, -1}
         +1: the sun's hand that reproduces seed Eq. 9 as printed ("right handed"); -1 the mirror image.
-    sun_mesh, ring_mesh : HelicalMesh
     angles_deg : tuple of float, optional
         Planet position angles alpha_i, counter-clockwise from planet 1 (default equal spacing).
     teeth : Teeth, optional

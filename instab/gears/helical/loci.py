@@ -19,11 +19,13 @@ from ...errors import ModelError
 from ..cyclic import phase_index_blocks
 from .classify import family_of
 
-__all__ = ["LocusPoint", "block_frequencies", "speed_loci"]
+__all__ = ["LocusPoint", "block_frequencies", "loci_by_phase_index"]
 
 
 @dataclass(frozen=True)
 class LocusPoint:
+    """One frequency of one phase index at one speed."""
+
     carrier_speed: float
     ring_speed: float
     phase_index: int
@@ -51,7 +53,7 @@ def block_frequencies(system, R: np.ndarray, n_planets: int) -> dict:
     return out
 
 
-def speed_loci(model, carrier_speeds, ring_speed: float = 0.0, limit_hz: float | None = None) -> tuple:
+def loci_by_phase_index(model, carrier_speeds, ring_speed: float = 0.0, limit_hz: float | None = None) -> tuple:
     """Frequencies of every phase index at each carrier speed (ring at ``ring_speed``), positive and negative.
 
     Parameters
