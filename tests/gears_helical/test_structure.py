@@ -292,3 +292,14 @@ def test_arbitrary_planet_positions():
                         np.concatenate([f.basis.T @ w, f.basis.T @ np.cross(w, f.centre)])):
             q[idx[f"{f.name}.{c}"]] = v
     assert np.linalg.norm(K @ q) <= 1e-14 * np.linalg.norm(K) * np.linalg.norm(q)
+
+
+def test_rotation_override_at_rest_builds_systems():
+    """A phasing direction given explicitly (rotation=-1) with the gear at rest is usable; a speed that turns the
+    other way is refused."""
+    g = eritenel_parker_2009(4, teeth=Teeth(30, 70, 20), sun_waveform=RectangularWave(1.6),
+                             ring_waveform=RectangularWave(1.6))
+    m = helical_model(g, n_harmonics=1, rotation=-1)
+    assert m.system().n_harmonics == 1 and m.system(0.0, 5.0).n_harmonics == 1
+    with pytest.raises(ModelError, match="carrier_speed=5.0"):
+        m.system(carrier_speed=5.0)

@@ -107,12 +107,12 @@ class HelicalModel:
                n_harmonics: int | None = None) -> PeriodicSystem:
         """``M q'' + G q' + [K0 + eps sum_L (K_L e^{j L w_m t} + c.c.)] q = 0`` at the given absolute speeds.
 
-        The mesh phases (and so K_L) are those of the model's rotation sign, fixed at construction: speeds that
-        reverse the relative rotation of carrier and ring are refused when the model has mesh harmonics.
+        The mesh phases (and so K_L) are those of the model's rotation sign, fixed at construction: speeds whose
+        relative rotation of carrier and ring has the other sign are refused when the model has mesh harmonics.
         """
         wc = self.carrier_speed if carrier_speed is None else float(carrier_speed)
         wr = self.ring_speed if ring_speed is None else float(ring_speed)
-        if self.assembled.harmonics.size and rotation_sign(wc, wr) != self.rotation:
+        if self.assembled.harmonics.size and wc != wr and rotation_sign(wc, wr) != self.rotation:
             raise ModelError(f"ring_speed={wr!r} rad/s with carrier_speed={wc!r} rad/s reverses the relative rotation "
                              f"the mesh phases of {self.name!r} were built for (rotation={self.rotation:+d}); "
                              "rebuild the model with these speeds")
