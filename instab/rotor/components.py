@@ -14,7 +14,7 @@ import numpy as np
 from ..errors import ModelError
 from .timoshenko import NODE_DOFS, Section
 
-__all__ = ["Bearing", "Disk", "Shaft", "Spring6", "body_labels", "spring_diagonal"]
+__all__ = ["Bearing", "Disk", "Shaft", "Spring6", "SpringSet", "body_labels", "spring_diagonal"]
 
 
 def body_labels(body: str) -> tuple[str, ...]:
@@ -100,18 +100,17 @@ def spring_diagonal(radial: float, axial: float, tilting: float, torsional: floa
     return np.array([tilting, tilting, torsional, radial, radial, axial], dtype=float)
 
 
-@dataclass(frozen=True)
-class Bearing:
-    """Uncoupled translational and rotational springs from a node to ground (N/m, N m/rad)."""
+@dataclass(frozen=True, kw_only=True)
+class SpringSet:
+    """Uncoupled translational (radial, axial; N/m) and rotational (tilting, torsional; N m/rad) stiffnesses."""
 
-    node: str
     radial: float = 0.0
     axial: float = 0.0
     tilting: float = 0.0
     torsional: float = 0.0
 
     def __post_init__(self):
-        _check_nonneg(f"Bearing[{self.node}]", radial=self.radial, axial=self.axial, tilting=self.tilting,
+        _check_nonneg(type(self).__name__, radial=self.radial, axial=self.axial, tilting=self.tilting,
                       torsional=self.torsional)
 
     @property
@@ -120,23 +119,21 @@ class Bearing:
 
 
 @dataclass(frozen=True)
-class Spring6:
-    """Uncoupled 6-DOF spring between two coincident nodes/bodies ``a`` and ``b`` (deflection ``q_a - q_b``),
-    e.g. the connection of a shaft node to a gearbox member."""
+class Bearing(SpringSet):
+    """Springs from a shaft node to ground."""
+
+    node: str
+
+
+@dataclass(frozen=True)
+class Spring6(SpringSet):
+    """Springs between two coincident nodes/bodies ``a`` and ``b`` (deflection ``q_a - q_b``), e.g. the
+    connection of a shaft node to a gearbox member."""
 
     a: str
     b: str
-    radial: float = 0.0
-    axial: float = 0.0
-    tilting: float = 0.0
-    torsional: float = 0.0
 
     def __post_init__(self):
         if self.a == self.b:
             raise ModelError(f"Spring6: a={self.a!r} and b={self.b!r} must be different bodies")
-        _check_nonneg(f"Spring6[{self.a}-{self.b}]", radial=self.radial, axial=self.axial,
-                      tilting=self.tilting, torsional=self.torsional)
-
-    @property
-    def diagonal(self) -> np.ndarray:
-        return spring_diagonal(self.radial, self.axial, self.tilting, self.torsional)
+        super().__post_init__()

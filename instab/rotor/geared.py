@@ -25,7 +25,7 @@ from ..gears.helical import Bearing as GearBearing
 from ..gears.helical import Body, HelicalGearSet, HelicalMesh, helical_model
 from ..gears.helical.speed import member_spins
 from .assembly import RotorModel, assemble
-from .components import Bearing, Shaft, Spring6
+from .components import Bearing, Shaft, Spring6, SpringSet
 from .gearbox import GearboxBlock
 from .timoshenko import NODE_DOFS, Section
 
@@ -55,18 +55,24 @@ class ShaftSpec:
 
 
 @dataclass(frozen=True)
-class GearMember:
-    """A gearbox member as an annulus of the seed's Table 1 (width, diameters, density) with one bearing at its
-    centre plane (planets: to the carrier; the others: to ground)."""
+class GearMember(SpringSet):
+    """A gearbox member as an annulus of the seed's Table 1 (width, diameters, density) with one bearing of the
+    given stiffnesses at its centre plane (planets: to the carrier; the others: to ground)."""
 
     width: float
     outer_diameter: float
     inner_diameter: float
     density: float
-    radial: float = 0.0
-    axial: float = 0.0
-    tilting: float = 0.0
-    torsional: float = 0.0
+
+    def __post_init__(self):
+        super().__post_init__()
+        for name in ("width", "outer_diameter", "density"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise ModelError(f"GearMember.{name}={v!r}: must be a positive finite number")
+        if not 0.0 <= self.inner_diameter < self.outer_diameter:
+            raise ModelError(f"GearMember.inner_diameter={self.inner_diameter!r}: must satisfy 0 <= inner_diameter "
+                             f"< outer_diameter={self.outer_diameter!r}")
 
     @property
     def mass(self) -> float:
@@ -238,10 +244,11 @@ def build_geared_rotor(spec: GearedRotorSpec) -> GearedRotor:
     bearings = []
     for s_spec, s in zip(spec.shafts, shafts):
         for node, radial, axial, tilting, torsional in s_spec.bearings:
-            bearings.append(Bearing(s.node(int(node)), radial, axial, tilting, torsional))
+            bearings.append(Bearing(node=s.node(int(node)), radial=radial, axial=axial, tilting=tilting,
+                                    torsional=torsional))
     radial, axial, tilting, torsional = spec.connection_stiffness
-    springs = [Spring6(member, by_name[shaft].node(int(node)), radial, axial, tilting, torsional)
-               for member, (shaft, node) in spec.connections.items()]
+    springs = [Spring6(a=member, b=by_name[shaft].node(int(node)), radial=radial, axial=axial, tilting=tilting,
+                       torsional=torsional) for member, (shaft, node) in spec.connections.items()]
     ratios = {spec.input_shaft: 1.0, spec.output_shaft: block.speed_ratios[spec.output_member]}
     model = assemble(shafts, bearings=bearings, springs=springs, gearbox=block, shaft_speed_ratios=ratios,
                      connection_owner=spec.connection_owner, name=spec.name)

@@ -91,8 +91,8 @@ def _check(where: str, kind: str, table, subtables=()) -> dict:
 def _member(where: str, t: dict) -> GearMember:
     _check(where, "member", t)
     return GearMember(t["width_m"], t["outer_diameter_m"], t["inner_diameter_m"], t["density_kg_per_m3"],
-                      t.get("radial_n_per_m", 0.0), t.get("axial_n_per_m", 0.0), t.get("tilting_n_m_per_rad", 0.0),
-                      t.get("torsional_n_m_per_rad", 0.0))
+                      radial=t.get("radial_n_per_m", 0.0), axial=t.get("axial_n_per_m", 0.0),
+                      tilting=t.get("tilting_n_m_per_rad", 0.0), torsional=t.get("torsional_n_m_per_rad", 0.0))
 
 
 def _shaft(where: str, t: dict) -> ShaftSpec:
