@@ -47,6 +47,8 @@ class RotorModel:
     body_kinds : dict
         Body -> ``"shaft"`` (shaft node) or a gearbox body kind (``"sun"``, ``"ring"``, ``"carrier"``, ``"planet"``).
     connection_owner : str
+    harmonics : tuple of (n, n) complex arrays
+        Mesh-stiffness harmonics ``K_L`` per unit eps (the gearbox's, embedded; empty without fluctuation).
     name : str
     """
 
@@ -59,6 +61,7 @@ class RotorModel:
     stiffness_parts: dict
     body_kinds: dict
     connection_owner: str
+    harmonics: tuple = ()
     name: str = ""
 
     @property
@@ -88,8 +91,8 @@ class RotorModel:
 
     def system(self, speed: float = 0.0, groups=None) -> PeriodicSystem:
         """The mean system at reference speed ``speed`` (rad/s), for :func:`instab.modal.modes`."""
-        return PeriodicSystem(M=self.M, K0=self.K, G=self.G(speed, groups), labels=self.labels,
-                              name=f"{self.name} at {speed:g} rad/s" if self.name else "")
+        return PeriodicSystem(M=self.M, K0=self.K, G=self.G(speed, groups), harmonics=self.harmonics,
+                              labels=self.labels, name=f"{self.name} at {speed:g} rad/s" if self.name else "")
 
 
 class _Builder:
@@ -200,8 +203,13 @@ def assemble(shafts, disks=(), bearings=(), springs=(), gearbox: GearboxBlock | 
             if touches else {"rotor": 1.0}
         b.spring(sp.a, sp.b, sp.diagonal, owners, "Spring6")
     speed_ratios = dict(ratios)
+    harmonics = []
     if gearbox is not None:
         gi = np.array([b.pos[lab] for lab in gearbox.labels])
+        for KL in gearbox.harmonics:
+            full = np.zeros((len(labels), len(labels)), dtype=complex)
+            full[np.ix_(gi, gi)] = KL
+            harmonics.append(full)
         b.M["gearbox"][np.ix_(gi, gi)] += gearbox.M
         b.K["gearbox"][np.ix_(gi, gi)] += gearbox.K
         for body in gearbox.bodies:
@@ -211,4 +219,5 @@ def assemble(shafts, disks=(), bearings=(), springs=(), gearbox: GearboxBlock | 
             speed_ratios[body] = float(gearbox.speed_ratios.get(body, 0.0))
     M = b.M["rotor"] + b.M["gearbox"]
     K = b.K["rotor"] + b.K["gearbox"]
-    return RotorModel(tuple(labels), M, K, b.G, speed_ratios, b.M, b.K, kinds, connection_owner, name)
+    return RotorModel(tuple(labels), M, K, b.G, speed_ratios, b.M, b.K, kinds, connection_owner, tuple(harmonics),
+                      name)

@@ -2,8 +2,9 @@
 
 A gearbox is handed over as a :class:`GearboxBlock`: its DOF labels (``"<body>.<dof>"``, dof in
 :data:`~instab.rotor.timoshenko.NODE_DOFS`), its mass and stiffness matrices (meshes and gearbox bearings
-included), the kind of every body and every body's spin per unit reference speed. Nothing else about the
-gearbox model is used, so changes on the gearbox side stay behind this boundary.
+included), the kind of every body and every body's spin per unit reference speed; optionally the mesh-stiffness
+harmonics ``K_L`` per unit eps and the cyclic symmetry operator. Nothing else about the gearbox model is used,
+so changes on the gearbox side stay behind this boundary.
 
 Gyroscopic matrices are derived from the mass matrix: a body spinning at ``Omega_b`` about the axis, in
 stationary coordinates (carrier fixed), contributes ``J_z Omega_b [[0, 1], [-1, 0]]`` on its (phi, theta)
@@ -40,6 +41,10 @@ class GearboxBlock:
         Body name -> one of :data:`BODY_KINDS`.
     speed_ratios : dict
         Body name -> absolute spin about the gearbox axis per unit reference speed (the input shaft's speed).
+    harmonics : tuple of (n, n) complex arrays
+        Mesh-stiffness Fourier coefficients ``K_1 .. K_H`` per unit eps (Wang & Parker 2021 Eq. 29 convention).
+    symmetry : (n, n) array, optional
+        Cyclic symmetry operator of equally spaced planets (``R q``: planet n+1 into the place of planet n).
     name : str
     """
 
@@ -48,6 +53,8 @@ class GearboxBlock:
     K: np.ndarray
     kinds: dict
     speed_ratios: dict = field(default_factory=dict)
+    harmonics: tuple = ()
+    symmetry: np.ndarray | None = None
     name: str = "gearbox"
 
     def __post_init__(self):
@@ -61,6 +68,11 @@ class GearboxBlock:
                 raise ModelError(f"GearboxBlock.{nm} must be symmetric")
         object.__setattr__(self, "M", 0.5 * (M + M.T))
         object.__setattr__(self, "K", 0.5 * (K + K.T))
+        for L, KL in enumerate(self.harmonics, start=1):
+            if np.shape(KL) != (n, n):
+                raise ModelError(f"GearboxBlock.harmonics[{L - 1}] has shape {np.shape(KL)}, expected {(n, n)}")
+        if self.symmetry is not None and np.shape(self.symmetry) != (n, n):
+            raise ModelError(f"GearboxBlock.symmetry has shape {np.shape(self.symmetry)}, expected {(n, n)}")
         bodies = []
         for lab in self.labels:
             body, _, dof = lab.rpartition(".")

@@ -24,6 +24,8 @@ from ..errors import ModelError
 from ..gears.helical import Bearing as GearBearing
 from ..gears.helical import Body, HelicalGearSet, HelicalMesh, helical_model
 from ..gears.helical.speed import member_spins
+from ..gears.lumped.components import Teeth
+from ..gears.waveforms import RectangularWave
 from .assembly import RotorModel, assemble
 from .components import Bearing, Shaft, Spring6, SpringSet
 from .gearbox import GearboxBlock
@@ -103,7 +105,9 @@ class GearedRotorSpec:
     torsional). Gear radii are pitch radii; base radii and the base helix angle follow from the transverse
     pressure angle alpha_t: ``r_b = r cos alpha_t``, ``tan psi_b = tan psi cos alpha_t``. ``planet_angles_deg``
     (default equal spacing) moves planets (position mistuning); ``planet_mass_factors`` scales one planet's mass
-    and inertias and ``planet_mesh_factors`` its two mesh stiffnesses (mass and stiffness mistuning).
+    and inertias and ``planet_mesh_factors`` its two mesh stiffnesses (mass and stiffness mistuning). Tooth numbers
+    and the contact ratio of a rectangular mesh-stiffness wave are needed only for the mesh order and for
+    time-varying mesh stiffness (``build_geared_rotor(spec, n_harmonics=...)``).
     """
 
     name: str
@@ -130,6 +134,9 @@ class GearedRotorSpec:
     planet_mass_factors: dict = field(default_factory=dict)
     planet_mesh_factors: dict = field(default_factory=dict)
     sun_teeth: int | None = None
+    ring_teeth: int | None = None
+    planet_teeth: int | None = None
+    contact_ratio: float | None = None
     variant: str = ""
 
     def __post_init__(self):
@@ -184,8 +191,17 @@ class GearedRotor:
         return self.model.speed_ratios[self.spec.output_shaft]
 
 
-def _gear_set(spec: GearedRotorSpec) -> HelicalGearSet:
+def _gear_set(spec: GearedRotorSpec, fluctuating: bool = False) -> HelicalGearSet:
     a_t = math.radians(spec.pressure_angle_deg)
+    teeth, wave = None, None
+    if fluctuating:
+        missing = [k for k in ("sun_teeth", "ring_teeth", "contact_ratio") if getattr(spec, k) is None]
+        if missing:
+            raise ModelError(f"time-varying mesh stiffness needs {missing} in the model ({spec.name!r})")
+        if spec.planet_mesh_factors:
+            raise ModelError("planet_mesh_factors: mesh-stiffness mistuning is only defined for the mean stiffness")
+        teeth = Teeth(spec.sun_teeth, spec.ring_teeth, spec.planet_teeth)
+        wave = RectangularWave(spec.contact_ratio)
     helix_base = math.degrees(math.atan(math.tan(math.radians(spec.helix_angle_deg)) * math.cos(a_t)))
     ring, carrier = spec.ring.body(), spec.carrier.body()
     return HelicalGearSet(
@@ -193,10 +209,10 @@ def _gear_set(spec: GearedRotorSpec) -> HelicalGearSet:
         sun_radius=spec.sun_pitch_radius * math.cos(a_t), planet_radius=spec.planet_pitch_radius * math.cos(a_t),
         helix_angle_deg=helix_base, hand=spec.hand,
         sun_mesh=HelicalMesh(stiffness=spec.sun_mesh_stiffness, tilting_stiffness=0.0,
-                             pressure_angle_deg=spec.pressure_angle_deg),
+                             pressure_angle_deg=spec.pressure_angle_deg, waveform=wave),
         ring_mesh=HelicalMesh(stiffness=spec.ring_mesh_stiffness, tilting_stiffness=0.0,
-                              pressure_angle_deg=spec.pressure_angle_deg),
-        angles_deg=spec.planet_angles_deg, name=f"{spec.name} gearbox")
+                              pressure_angle_deg=spec.pressure_angle_deg, waveform=wave),
+        angles_deg=spec.planet_angles_deg, teeth=teeth, name=f"{spec.name} gearbox")
 
 
 def _spin_ratios(spec: GearedRotorSpec, gear: HelicalGearSet) -> dict:
@@ -208,10 +224,16 @@ def _spin_ratios(spec: GearedRotorSpec, gear: HelicalGearSet) -> dict:
     return {k: v / per_ring["sun"] for k, v in per_ring.items()}
 
 
-def gearbox_block(spec: GearedRotorSpec, gear: HelicalGearSet) -> GearboxBlock:
-    """The helical gearbox of ``gear`` at rest, with the spec's single-planet mistuning, as a GearboxBlock."""
-    hm = helical_model(gear)
-    M, _, K, _ = hm.matrices(0.0, 0.0)
+def gearbox_block(spec: GearedRotorSpec, gear: HelicalGearSet, n_harmonics: int = 0) -> GearboxBlock:
+    """The helical gearbox of ``gear`` at rest, with the spec's single-planet mistuning and ``n_harmonics``
+    mesh-stiffness harmonics, as a GearboxBlock.
+
+    The mesh phases follow the sense of rotation of the carrier relative to the ring for a positive input speed
+    (Wang & Parker 2021 Eqs. 25-26)."""
+    spins = _spin_ratios(spec, gear)
+    rotation = 1 if spins["carrier"] - spins["ring"] > 0 else -1
+    hm = helical_model(gear, n_harmonics=n_harmonics, rotation=rotation)
+    M, _, K, H = hm.matrices(0.0, 0.0)
     M, K = M.copy(), K.copy()
     labels = hm.labels
     idx = {lab: i for i, lab in enumerate(labels)}
@@ -225,20 +247,22 @@ def gearbox_block(spec: GearedRotorSpec, gear: HelicalGearSet) -> GearboxBlock:
             n = int(i) - 1
             K += (f - 1.0) * (spec.sun_mesh_stiffness * np.outer(B_s[n], B_s[n])
                               + spec.ring_mesh_stiffness * np.outer(B_r[n], B_r[n]))
-    spins = _spin_ratios(spec, gear)
     kinds = {}
     ratios = {}
     for body in dict.fromkeys(lab.rpartition(".")[0] for lab in labels):
         kind = "planet" if body.startswith("planet") else body
         kinds[body] = kind
         ratios[body] = spins[kind]
-    return GearboxBlock(labels, M, K, kinds, ratios, name=gear.name)
+    R = hm.symmetry_operator() if gear.equally_spaced else None
+    return GearboxBlock(labels, M, K, kinds, ratios, harmonics=tuple(H[:n_harmonics]), symmetry=R, name=gear.name)
 
 
-def build_geared_rotor(spec: GearedRotorSpec) -> GearedRotor:
-    """Assemble shafts, shaft bearings, connection springs and the gearbox of ``spec``."""
-    gear = _gear_set(spec)
-    block = gearbox_block(spec, gear)
+def build_geared_rotor(spec: GearedRotorSpec, n_harmonics: int = 0) -> GearedRotor:
+    """Assemble shafts, shaft bearings, connection springs and the gearbox of ``spec``; with ``n_harmonics > 0``
+    the gearbox's time-varying mesh stiffness enters as harmonics ``K_L`` per unit eps, at mesh frequency
+    ``w_m = mesh_order * Omega_input``."""
+    gear = _gear_set(spec, fluctuating=n_harmonics > 0)
+    block = gearbox_block(spec, gear, n_harmonics)
     shafts = [s.shaft() for s in spec.shafts]
     by_name = {s.name: s for s in shafts}
     bearings = []

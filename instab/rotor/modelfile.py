@@ -11,8 +11,9 @@ Schema (every key is checked; unknown keys, wrong types and missing required key
     [connection]  <member> = ["<shaft>", node] for the sun and the output member, radial_n_per_m,
                   axial_n_per_m, tilting_n_m_per_rad, torsional_n_m_per_rad
     [gearbox]     planets, helix_angle_deg, pressure_angle_deg, hand, sun_mesh_stiffness_n_per_m,
-                  ring_mesh_stiffness_n_per_m, sun_pitch_radius_m, planet_pitch_radius_m, sun_teeth (optional),
-                  planet_angles_deg (optional)
+                  ring_mesh_stiffness_n_per_m, sun_pitch_radius_m, planet_pitch_radius_m; optional: sun_teeth,
+                  ring_teeth, planet_teeth, contact_ratio (mesh order and time-varying mesh stiffness),
+                  planet_angles_deg
     [gearbox.sun] / [gearbox.ring] / [gearbox.carrier] / [gearbox.planet]
                   width_m, outer_diameter_m, inner_diameter_m, density_kg_per_m3, radial_n_per_m,
                   axial_n_per_m, tilting_n_m_per_rad, torsional_n_m_per_rad
@@ -56,7 +57,7 @@ _TABLES = {
     "gearbox": ({"planets": _INT, "helix_angle_deg": _NUM, "pressure_angle_deg": _NUM, "hand": _INT,
                  "sun_mesh_stiffness_n_per_m": _NUM, "ring_mesh_stiffness_n_per_m": _NUM,
                  "sun_pitch_radius_m": _NUM, "planet_pitch_radius_m": _NUM, "sun_teeth": _INT,
-                 "planet_angles_deg": _LIST},
+                 "ring_teeth": _INT, "planet_teeth": _INT, "contact_ratio": _NUM, "planet_angles_deg": _LIST},
                 ("planets", "helix_angle_deg", "pressure_angle_deg", "sun_mesh_stiffness_n_per_m",
                  "ring_mesh_stiffness_n_per_m", "sun_pitch_radius_m", "planet_pitch_radius_m")),
     "member": (_MEMBER, ("width_m", "outer_diameter_m", "inner_diameter_m", "density_kg_per_m3")),
@@ -146,7 +147,8 @@ def spec_from_dict(data: dict, where: str = "model") -> GearedRotorSpec:
         input_shaft=shafts_t["input"], output_shaft=shafts_t["output"],
         connection_owner=model.get("connection_owner", "split"), hand=gb.get("hand", 1),
         planet_angles_deg=None if angles is None else tuple(float(a) for a in angles),
-        sun_teeth=gb.get("sun_teeth"), **members)
+        sun_teeth=gb.get("sun_teeth"), ring_teeth=gb.get("ring_teeth"), planet_teeth=gb.get("planet_teeth"),
+        contact_ratio=gb.get("contact_ratio"), **members)
 
 
 def load_spec(path_or_name) -> GearedRotorSpec:

@@ -132,6 +132,7 @@ def _study(name):
     return mod
 
 
+@pytest.mark.slow  # a minute of eigen-solves; the same code paths run in test_geared_rotor.py
 def test_modes_study_quick_writes_the_tables(tmp_path):
     assert _study("geared_rotor_modes").main(["--out", str(tmp_path), "--quick"]) == 0
     with open(tmp_path / "modes.csv") as f:
@@ -147,6 +148,7 @@ def test_modes_study_quick_writes_the_tables(tmp_path):
     assert len(sens) == 2 * 3 * 30
 
 
+@pytest.mark.slow  # 27 eigen-solves; campbell() itself runs in the tests above
 def test_campbell_study_quick_writes_three_cases(tmp_path):
     assert _study("geared_rotor_campbell").main(["--out", str(tmp_path), "--quick"]) == 0
     for case in "ABC":
