@@ -66,3 +66,20 @@ def test_time_varying_mesh_needs_teeth_that_assemble():
         build_geared_rotor(variant_spec("helical", 3), n_harmonics=1)  # (46 + 126) / 3 is not an integer
     with pytest.raises(ModelError, match="harmonics"):
         mesh_tongues(build_geared_rotor(variant_spec("spur", 4)))
+
+
+@pytest.mark.slow  # a Floquet chart on the 17-DOF reduction
+def test_floquet_study_quick_writes_chart_and_tongues(tmp_path):
+    import csv
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "studies" / "geared_rotor_floquet.py"
+    spec = importlib.util.spec_from_file_location("geared_rotor_floquet", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert mod.main(["--out", str(tmp_path), "--quick"]) == 0
+    assert (tmp_path / "floquet_chart.png").stat().st_size > 0
+    with open(tmp_path / "tongues.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert rows and all((r["suppressed"] == "True") != (r["rule_exists"] == "True") for r in rows)

@@ -1,0 +1,85 @@
+"""Beyond seed 004: Floquet stability chart of the helical geared rotor (N = 4) under the gearbox's time-varying
+mesh stiffness, which shaft modes the mesh excites, and the phase-index rule across the whole line.
+
+    python studies/geared_rotor_floquet.py --out DIR [--quick]
+
+Model: instab/data/rotor/seed004_helical.toml with its assumed tooth numbers (Z_s = 46, Z_r = 126) and a
+rectangular mesh-stiffness wave of contact ratio 1.6, two harmonics. The chart is computed on the modal reduction
+to the lowest 16 elastic modes (:mod:`instab.reduction`) over mesh frequency 100-700 Hz (input speed
+= 60 f_m / 46 rpm) and eps 0-0.3. Writes ``DIR/floquet_chart.png``, ``DIR/chart.csv`` and ``DIR/tongues.csv``
+(harmonic,l,k,type_l,type_k,d_l,d_k,mesh_hz,input_rpm,half_width_hz_per_eps,suppressed,rule_exists; modes
+1-based). ``--quick``: a 40 x 5 grid instead of 150 x 10.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")  # many small eigenproblems: threads only compete (see instab.cli.main)
+
+import argparse
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from instab.chart import stability_chart
+from instab.reduction import reduce_to_modes
+from instab.rotor.geared import build_geared_rotor
+from instab.rotor.parametric import mesh_tongues
+from instab.rotor.seed004 import variant_spec
+
+N_MODES = 16
+F_MESH_HZ = (100.0, 700.0)
+
+
+def main(argv=None) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from instab.plot import plot_chart
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--quick", action="store_true", help="40 x 5 grid")
+    args = ap.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    rotor = build_geared_rotor(variant_spec("helical", 4), n_harmonics=2)
+    table = mesh_tongues(rotor, N_MODES)
+    with (args.out / "tongues.csv").open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["harmonic", "l", "k", "type_l", "type_k", "d_l", "d_k", "mesh_hz", "input_rpm",
+                    "half_width_hz_per_eps", "suppressed", "rule_exists"])
+        for t in table:
+            w.writerow([t.harmonic, t.l + 1, t.k + 1, t.type_l, t.type_k, t.d_l, t.d_k, f"{t.mesh_hz:.4f}",
+                        f"{t.input_rpm:.3f}", f"{t.half_width_hz_per_eps:.6g}", t.suppressed, t.rule_exists])
+    disagree = sum(t.suppressed == t.rule_exists for t in table)
+    print(f"{rotor.spec.name}: {len(table)} sum-type tongues among the lowest {N_MODES} modes; closed form and "
+          f"phase-index rule disagree on {disagree}")
+    print("tongues that exist, in the chart window (mesh frequency, input speed, width per unit eps):")
+    for t in table:
+        if not t.suppressed and F_MESH_HZ[0] <= t.mesh_hz <= F_MESH_HZ[1]:
+            print(f"  L={t.harmonic} modes {t.l + 1:>2}+{t.k + 1:<2} {t.type_l}/{t.type_k} d=({t.d_l},{t.d_k}) "
+                  f"{t.mesh_hz:8.2f} Hz  {t.input_rpm:7.1f} rpm  +-{t.half_width_hz_per_eps:8.3f} Hz/eps")
+
+    red = reduce_to_modes(rotor.model.system(), n_modes=N_MODES)
+    nw, ne = (40, 5) if args.quick else (150, 10)
+    wm = 2 * np.pi * np.linspace(*F_MESH_HZ, nw)
+    eps = np.linspace(0.0, 0.3, ne + 1)[1:]
+    chart = stability_chart(red.system, wm, eps, progress=False)
+    chart.to_csv(args.out / "chart.csv")
+    fig, ax = plt.subplots(figsize=(9, 5), layout="constrained")
+    plot_chart(chart, ax=ax, omega_scale=1 / (2 * np.pi), omega_unit="Hz")
+    ax.set_title(f"{rotor.spec.name}: mesh-stiffness instability ({N_MODES}-mode reduction)")
+    fig.savefig(args.out / "floquet_chart.png", dpi=120)
+    plt.close(fig)
+    print(f"chart {ne} x {nw}: {int(np.count_nonzero(chart.growth_rate > chart.tolerance))} unstable points; "
+          f"wrote {args.out / 'floquet_chart.png'}, chart.csv, tongues.csv")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
