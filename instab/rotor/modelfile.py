@@ -24,12 +24,14 @@ which values are the seed's and which are assumed.
 
 from __future__ import annotations
 
-import math
 import tomllib
+from dataclasses import replace
 from pathlib import Path
 
 from ..errors import ModelError
-from .geared import GearedRotorSpec, GearMember, ShaftSpec
+from ..io.modelschema import Key, check_table
+from .assembly import CONNECTION_OWNERS
+from .geared import ARRANGEMENTS, GearedRotorSpec, GearMember, ShaftSpec
 
 __all__ = ["BUILTIN", "DATA_DIR", "load_spec", "spec_from_dict"]
 
@@ -37,70 +39,90 @@ DATA_DIR = Path(__file__).resolve().parent.parent / "data" / "rotor"
 #: Built-in model files (name -> file in instab/data/rotor).
 BUILTIN = {"seed004_helical": "seed004_helical.toml", "seed004_spur": "seed004_spur.toml"}
 
-_NUM, _INT, _STR, _LIST = "number", "integer", "string", "list"
-_SHAFT_BEARING = {"bearing_radial_n_per_m": _NUM, "bearing_axial_n_per_m": _NUM,
-                  "bearing_tilting_n_m_per_rad": _NUM, "bearing_torsional_n_m_per_rad": _NUM}
-_SPRING = {"radial_n_per_m": _NUM, "axial_n_per_m": _NUM, "tilting_n_m_per_rad": _NUM,
-           "torsional_n_m_per_rad": _NUM}
-_MEMBER = {"width_m": _NUM, "outer_diameter_m": _NUM, "inner_diameter_m": _NUM, "density_kg_per_m3": _NUM,
-           **_SPRING}
-_TABLES = {
-    "model": ({"type": _STR, "name": _STR, "arrangement": _STR, "connection_owner": _STR, "description": _STR},
-              ("type", "arrangement")),
-    "shafts": ({"input": _STR, "output": _STR}, ("input", "output")),
-    "shaft": ({"name": _STR, "length_m": _NUM, "outer_diameter_m": _NUM, "inner_diameter_m": _NUM,
-               "elements": _INT, "density_kg_per_m3": _NUM, "youngs_modulus_pa": _NUM, "shear_modulus_pa": _NUM,
-               "bearing_nodes": _LIST, **_SHAFT_BEARING},
-              ("name", "length_m", "outer_diameter_m", "elements", "density_kg_per_m3", "youngs_modulus_pa",
-               "shear_modulus_pa")),
-    "connection": ({"sun": _LIST, "ring": _LIST, "carrier": _LIST, **_SPRING}, tuple(_SPRING)),
-    "gearbox": ({"planets": _INT, "helix_angle_deg": _NUM, "pressure_angle_deg": _NUM, "hand": _INT,
-                 "sun_mesh_stiffness_n_per_m": _NUM, "ring_mesh_stiffness_n_per_m": _NUM,
-                 "sun_pitch_radius_m": _NUM, "planet_pitch_radius_m": _NUM, "sun_teeth": _INT,
-                 "ring_teeth": _INT, "planet_teeth": _INT, "contact_ratio": _NUM, "planet_angles_deg": _LIST},
-                ("planets", "helix_angle_deg", "pressure_angle_deg", "sun_mesh_stiffness_n_per_m",
-                 "ring_mesh_stiffness_n_per_m", "sun_pitch_radius_m", "planet_pitch_radius_m")),
-    "member": (_MEMBER, ("width_m", "outer_diameter_m", "inner_diameter_m", "density_kg_per_m3")),
+_POS = dict(low=0.0, low_open=True)
+_NONNEG = dict(low=0.0)
+
+
+def _k(kind, unit="", required=False, **rule):
+    return Key(kind, unit, required=required, **rule)
+
+
+_SHAFT_BEARING = {"bearing_radial_n_per_m": _k("number", "N/m", **_NONNEG),
+                  "bearing_axial_n_per_m": _k("number", "N/m", **_NONNEG),
+                  "bearing_tilting_n_m_per_rad": _k("number", "N m/rad", **_NONNEG),
+                  "bearing_torsional_n_m_per_rad": _k("number", "N m/rad", **_NONNEG)}
+_SPRING = {"radial_n_per_m": _k("number", "N/m", **_NONNEG), "axial_n_per_m": _k("number", "N/m", **_NONNEG),
+           "tilting_n_m_per_rad": _k("number", "N m/rad", **_NONNEG),
+           "torsional_n_m_per_rad": _k("number", "N m/rad", **_NONNEG)}
+_SCHEMA = {
+    "model": {"type": _k("string", required=True, choices=("geared-rotor",)), "name": _k("string"),
+              "arrangement": _k("string", required=True, choices=ARRANGEMENTS),
+              "connection_owner": _k("string", choices=CONNECTION_OWNERS), "description": _k("string")},
+    "shafts": {"input": _k("string", required=True), "output": _k("string", required=True)},
+    "shaft": {"name": _k("string", required=True), "length_m": _k("number", "m", True, **_POS),
+              "outer_diameter_m": _k("number", "m", True, **_POS), "inner_diameter_m": _k("number", "m", **_NONNEG),
+              "elements": _k("integer", "1", True, low=1), "density_kg_per_m3": _k("number", "kg/m^3", True, **_POS),
+              "youngs_modulus_pa": _k("number", "Pa", True, **_POS), "shear_modulus_pa": _k("number", "Pa", True, **_POS),
+              "bearing_nodes": _k("list", items="integer", low=0), **_SHAFT_BEARING},
+    "connection": {"sun": _k("list"), "ring": _k("list"), "carrier": _k("list"),
+                   **{k: replace(v, required=True) for k, v in _SPRING.items()}},
+    "gearbox": {"planets": _k("integer", "1", True, low=1), "helix_angle_deg": _k("number", "deg", True, low=0.0,
+                                                                                  high=90.0, high_open=True),
+                "pressure_angle_deg": _k("number", "deg", True, low=0.0, high=90.0, low_open=True, high_open=True),
+                "hand": _k("integer", "1", low=-1, high=1), "table": _k("table"),
+                "sun_mesh_stiffness_n_per_m": _k("number", "N/m", True, **_NONNEG),
+                "ring_mesh_stiffness_n_per_m": _k("number", "N/m", True, **_NONNEG),
+                "sun_pitch_radius_m": _k("number", "m", True, **_POS),
+                "planet_pitch_radius_m": _k("number", "m", True, **_POS),
+                "sun_teeth": _k("integer", "1", low=1), "ring_teeth": _k("integer", "1", low=1),
+                "planet_teeth": _k("integer", "1", low=1), "contact_ratio": _k("number", "1", low=1.0),
+                "planet_angles_deg": _k("list", "deg", items="number")},
+    "member": {"width_m": _k("number", "m", True, **_POS), "outer_diameter_m": _k("number", "m", True, **_POS),
+               "inner_diameter_m": _k("number", "m", True, **_NONNEG),
+               "density_kg_per_m3": _k("number", "kg/m^3", True, **_POS), **_SPRING},
 }
 _MEMBERS = ("sun", "ring", "carrier", "planet")
 
 
-def _check(where: str, kind: str, table, subtables=()) -> dict:
-    if not isinstance(table, dict):
-        raise ModelError(f"{where}: expected a table, got {type(table).__name__}")
-    spec, required = _TABLES[kind]
-    for key, val in table.items():
-        if key in subtables:
-            continue
-        if key not in spec:
-            raise ModelError(f"{where}: unknown key {key!r}; allowed keys: {', '.join(sorted(spec))} "
-                             "(SI units; the unit is part of the key name)")
-        t = spec[key]
-        ok = {_NUM: isinstance(val, (int, float)) and not isinstance(val, bool),
-              _INT: isinstance(val, int) and not isinstance(val, bool),
-              _STR: isinstance(val, str), _LIST: isinstance(val, list)}[t]
-        if not ok:
-            raise ModelError(f"{where}.{key}: expected a {t}, got {val!r}")
-        if t == _NUM and not math.isfinite(val):
-            raise ModelError(f"{where}.{key}: must be finite, got {val!r}")
-    missing = [k for k in required if k not in table]
-    if missing:
-        raise ModelError(f"{where}: required key(s) {missing} missing")
-    return table
+def _check(source: str, where: str, kind: str, table, subtables=()) -> dict:
+    schema = dict(_SCHEMA[kind])
+    schema.pop("table", None)
+    schema.update({name: Key("table", required=True) for name in subtables})
+    return check_table(source, where, table, schema)
 
 
-def _member(where: str, t: dict) -> GearMember:
-    _check(where, "member", t)
+def _built(source: str, where: str, build, *args, **kw):
+    """Build a component; its range errors get the file and table prepended (the key is in its message)."""
+    try:
+        return build(*args, **kw)
+    except ModelError as exc:
+        raise ModelError(f"model file {source} [{where}]: {exc}") from None
+
+
+def _member(source: str, where: str, t: dict) -> GearMember:
+    _check(source, where, "member", t)
+    if t["inner_diameter_m"] >= t["outer_diameter_m"]:
+        raise ModelError(f"model file {source} [{where}] inner_diameter_m = {t['inner_diameter_m']!r}: must be below "
+                         f"outer_diameter_m = {t['outer_diameter_m']!r}")
     return GearMember(t["width_m"], t["outer_diameter_m"], t["inner_diameter_m"], t["density_kg_per_m3"],
                       radial=t.get("radial_n_per_m", 0.0), axial=t.get("axial_n_per_m", 0.0),
                       tilting=t.get("tilting_n_m_per_rad", 0.0), torsional=t.get("torsional_n_m_per_rad", 0.0))
 
 
-def _shaft(where: str, t: dict) -> ShaftSpec:
-    _check(where, "shaft", t)
+def _shaft(source: str, where: str, t: dict) -> ShaftSpec:
+    _check(source, where, "shaft", t)
+    if t.get("inner_diameter_m", 0.0) >= t["outer_diameter_m"]:
+        raise ModelError(f"model file {source} [{where}] inner_diameter_m = {t['inner_diameter_m']!r}: must be below "
+                         f"outer_diameter_m = {t['outer_diameter_m']!r}")
+    if t["youngs_modulus_pa"] / (2.0 * t["shear_modulus_pa"]) - 1.0 >= 0.5 or \
+            t["youngs_modulus_pa"] / (2.0 * t["shear_modulus_pa"]) - 1.0 <= -1.0:
+        raise ModelError(f"model file {source} [{where}] youngs_modulus_pa = {t['youngs_modulus_pa']!r}, "
+                         f"shear_modulus_pa = {t['shear_modulus_pa']!r}: Poisson's ratio E/(2G) - 1 must lie in (-1, 0.5)")
     nodes = t.get("bearing_nodes", [])
-    if not all(isinstance(k, int) and not isinstance(k, bool) for k in nodes):
-        raise ModelError(f"{where}.bearing_nodes: expected a list of node indices, got {nodes!r}")
+    bad = [k for k in nodes if k > t["elements"]]
+    if bad:
+        raise ModelError(f"model file {source} [{where}] bearing_nodes = {nodes!r}: node indices run 0..elements = "
+                         f"{t['elements']}")
     values = tuple(t.get(k, 0.0) for k in _SHAFT_BEARING)
     return ShaftSpec(t["name"], t["length_m"], t["outer_diameter_m"], t.get("inner_diameter_m", 0.0),
                      t["elements"], t["density_kg_per_m3"], t["youngs_modulus_pa"], t["shear_modulus_pa"],
@@ -108,47 +130,56 @@ def _shaft(where: str, t: dict) -> ShaftSpec:
 
 
 def spec_from_dict(data: dict, where: str = "model") -> GearedRotorSpec:
-    """Build a :class:`GearedRotorSpec` from the parsed TOML of a geared-rotor model file."""
+    """Build a :class:`GearedRotorSpec` from the parsed TOML of a geared-rotor model file (``where``: its name,
+    for the messages)."""
+    src = where
+    tops = ("model", "shafts", "shaft", "connection", "gearbox")
     for top in data:
-        if top not in ("model", "shafts", "shaft", "connection", "gearbox"):
-            raise ModelError(f"{where}: unknown table [{top}]; allowed: model, shafts, shaft, connection, gearbox")
-    for top in ("model", "shafts", "shaft", "connection", "gearbox"):
+        if top not in tops:
+            raise ModelError(f"model file {src}: unknown table [{top}]; allowed: {', '.join(tops)}")
+    for top in tops:
         if top not in data:
-            raise ModelError(f"{where}: table [{top}] is missing")
-    model = _check(f"{where}[model]", "model", data["model"])
-    if model["type"] != "geared-rotor":
-        raise ModelError(f"{where}[model].type={model['type']!r}: this reader takes 'geared-rotor' files")
-    shafts_t = _check(f"{where}[shafts]", "shafts", data["shafts"])
-    if not isinstance(data["shaft"], list):
-        raise ModelError(f"{where}: [[shaft]] must be an array of tables")
-    shafts = tuple(_shaft(f"{where}[[shaft]][{i}]", t) for i, t in enumerate(data["shaft"]))
-    conn = _check(f"{where}[connection]", "connection", data["connection"])
+            raise ModelError(f"model file {src}: table [{top}] is missing")
+    model = _check(src, "model", "model", data["model"])
+    shafts_t = _check(src, "shafts", "shafts", data["shafts"])
+    if not isinstance(data["shaft"], list) or not data["shaft"]:
+        raise ModelError(f"model file {src}: [[shaft]] must be a non-empty array of tables")
+    shafts = tuple(_shaft(src, f"shaft.{i}", t) for i, t in enumerate(data["shaft"]))
+    names = [s.name for s in shafts]
+    for key in ("input", "output"):
+        if shafts_t[key] not in names:
+            raise ModelError(f"model file {src} [shafts] {key} = {shafts_t[key]!r}: not a [[shaft]] name {names}")
+    conn = _check(src, "connection", "connection", data["connection"])
     connections = {}
+    n_el = {s.name: s.n_elements for s in shafts}
     for member in ("sun", "ring", "carrier"):
         if member in conn:
             v = conn[member]
-            if len(v) != 2 or not isinstance(v[0], str) or not isinstance(v[1], int):
-                raise ModelError(f"{where}[connection].{member}={v!r}: expected [\"<shaft name>\", node index]")
+            if len(v) != 2 or not isinstance(v[0], str) or not isinstance(v[1], int) or isinstance(v[1], bool) \
+                    or v[0] not in n_el or not 0 <= v[1] <= n_el[v[0]]:
+                raise ModelError(f"model file {src} [connection] {member} = {v!r}: expected [\"<shaft name>\", node "
+                                 f"index] with a shaft of {names} and a node 0..its elements")
             connections[member] = (v[0], v[1])
-    gb = _check(f"{where}[gearbox]", "gearbox", data["gearbox"], subtables=_MEMBERS)
-    members = {}
-    for m in _MEMBERS:
-        if m not in gb:
-            raise ModelError(f"{where}: table [gearbox.{m}] is missing")
-        members[m] = _member(f"{where}[gearbox.{m}]", gb[m])
+    gb = _check(src, "gearbox", "gearbox", data["gearbox"], subtables=_MEMBERS)
+    if gb.get("hand", 1) == 0:
+        raise ModelError(f"model file {src} [gearbox] hand = 0: must be +1 or -1")
+    members = {m: _member(src, f"gearbox.{m}", gb[m]) for m in _MEMBERS}
     angles = gb.get("planet_angles_deg")
-    return GearedRotorSpec(
-        name=model.get("name", where), arrangement=model["arrangement"], n_planets=gb["planets"],
-        helix_angle_deg=gb["helix_angle_deg"], pressure_angle_deg=gb["pressure_angle_deg"],
-        sun_mesh_stiffness=gb["sun_mesh_stiffness_n_per_m"], ring_mesh_stiffness=gb["ring_mesh_stiffness_n_per_m"],
-        sun_pitch_radius=gb["sun_pitch_radius_m"], planet_pitch_radius=gb["planet_pitch_radius_m"],
-        shafts=shafts, connections=connections,
-        connection_stiffness=tuple(conn[k] for k in _SPRING),
-        input_shaft=shafts_t["input"], output_shaft=shafts_t["output"],
-        connection_owner=model.get("connection_owner", "split"), hand=gb.get("hand", 1),
-        planet_angles_deg=None if angles is None else tuple(float(a) for a in angles),
-        sun_teeth=gb.get("sun_teeth"), ring_teeth=gb.get("ring_teeth"), planet_teeth=gb.get("planet_teeth"),
-        contact_ratio=gb.get("contact_ratio"), **members)
+    if angles is not None and len(angles) != gb["planets"]:
+        raise ModelError(f"model file {src} [gearbox] planet_angles_deg = {angles!r}: one angle per planet "
+                         f"(planets = {gb['planets']})")
+    return _built(src, "connection", GearedRotorSpec,
+                  name=model.get("name", where), arrangement=model["arrangement"], n_planets=gb["planets"],
+                  helix_angle_deg=gb["helix_angle_deg"], pressure_angle_deg=gb["pressure_angle_deg"],
+                  sun_mesh_stiffness=gb["sun_mesh_stiffness_n_per_m"],
+                  ring_mesh_stiffness=gb["ring_mesh_stiffness_n_per_m"],
+                  sun_pitch_radius=gb["sun_pitch_radius_m"], planet_pitch_radius=gb["planet_pitch_radius_m"],
+                  shafts=shafts, connections=connections, connection_stiffness=tuple(conn[k] for k in _SPRING),
+                  input_shaft=shafts_t["input"], output_shaft=shafts_t["output"],
+                  connection_owner=model.get("connection_owner", "split"), hand=gb.get("hand", 1),
+                  planet_angles_deg=None if angles is None else tuple(float(a) for a in angles),
+                  sun_teeth=gb.get("sun_teeth"), ring_teeth=gb.get("ring_teeth"), planet_teeth=gb.get("planet_teeth"),
+                  contact_ratio=gb.get("contact_ratio"), **members)
 
 
 def load_spec(path_or_name) -> GearedRotorSpec:

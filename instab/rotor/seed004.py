@@ -2,8 +2,8 @@
 
 Variants ``"helical"`` and ``"spur"`` are the shipped model files ``instab/data/rotor/seed004_*.toml`` (assumed
 topology, see their comments) with the planet count set per run. The printed numbers are in
-``instab/data/rotor/seed004_table2.toml`` (Table 2 for helical N = 3, 4, 5; Table 3's baseline column for spur
-N = 4). Modes are compared index by index, as the seed lists them (ascending frequency).
+``instab/data/rotor/reference/seed004_table2.toml`` (Table 2 for helical N = 3, 4, 5; Table 3's baseline column
+for spur N = 4). Modes are compared index by index, as the seed lists them (ascending frequency).
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ def variant_spec(variant: str, n_planets: int = 4) -> GearedRotorSpec:
 
 def paper_modes(variant: str, n_planets: int):
     """``(frequency_hz, types, gearbox_energy_pct)`` as printed (energy NaN where not printed), or None."""
-    data = tomllib.loads((DATA_DIR / "seed004_table2.toml").read_text())
+    data = tomllib.loads((DATA_DIR / "reference" / "seed004_table2.toml").read_text())
     t = data.get(f"{variant}_{n_planets}")
     if t is None:
         return None
