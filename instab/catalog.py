@@ -60,6 +60,9 @@ class ChartSpec:
     method : monodromy method or None
         The monodromy method suited to this system (e.g. the cyclic-symmetry engine of the elastic-ring
         cases); None means the core default.
+    nominal_eps : float or None
+        The model's nominal fluctuation eps_0 (its harmonics are per unit eps; docs/conventions.md), written
+        into every output file's header; None when the model has none.
     """
 
     name: str
@@ -74,6 +77,7 @@ class ChartSpec:
     overlay: object = None
     grid: tuple | None = None
     method: object = None
+    nominal_eps: float | None = None
 
 
 def _gyro3() -> ChartSpec:

@@ -17,7 +17,6 @@ solution is ``a_l phi_l e^{j w_l t} + conj(a_k phi_k) e^{-j w_k t}`` with ``|a_l
 
 from __future__ import annotations
 
-import csv
 import warnings
 from dataclasses import dataclass, field
 
@@ -26,6 +25,7 @@ import numpy as np
 from .errors import AccuracyWarning
 from .floquet import monodromy
 from .floquet.methods import StateScaling
+from .io.csvfile import EPS_CONVENTION, column, read_csv, write_csv
 from .modal import Modes
 from .modal import modes as compute_modes
 from .perturbation import TongueTable
@@ -265,8 +265,12 @@ class StabilityChart:
             out[lab] = min(out.get(lab, np.inf), w)
         return sorted(out, key=out.get)
 
-    def to_xarray(self):
-        """The chart as an ``xarray.Dataset`` (dims ``eps``, ``omega_m``); needs xarray (``io`` extra)."""
+    def to_xarray(self, attrs: dict | None = None):
+        """The chart as an ``xarray.Dataset`` (dims ``eps``, ``omega_m``); needs xarray (``io`` extra).
+
+        ``attrs`` adds global attributes (the CSV header entries of :meth:`to_csv`: frequency scale, nominal
+        eps ...); variables carry CF-style ``units``.
+        """
         try:
             import xarray as xr
         except ImportError as exc:  # pragma: no cover - depends on the installation
@@ -275,7 +279,7 @@ class StabilityChart:
         dims = ("eps", "omega_m")
         data = {
             "growth_rate": (dims, self.growth_rate, {"units": "1/s", "long_name": "largest Floquet growth rate"}),
-            "spectral_radius": (dims, self.spectral_radius, {"long_name": "largest multiplier modulus"}),
+            "spectral_radius": (dims, self.spectral_radius, {"units": "1", "long_name": "largest multiplier modulus"}),
             "unstable": (dims, self.unstable.astype(np.int8), {"long_name": "spectral_radius > 1 + tolerance"}),
             "tolerance": (dims, self.tolerance),
             "tongue_index": (dims, self.tongue_index, {"long_name": "index into the tongue table, -1: none"}),
@@ -283,14 +287,16 @@ class StabilityChart:
             "liouville_defect": (dims, self.liouville_defect),
             "symplectic_defect": (dims, self.symplectic_defect),
         }
-        attrs = {"system": self.system_name, "method": self.method,
-                 "max_liouville_defect": self.max_liouville_defect,
-                 "max_symplectic_defect": self.max_symplectic_defect,
-                 **{f"cost_{k}": v for k, v in self.cost.items()}}
-        return xr.Dataset(data, coords={"eps": ("eps", self.eps), "omega_m": ("omega_m", self.omega_m,
-                                                                            {"units": "rad/s"})}, attrs=attrs)
+        head = {"system": self.system_name, "method": self.method,
+                "max_liouville_defect": self.max_liouville_defect,
+                "max_symplectic_defect": self.max_symplectic_defect, "eps_convention": EPS_CONVENTION,
+                "frequency_scale_rad_s": 1.0, "frequency_unit": "rad/s",
+                **{f"cost_{k}": v for k, v in self.cost.items()}}
+        head.update({k: ("none" if v is None else v) for k, v in (attrs or {}).items()})
+        return xr.Dataset(data, coords={"eps": ("eps", self.eps, {"units": "1"}),
+                                        "omega_m": ("omega_m", self.omega_m, {"units": "rad/s"})}, attrs=head)
 
-    def to_netcdf(self, path) -> None:
+    def to_netcdf(self, path, attrs: dict | None = None) -> None:
         """Write the :meth:`to_xarray` dataset to NetCDF (needs xarray, the ``io`` extra).
 
         NetCDF-4 through h5netcdf when h5netcdf and its HDF5 backend (h5py) import; otherwise NetCDF-3
@@ -299,28 +305,32 @@ class StabilityChart:
         import importlib.util
 
         engine = "h5netcdf" if all(importlib.util.find_spec(m) for m in ("h5netcdf", "h5py")) else "scipy"
-        self.to_xarray().to_netcdf(path, engine=engine)
+        self.to_xarray(attrs).to_netcdf(path, engine=engine)
 
-    def to_csv(self, path) -> None:
-        """Long format, one row per point: eps, omega_m, growth_rate, spectral_radius, unstable, label."""
+    def to_csv(self, path, meta: dict | None = None) -> None:
+        """Long format, one row per point: eps, omega_m, growth_rate, spectral_radius, unstable, label.
+
+        Self-describing (:mod:`instab.io.csvfile`): units in the column names and a header block with the
+        model, the method and its accuracy, the eps convention and the frequency scale; ``meta`` adds or
+        overrides entries (e.g. a model's ``frequency_scale_rad_s`` and ``nominal_eps``).
+        """
         E, W = np.meshgrid(self.eps, self.omega_m, indexing="ij")
-        with open(path, "w", newline="", encoding="utf-8") as f:
-            w = csv.writer(f)
-            w.writerow(["eps", "omega_m", "growth_rate", "spectral_radius", "unstable", "label"])
-            for row in zip(E.ravel(), W.ravel(), self.growth_rate.ravel(), self.spectral_radius.ravel(),
-                           self.unstable.ravel(), self.label.ravel()):
-                w.writerow([repr(float(row[0])), repr(float(row[1])), repr(float(row[2])), repr(float(row[3])),
-                            int(row[4]), row[5]])
+        cols = {column("eps", "1"): E, column("omega_m", "rad/s"): W, column("growth_rate", "1/s"): self.growth_rate,
+                column("spectral_radius", "1"): self.spectral_radius, "unstable": self.unstable, "label": self.label}
+        head = {"model": self.system_name, "method": self.method,
+                "accuracy": f"max Liouville defect {self.max_liouville_defect:.3g}, max symplectic defect "
+                            f"{self.max_symplectic_defect:.3g}", "eps_convention": EPS_CONVENTION,
+                "frequency_scale_rad_s": 1.0, "frequency_unit": "rad/s"}
+        write_csv(path, cols, {**head, **(meta or {})}, "stability chart")
 
 
 def read_chart_csv(path) -> dict:
-    """Read a :meth:`StabilityChart.to_csv` file back as columns (1-D arrays, file order)."""
-    with open(path, newline="", encoding="utf-8") as f:
-        rows = list(csv.DictReader(f))
-    cols = {k: [r[k] for r in rows] for k in ("eps", "omega_m", "growth_rate", "spectral_radius")}
-    out = {k: np.array(v, dtype=float) for k, v in cols.items()}
-    out["unstable"] = np.array([r["unstable"] == "1" for r in rows])
-    out["label"] = np.array([r["label"] for r in rows], dtype=object)
+    """Read a :meth:`StabilityChart.to_csv` file back as columns (1-D arrays, file order) plus ``meta``."""
+    table = read_csv(path)
+    out = {k: table[k] for k in ("eps", "omega_m", "growth_rate", "spectral_radius")}
+    out["unstable"] = table["unstable"] == 1
+    out["label"] = table["label"].astype(object)
+    out["meta"] = table.meta
     return out
 
 

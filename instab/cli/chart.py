@@ -76,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
-    store = _longrun.open_store(out, args.resume, {"model": spec.name, "command": "instab chart"})
+    store = _longrun.open_store(out, args.resume, {"command": "instab chart", **_file_meta(spec)})
     run = {"method": spec.method, "progress": not args.no_progress, "store": store,
            "pilot": _longrun.pilot_hook(args.workers, args.yes)}
     try:
@@ -108,6 +108,12 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _file_meta(spec) -> dict:
+    """Header entries of every file the command writes (CSV header block, NetCDF / Zarr attributes)."""
+    return {"model": spec.name, "frequency_scale_rad_s": float(spec.freq_scale), "frequency_unit": spec.freq_unit,
+            "nominal_eps": "none" if spec.nominal_eps is None else float(spec.nominal_eps)}
+
+
 def _write(chart, spec, out: Path) -> list[Path]:
     import matplotlib
 
@@ -125,8 +131,8 @@ def _write(chart, spec, out: Path) -> list[Path]:
     with atomic_path(paths[0]) as tmp:
         fig.savefig(tmp, dpi=130)
     plt.close(fig)
-    with atomic_path(paths[1]) as tmp:
-        chart.to_csv(tmp)
+    meta = _file_meta(spec)
+    chart.to_csv(paths[1], meta={**meta, "model": chart.system_name})
     lo, hi = chart.omega_m.min(), chart.omega_m.max()
     with atomic_path(paths[2]) as tmp:
         chart.tongues.in_window(lo, hi).to_csv(tmp)
@@ -137,5 +143,5 @@ def _write(chart, spec, out: Path) -> list[Path]:
     else:
         paths.append(out / "chart.nc")
         with atomic_path(paths[-1]) as tmp:
-            chart.to_netcdf(tmp)
+            chart.to_netcdf(tmp, attrs=meta)
     return paths

@@ -17,8 +17,8 @@ def test_chart_quick_writes_files(tmp_path, capsys):
         assert (out / name).stat().st_size > 0
         assert str(out / name) in text
     assert "ω0+ω1, L=1" in text  # the tongue table of the window is printed
-    with open(out / "chart.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
+    with open(out / "chart.csv", newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # after the header block
     assert len(rows) == 80 * 12
     assert any(r["unstable"] == "1" for r in rows) and any(r["unstable"] == "0" for r in rows)
 
