@@ -25,9 +25,15 @@ from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 DATA = Path(instab.__file__).resolve().parent / "data"
-FILES = sorted(DATA.glob("*/*.toml"))
+#: Shipped model files (reference tables such as ``rotor/seed004_table2.toml`` have no [model] and no reader).
+FILES = sorted(p for p in DATA.glob("*/*.toml")
+               if "model" in tomllib.loads(p.read_text(encoding="utf-8")) or p.parent.name == "elastic")
+#: Readers whose range rules live in their model's dataclasses, with messages naming the dataclass field: for
+#: them a value mutation (rescale, negate) must still raise ModelError, but only drop / retype / unknown-key /
+#: non-finite mutations must name the file's key. (The geared-rotor reader's documented contract.)
+FIELD_NAMED = {"geared-rotor"}
 #: Cases per shipped file in the default run (x files >= 2000 in total).
-CASES_PER_FILE = 200
+CASES_PER_FILE = 160
 COUNT = {"cases": 0, "loaded": 0, "refused": 0, "seconds": 0.0}
 
 
@@ -42,6 +48,10 @@ def _reader(data: dict):
         from instab.gears.helical.modelfile import model_from_dict
 
         return lambda d: model_from_dict(d, "mutated.toml")
+    if kind == "geared-rotor":
+        from instab.rotor.modelfile import spec_from_dict
+
+        return lambda d: spec_from_dict(d, "mutated.toml")
     from instab.gears.elastic.modelfile import parametric_inputs, read_model_dict
 
     if kind == "elastic_parametric":
@@ -74,8 +84,8 @@ _BAD_NUMBERS = st.sampled_from([math.nan, math.inf, -math.inf])
 
 
 @st.composite
-def mutations(draw, doc):
-    """(mutated document, name that the error must contain)."""
+def mutations(draw, doc, field_named=False):
+    """(mutated document, name that the error must contain, or None)."""
     doc = copy.deepcopy(doc)
     paths = _paths(doc)
     kind = draw(st.sampled_from(["drop", "retype", "rescale", "nonfinite", "negate", "unknown"]))
@@ -95,13 +105,12 @@ def mutations(draw, doc):
         parent[key] = draw(_RETYPES)
     elif isinstance(value, bool) or not isinstance(value, (int, float)):
         parent[key] = draw(_RETYPES)  # non-numbers: retype instead
-    elif kind == "rescale":
-        new = value * draw(_FACTORS)
-        parent[key] = int(new) if isinstance(value, int) and new == int(new) else new
     elif kind == "nonfinite":
         parent[key] = draw(_BAD_NUMBERS)
     else:
-        parent[key] = -abs(value) - 1
+        new = value * draw(_FACTORS) if kind == "rescale" else -abs(value) - 1
+        parent[key] = int(new) if isinstance(value, int) and new == int(new) else new
+        name = None if field_named else name
     return doc, name
 
 
@@ -110,10 +119,11 @@ def test_every_mutation_loads_or_names_its_key(path):
     doc = tomllib.loads(path.read_text(encoding="utf-8"))
     read = _reader(doc)
     read(copy.deepcopy(doc))  # the file itself loads
+    kind = doc.get("model", {}).get("type")
 
     @settings(max_examples=CASES_PER_FILE, deadline=None, derandomize=True, database=None,
               suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
-    @given(mutations(doc))
+    @given(mutations(doc, field_named=kind in FIELD_NAMED))
     def check(case):
         mutated, name = case
         t0 = time.perf_counter()

@@ -51,7 +51,7 @@ from pathlib import Path
 from ...errors import ModelError
 from ...modal import modes as compute_modes
 from ..lumped.components import Teeth
-from ..lumped.modelfile import _check_table, _read, _speed, _waveform, _wrap, dumps
+from ..lumped.modelfile import _check_table, _keys, _read, _speed, _waveform, _wrap, dumps
 from ..waveforms import FourierWave, RectangularWave, TrapezoidalWave
 from .classify import classify_modes
 from .components import Bearing, Body, HelicalGearSet, HelicalMesh
@@ -148,7 +148,10 @@ def model_from_dict(data: dict, source: str = "<dict>") -> HelicalModel:
                  sun_mesh=_mesh(f"{source} [sun_mesh]", data["sun_mesh"]),
                  ring_mesh=_mesh(f"{source} [ring_mesh]", data["ring_mesh"]), hand=g.get("hand", 1),
                  angles_deg=tuple(g["angles_deg"]) if "angles_deg" in g else None, teeth=teeth,
-                 sun_ring_phase=phase, name=model.get("name", ""), **_bodies(source, data), table=g)
+                 sun_ring_phase=phase, name=model.get("name", ""), **_bodies(source, data), table=g,
+                 context=", ".join(x for x in (f"[gear] planets = {g['planets']!r}",
+                                               "[teeth] " + _keys(data["teeth"], "sun", "ring") if teeth else "")
+                                 if x))
     wc, wr, rot = _speed(f"{source} [speed]", data.get("speed", {}))
     return _wrap(source, helical_model, gear, wc, wr, n_h, rot)
 

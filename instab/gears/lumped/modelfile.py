@@ -132,14 +132,20 @@ def _check_table(where: str, kind: str, table, allowed_subtables=(), tables=None
     return table
 
 
-def _wrap(where: str, fn, *args, table: dict | None = None, **kw):
-    """Call a component constructor; its ModelError gets ``where`` in front and, given the file's ``table``,
-    the keys that break the dialect's rules (:func:`instab.io.modelschema.breaches`) behind."""
+def _wrap(where: str, fn, *args, table: dict | None = None, context: str = "", **kw):
+    """Call a component constructor; its ModelError gets ``where`` in front and behind it the file's keys it
+    came from: ``context`` (e.g. ``"contact_ratio = 1.6, ramp_periods = 0.7"``) and, given the ``table``, the
+    keys that break the dialect's rules (:func:`instab.io.modelschema.breaches`)."""
     try:
         return fn(*args, **kw)
     except ModelError as exc:
-        bad = breaches(table) if table is not None else []
-        raise ModelError(f"{where}: {exc}" + (f" (from {'; '.join(bad)})" if bad else "")) from None
+        keys = ([context] if context else []) + (breaches(table) if table is not None else [])
+        raise ModelError(f"{where}: {exc}" + (f" (from {'; '.join(keys)})" if keys else "")) from None
+
+
+def _keys(table: dict, *names) -> str:
+    """``"a = 1, b = 2"`` for the given keys of a table (those present)."""
+    return ", ".join(f"{k} = {table[k]!r}" for k in names if k in table)
 
 
 def _member(where, t) -> Member:
@@ -177,14 +183,16 @@ def _waveform(where, t):
         if k not in t:
             raise ModelError(f"{where}: waveform {kind!r} needs key {k!r}")
     if kind == "rectangular":
-        wave = _wrap(where, RectangularWave, t["contact_ratio"])
+        wave = _wrap(where, RectangularWave, t["contact_ratio"], context=_keys(t, "contact_ratio"))
     elif kind == "trapezoidal":
-        wave = _wrap(where, TrapezoidalWave, t["contact_ratio"], t["ramp_periods"])
+        wave = _wrap(where, TrapezoidalWave, t["contact_ratio"], t["ramp_periods"],
+                     context=_keys(t, "contact_ratio", "ramp_periods"))
     elif kind == "fourier":
         re_, im_ = t["coefficients_re"], t.get("coefficients_im", [0.0] * len(t["coefficients_re"]))
         if len(re_) != len(im_):
             raise ModelError(f"{where}: coefficients_re and coefficients_im must have the same length")
-        wave = _wrap(where, FourierWave, [complex(a, b) for a, b in zip(re_, im_)])
+        wave = _wrap(where, FourierWave, [complex(a, b) for a, b in zip(re_, im_)],
+                     context=_keys(t, "coefficients_re", "coefficients_im"))
     else:
         wave = None
     return wave
@@ -199,14 +207,20 @@ def _stage(where, t, fidelity, name="") -> Stage:
     teeth, phase = None, None
     if "teeth" in t:
         tt = _check_table(f"{where}[teeth]", "teeth", t["teeth"])
-        teeth = _wrap(f"{where}[teeth]", Teeth, tt["sun"], tt["ring"], tt.get("planet"))
+        teeth = _wrap(f"{where}[teeth]", Teeth, tt["sun"], tt["ring"], tt.get("planet"),
+                      context=_keys(tt, "sun", "ring", "planet"))
         phase = tt.get("sun_ring_phase_periods")
-    try:
-        return Stage(teeth=teeth, fidelity=fidelity, sun_ring_phase=phase, name=name, **parts)
-    except ModelError as exc:  # a stage-level rule (assembly, phasing) joins several tables' keys
-        keys = f"[planets] count = {t['planets']['count']!r}" + (
-            f", [teeth] sun = {t['teeth'].get('sun')!r}, ring = {t['teeth'].get('ring')!r}" if teeth is not None else "")
-        raise ModelError(f"{where}: {exc} (from {keys})") from None
+    return _wrap(where, Stage, teeth=teeth, fidelity=fidelity, sun_ring_phase=phase, name=name, **parts,
+                 context=_teeth_context(t))
+
+
+def _teeth_context(t: dict) -> str:
+    """The keys behind a stage-level rule (assembly, phasing): ``[planets] count`` and ``[teeth] sun, ring``."""
+    planets = t.get("planets", {}) if isinstance(t.get("planets"), dict) else {}
+    teeth = t.get("teeth", {}) if isinstance(t.get("teeth"), dict) else {}
+    return ", ".join(x for x in (f"[planets] {_keys(planets, 'count')}" if "count" in planets else "",
+                                 f"[teeth] {_keys(teeth, 'sun', 'ring', 'sun_ring_phase_periods')}" if teeth else "")
+                     if x)
 
 
 def _speed(where, t):
