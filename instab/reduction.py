@@ -1,12 +1,17 @@
-"""Modal reduction of a periodic system to the band of modes that matters, and its check.
+"""Modal reduction of a periodic system to the band of modes that matters, and its checks.
 
 The reduced system is the Galerkin projection ``q = T p`` (:meth:`PeriodicSystem.project`) on a real
 orthonormal basis ``T`` of ``span{Re u_k, Im u_k}`` of the retained gyroscopic modes plus the rigid-body
 modes. Because each retained ``u_k`` lies in ``span(T)``, ``(-w_k^2 M + j w_k G + K0) u_k = 0`` projects
 to ``T^T (...) T c_k = 0`` with ``u_k = T c_k``: the retained frequencies are exact eigenvalues of the
-reduced mean system (to round-off). A gyroscopic mode contributes two real directions, so the reduced
-system also has Ritz approximations of other modes; :func:`check_reduction` measures what the
-truncation does to growth rates (and, given tongues, to refined boundaries) against a wider band.
+reduced mean system (to round-off). A complex gyroscopic mode contributes two real directions, so the
+reduced second-order system also has as many *extra* modes, Ritz approximations of higher modes or of none
+at all: no real second-order projection holds exactly the retained modes of a gyroscopic system unless
+their Re/Im spans pair up. :func:`reduced_spectrum` lists every reduced mode against the full model's
+(:class:`ReducedSpectrum`); the faithful reduction keeps the retained modes' first-order modal coordinates
+(Wang & Parker 2021 Eqs. 31-34, the engine of :mod:`instab.gears.parametric.cyclic_floquet`), whose
+mean spectrum is exactly the retained modes. :func:`check_reduction` measures what a truncation does to
+growth rates (and, given tongues, to refined boundaries) against a wider band.
 """
 
 from __future__ import annotations
@@ -18,10 +23,17 @@ import numpy as np
 from .modal import Modes
 from .modal import modes as compute_modes
 
-__all__ = ["ModalReduction", "ReductionCheck", "check_reduction", "matching_tongue", "reduce_to_modes"]
+__all__ = ["BAND_TOL", "MATCH_RTOL", "BandConvergence", "ModalReduction", "ReducedSpectrum", "ReductionCheck",
+           "check_reduction", "converge_band", "matching_tongue", "reduce_to_modes", "reduced_spectrum"]
 
 #: Relative singular value below which a direction of [Re U, Im U] is dropped (real modes have Im u = 0).
 RANK_TOL = 1e-10
+
+#: A reduced mode is a mode of the full model when its frequency and shape agree to this relative accuracy.
+MATCH_RTOL = 1e-6
+
+#: Default tolerance of :func:`converge_band`: growth rates may move by this fraction of the window's peak.
+BAND_TOL = 0.05
 
 
 @dataclass(frozen=True, eq=False)
@@ -115,6 +127,87 @@ def reduce_to_modes(system, omega_max: float | None = None, n_modes: int | None 
     name = f"{system.name} (modes <= {cutoff:.6g} rad/s, {T.shape[1]} DOF)"
     return ModalReduction(system=system.project(T, name=name), basis=T, retained=keep,
                           omega_retained=md.omega[keep], cutoff=cutoff, n_full=system.n_dof)
+
+
+@dataclass(frozen=True, eq=False)
+class ReducedSpectrum:
+    """Every elastic mode of a reduced system set against the full model's modes.
+
+    Attributes
+    ----------
+    omega : (r,) float
+        Elastic frequencies of the reduced system, rad/s, ascending.
+    full_index : (r,) int
+        Nearest full-model mode (index into the full ``Modes``) by frequency.
+    omega_full : (r,) float
+        Its frequency.
+    frequency_error : (r,) float
+        ``|omega - omega_full| / omega_full``.
+    shape_residual : (r,) float
+        Backward error of the lifted shape ``T c`` in the full model (:attr:`instab.modal.Modes.residual`):
+        small when the reduced mode is a mode of the full model, not only a nearby frequency.
+    matched : (r,) bool
+        Both errors below ``rtol``.
+    rtol : float
+    """
+
+    omega: np.ndarray
+    full_index: np.ndarray
+    omega_full: np.ndarray
+    frequency_error: np.ndarray
+    shape_residual: np.ndarray
+    matched: np.ndarray
+    rtol: float
+
+    @property
+    def faithful(self) -> bool:
+        """Every reduced mode is a mode of the full model to ``rtol``."""
+        return bool(np.all(self.matched))
+
+    @property
+    def extra(self) -> np.ndarray:
+        """Indices (into ``omega``) of the reduced modes the full model lacks."""
+        return np.flatnonzero(~self.matched)
+
+    def summary(self, scale: float = 1.0, unit: str = "rad/s") -> str:
+        """Text table: reduced mode, nearest full mode, errors, verdict (frequencies divided by ``scale``)."""
+        head = (f"{self.omega.size} reduced modes, {np.count_nonzero(self.matched)} are modes of the full model "
+                f"(frequency and shape to {self.rtol:g}), {self.extra.size} are not")
+        rows = [head, f"{'#':>4} {'reduced [' + unit + ']':>18} {'full #':>6} {'full [' + unit + ']':>18} "
+                      f"{'freq. error':>11} {'shape res.':>10}  verdict"]
+        for i in range(self.omega.size):
+            rows.append(f"{i:>4} {self.omega[i] / scale:>18.10g} {self.full_index[i]:>6d} "
+                        f"{self.omega_full[i] / scale:>18.10g} {self.frequency_error[i]:>11.2e} "
+                        f"{self.shape_residual[i]:>10.2e}  {'mode of the full model' if self.matched[i] else 'EXTRA'}")
+        return "\n".join(rows)
+
+
+def reduced_spectrum(system, reduction: ModalReduction, full_modes: Modes | None = None,
+                     rtol: float = MATCH_RTOL) -> ReducedSpectrum:
+    """List the reduced system's elastic modes against the full system's (:class:`ReducedSpectrum`).
+
+    Parameters
+    ----------
+    system : PeriodicSystem
+        The full system.
+    reduction : ModalReduction
+    full_modes : Modes, optional
+        ``instab.modes(system)``, if already computed.
+    rtol : float
+        Relative accuracy at which a reduced mode counts as a mode of the full model.
+    """
+    from .modal import _residuals
+
+    full = compute_modes(system) if full_modes is None else full_modes
+    red = compute_modes(reduction.system)
+    el = red.elastic
+    w = red.omega[el]
+    wf = np.where(full.rigid, -np.inf, full.omega)
+    idx = np.argmin(np.abs(wf[None, :] - w[:, None]), axis=1)
+    ferr = np.abs(w - full.omega[idx]) / full.omega[idx]
+    lifted = reduction.basis @ red.shapes[:, el]
+    res = _residuals(system, 1j * w, lifted)
+    return ReducedSpectrum(w, idx, full.omega[idx], ferr, res, (ferr <= rtol) & (res <= rtol), float(rtol))
 
 
 @dataclass(frozen=True, eq=False)
@@ -222,3 +315,96 @@ def check_reduction(system, reduction: ModalReduction, omega_m, eps, wider: floa
     return ReductionCheck(growth_rate=g, growth_rate_wider=gw, max_growth_change=float(np.max(np.abs(g - gw))),
                           cutoff=reduction.cutoff, cutoff_wider=cut, n_dof=reduction.n_dof,
                           n_dof_wider=wide.n_dof, boundary_shift=shift)
+
+
+@dataclass(frozen=True, eq=False)
+class BandConvergence:
+    """Result of :func:`converge_band`: the retained band a chart needs in its own window.
+
+    Attributes
+    ----------
+    band : float
+        The band chosen (the last one tried whose growth rates the next band confirmed; the widest tried when
+        none was confirmed).
+    bands : tuple of float
+        Bands tried, ascending.
+    changes : tuple of float
+        ``max |g_i - g_{i+1}| / max |g_{i+1}|`` over the probe points, per consecutive pair.
+    verdict_changes : tuple of int
+        Probe points whose stable/unstable verdict differs between consecutive bands (reported; a verdict can
+        flip at a point next to a boundary with a change below ``tol``).
+    converged : bool
+    tol : float
+    n_points : int
+        Probe points.
+    """
+
+    band: float
+    bands: tuple
+    changes: tuple
+    verdict_changes: tuple
+    converged: bool
+    tol: float
+    n_points: int
+
+    def summary(self, scale: float = 1.0, unit: str = "rad/s") -> str:
+        steps = ", ".join(f"{a / scale:.4g}->{b / scale:.4g}: {c:.3g} ({v} verdicts)" for a, b, c, v in
+                          zip(self.bands[:-1], self.bands[1:], self.changes, self.verdict_changes))
+        state = "converged" if self.converged else "NOT converged"
+        return (f"retained band {self.band / scale:.4g} {unit}: {state} (growth rates on {self.n_points} probe points "
+                f"move < {self.tol:g} of the peak when widened; {steps})")
+
+
+def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2,
+                  floor: float | None = None) -> BandConvergence:
+    """Widen the retained band until the chart's growth rates on probe points stop moving.
+
+    Parameters
+    ----------
+    growth_rates : callable
+        ``growth_rates(band) -> array``: growth rates (any unit) of the probe points (the same points for every
+        band, e.g. a coarse sample of the chart's own window) with the modes up to ``band`` retained.
+    bands : sequence of float
+        Candidate bands, ascending (more than ``confirm``).
+    tol : float
+        Band ``b_i`` is converged when each of the next ``confirm`` bands moves no probe growth rate by more than
+        ``tol * max |g|`` (the wider band's peak) from those of ``b_i``. One confirmation is not enough: a mode
+        just above ``b_i`` may not couple in the window while a higher one does.
+    confirm : int
+        Wider bands that must agree (>= 1).
+    floor : float, optional
+        Growth rate at or below which a point counts as stable (for ``verdict_changes``); default 1e-6 of the
+        peak (round-off of a stable point's growth rate is not a verdict).
+
+    Returns
+    -------
+    BandConvergence
+        ``changes`` and ``verdict_changes`` between consecutive bands.
+    """
+    bands = tuple(float(b) for b in bands)
+    if len(bands) <= confirm or any(b <= a for a, b in zip(bands[:-1], bands[1:])):
+        raise ValueError(f"bands must be more than confirm={confirm} ascending values; got {bands}")
+    if not tol > 0 or int(confirm) != confirm or confirm < 1:
+        raise ValueError(f"tol must be positive and confirm a positive integer; got tol={tol!r}, confirm={confirm!r}")
+    g = [np.asarray(growth_rates(bands[0]), float)]
+
+    def rel(a, b):
+        return float(np.max(np.abs(a - b))) / max(float(np.max(np.abs(b))), np.finfo(float).tiny)
+
+    for i in range(1, len(bands)):
+        g.append(np.asarray(growth_rates(bands[i]), float))
+        j = i - confirm
+        if j >= 0 and all(rel(g[j], g[k]) <= tol for k in range(j + 1, i + 1)):
+            return _band_result(bands[j], bands[:i + 1], g, tol, floor, True)
+    return _band_result(bands[-1], bands, g, tol, floor, False)
+
+
+def _band_result(band, bands, g, tol, floor, converged) -> BandConvergence:
+    changes, verdicts = [], []
+    for a, b in zip(g[:-1], g[1:]):
+        peak = max(float(np.max(np.abs(b))), np.finfo(float).tiny)
+        changes.append(float(np.max(np.abs(a - b))) / peak)
+        f = 1e-6 * peak if floor is None else floor
+        verdicts.append(int(np.count_nonzero((a > f) != (b > f))))
+    return BandConvergence(float(band), tuple(bands), tuple(changes), tuple(verdicts), converged, float(tol),
+                           g[-1].size)

@@ -9,7 +9,7 @@ Damping (optional, modal viscous ratio zeta, decay rates ``mu_k = zeta w_k``) sh
 equations of physics.md §5 with ``a_l' = -mu_l a_l + j w_l chi conj(a_k) e^{j sigma T1}`` (and l <-> k) are unstable
 for ``(sigma/2)^2 < (mu_l + mu_k)^2 (G^2 - mu_l mu_k) / (4 mu_l mu_k)``, ``G = eps sqrt(w_l w_k) |D_lk|``
 (Nayfeh & Mook, Nonlinear Oscillations, §5.4 combination resonances); the undamped limit is Eq. (36), and the
-tongue closes below ``G^2 = mu_l mu_k``.
+tongue closes below ``G^2 = mu_l mu_k`` (:func:`instab.damping.damped_bounds`, shared with the core's charts).
 """
 
 from __future__ import annotations
@@ -18,21 +18,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ...damping import damped_bounds
 from .cases import parametric_case
 
 __all__ = ["SpeedSweep", "damped_bounds", "speed_sweep", "with_damping"]
-
-
-def damped_bounds(tongue, eps: float, zeta: float):
-    """``(lower, upper)`` w_m of a tongue at eps with modal damping ratio zeta (NaN when damping closes it)."""
-    G2 = (eps * tongue.half_width_per_eps * tongue.harmonic / 2.0) ** 2  # eps^2 w_l w_k |D|^2
-    if zeta <= 0:
-        return tongue.bounds(eps)
-    ml, mk = zeta * tongue.omega_l, zeta * tongue.omega_k
-    if G2 <= ml * mk:
-        return np.nan, np.nan
-    half_sigma = np.sqrt((ml + mk) ** 2 * (G2 - ml * mk) / (4 * ml * mk))
-    return tongue.center - 2 * half_sigma / tongue.harmonic, tongue.center + 2 * half_sigma / tongue.harmonic
 
 
 def _inside(table, omega_m: float, eps: float, zeta: float) -> tuple:

@@ -1,0 +1,73 @@
+"""Reduced spectra listed against the full model; the retained band chosen by a convergence test."""
+
+import numpy as np
+import pytest
+
+from instab.floquet import Magnus, monodromy
+from instab.modal import modes
+from instab.reduction import converge_band, reduce_to_modes, reduced_spectrum
+from instab.system import PeriodicSystem, random_gyroscopic_system
+
+
+def test_second_order_projection_of_gyroscopic_modes_adds_extra_modes():
+    s = random_gyroscopic_system(8, gyro=0.6, seed=2)
+    red = reduce_to_modes(s, n_modes=3)
+    sp = reduced_spectrum(s, red)
+    full = modes(s)
+    assert red.n_dof == 6 and sp.omega.size == 6
+    # the retained modes are exact, the three others are not modes of the full model
+    np.testing.assert_allclose(sp.omega[:3], full.omega[:3], rtol=1e-13)
+    assert sp.matched.tolist() == [True] * 3 + [False] * 3 and not sp.faithful
+    assert np.all(sp.frequency_error[3:] > 1e-4) and sp.extra.tolist() == [3, 4, 5]
+    text = sp.summary()
+    assert text.count("EXTRA") == 3 and "3 are modes of the full model" in text
+
+
+def test_real_modes_reduce_faithfully():
+    s = random_gyroscopic_system(8, gyro=0.0, seed=2)
+    sp = reduced_spectrum(s, reduce_to_modes(s, n_modes=3))
+    assert sp.faithful and sp.omega.size == 3 and np.max(sp.shape_residual) < 1e-12
+
+
+def _growth_with_band(system, w, e):
+    full_modes = modes(system)
+    method = Magnus(order=6, steps=300)
+
+    def growth(band):
+        if band >= full_modes.omega.max():
+            return monodromy(system, w, e, method=method).growth_rate
+        return monodromy(reduce_to_modes(system, omega_max=band).system, w, e, method=method).growth_rate
+    return growth
+
+
+def chain():
+    """Well-separated modes, modal coupling decaying away from the diagonal (a structure-like system)."""
+    om = np.array([1.0, 1.7, 2.9, 4.6, 7.1, 10.4, 15.0, 21.0])
+    i = np.arange(om.size)
+    K1 = 0.25 * np.outer(om, om) * 0.5 ** np.abs(i[:, None] - i[None, :])
+    return PeriodicSystem(M=np.eye(om.size), K0=np.diag(om**2), harmonics=(K1.astype(complex), 0.5 * K1)), om
+
+
+def test_converge_band_stops_where_widening_no_longer_matters():
+    s, om = chain()
+    w = np.linspace(0.8, 3.6, 30)
+    growth = _growth_with_band(s, w, np.full(w.shape, 0.1))
+    res = converge_band(growth, om[1:] * 1.01, tol=0.05)
+    assert res.converged and res.band == om[1] * 1.01 and len(res.bands) == 3
+    # the two next-wider bands confirmed it, and so does the full system
+    g, g_full = growth(res.band), growth(om[-1] * 2)
+    assert np.max(np.abs(g - g_full)) <= 0.05 * np.max(np.abs(g_full))
+    assert "converged" in res.summary()
+
+
+def test_converge_band_says_when_it_cannot():
+    s, om = chain()
+    w = np.linspace(0.8, 3.6, 20)
+    res = converge_band(_growth_with_band(s, w, np.full(w.shape, 0.1)), om[1:4] * 1.01, tol=1e-6)
+    assert not res.converged and "NOT converged" in res.summary()
+
+
+@pytest.mark.parametrize("bands,tol", [((1.0, 2.0), 0.05), ((3.0, 2.0, 1.0), 0.05), ((1.0, 2.0, 3.0), 0.0)])
+def test_converge_band_bad_input(bands, tol):
+    with pytest.raises(ValueError):
+        converge_band(lambda b: np.zeros(3), bands, tol)
