@@ -60,6 +60,15 @@ class ChartSpec:
     method : monodromy method or None
         The monodromy method suited to this system (e.g. the cyclic-symmetry engine of the elastic-ring
         cases); None means the core default.
+    chart : callable or None
+        ``f(omega_m, eps, harmonics=None, executor=None, progress=True, zeta=0.0) -> StabilityChart``: the
+        model's own chart (e.g. the elastic-ring cases' first-order modal engine on exactly the retained modes
+        of the full model, :func:`instab.gears.parametric.chart.case_chart`); ``harmonics`` keeps only those
+        stiffness harmonics, ``zeta`` is a modal damping ratio. None: ``instab chart`` runs
+        :func:`instab.chart.stability_chart` on ``system``.
+    eps_ref : float or None
+        Reference amplitude (e.g. a paper's eps_0) at which ``instab chart --zeta`` reports the tongues that
+        survive damping; None: ``eps_max``.
     """
 
     name: str
@@ -74,6 +83,8 @@ class ChartSpec:
     overlay: object = None
     grid: tuple | None = None
     method: object = None
+    chart: object = None
+    eps_ref: float | None = None
 
 
 def _gyro3() -> ChartSpec:

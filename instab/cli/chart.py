@@ -28,6 +28,8 @@ def register(subparsers) -> None:
                    help=f"grid points in eps, from 0 (default: the model's, else {_GRID[1]})")
     p.add_argument("--harmonics", type=int, nargs="+", metavar="L",
                    help="keep only these stiffness harmonics (the others set to zero)")
+    p.add_argument("--zeta", type=float, default=0.0,
+                   help="modal viscous damping ratio of every mode, 0 <= zeta < 1 (default: %(default)s, undamped)")
     p.add_argument("--quick", action="store_true",
                    help=f"coarse grid ({_QUICK['n_omega']} x {_QUICK['n_eps']}) for a fast look")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
@@ -46,6 +48,7 @@ def run(args: argparse.Namespace) -> int:
 
     from instab import catalog
     from instab.chart import stability_chart
+    from instab.damping import with_damping
     from instab.sweep import process_pool
 
     spec = catalog.load(args.model or catalog.DEFAULT)
@@ -62,22 +65,30 @@ def run(args: argparse.Namespace) -> int:
     _check("--n-omega", n_omega, n_omega >= 2, "needs at least 2 grid points")
     _check("--n-eps", n_eps, n_eps >= 2, "needs at least 2 grid points")
     _check("--workers", args.workers, args.workers >= 1, "must be at least 1")
+    _check("--zeta", args.zeta, 0 <= args.zeta < 1, "a modal damping ratio must satisfy 0 <= zeta < 1")
     if args.harmonics:
         n_h = getattr(system, "n_harmonics", 0)
         bad = [L for L in args.harmonics if not 1 <= L <= n_h]
         _check("--harmonics", bad, not bad, f"harmonics must lie in 1..{n_h} for model {spec.name!r}")
         system = system.with_harmonics([KL if L in args.harmonics else np.zeros_like(KL)
                                         for L, KL in enumerate(system.harmonics, start=1)])
+    if args.zeta > 0 and spec.chart is None:
+        system = with_damping(system, zeta=args.zeta)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
+    def run_chart(executor):
+        if spec.chart is not None:
+            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, progress=not args.no_progress,
+                              zeta=args.zeta)
+        return stability_chart(system, omega, eps, executor=executor, method=spec.method, progress=not args.no_progress)
+
     if args.workers > 1:
         with process_pool(args.workers) as ex:
-            chart = stability_chart(system, omega, eps, executor=ex, method=spec.method,
-                                    progress=not args.no_progress)
+            chart = run_chart(ex)
     else:
-        chart = stability_chart(system, omega, eps, method=spec.method, progress=not args.no_progress)
+        chart = run_chart(None)
     written = _write(chart, spec, out)
     table = chart.tongues.in_window(lo, hi).existing()
     print(f"{spec.name}: {spec.description}")
@@ -89,6 +100,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(f"first-order tongues in [{lo:g}, {hi:g}] rad/s (bounds at eps={eps_max:g}):")
         print(table.summary(eps=eps_max))
+    if args.zeta > 0:
+        print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta))
     found = chart.labels_present()
     more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
     print(f"unstable regions found ({len(found)} tongues; mode numbers ascending in the chart's system): "
@@ -96,6 +109,28 @@ def run(args: argparse.Namespace) -> int:
     for path in written:
         print(f"wrote {path}")
     return 0
+
+
+def _damped_survivors(tongues, spec, zeta: float) -> str:
+    """Which first-order tongues (of the table or the overlay) survive modal damping zeta at the spec's reference
+    amplitude, by the damped bounds of Nayfeh & Mook Sec. 5.4 (:func:`instab.damping.damped_bounds`)."""
+    from instab.damping import damped_bounds
+
+    eps0 = spec.eps_ref or spec.eps_max
+    alive, closed = [], []
+    for named in tongues:
+        t = getattr(named, "tongue", named)  # an overlay entry renames a tongue
+        if not t.exists or getattr(t, "kind", "sum") != "sum":
+            continue
+        lo, hi = damped_bounds(t, eps0, zeta)
+        if lo == lo:  # not NaN
+            alive.append(f"{named.label} [{lo / spec.freq_scale:.4g}, {hi / spec.freq_scale:.4g}]")
+        else:
+            closed.append(named.label)
+    return (f"with modal damping zeta={zeta:g} at eps={eps0:.4g}: {len(alive)} first-order tongues survive "
+            f"(damped bounds in {spec.freq_unit})"
+            + (": " + ", ".join(alive) if alive else "") + f"; {len(closed)} closed by damping"
+            + (": " + ", ".join(closed) if closed else ""))
 
 
 def _write(chart, spec, out: Path) -> list[Path]:

@@ -44,7 +44,8 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
     cmap : str
         Colour map of the growth rate.
     colorbar : bool
-        Add a colour bar of the growth rate.
+        Add a colour bar of the growth rate, shaded and labelled in the units of the frequency axis
+        (``growth_rate / omega_scale``: 1/s on a rad/s axis, dimensionless on a dimensionless one).
     fontsize : float
         Size of the tongue labels.
 
@@ -55,7 +56,7 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
     """
     ax = get_axes(ax)
     x = chart.omega_m / omega_scale
-    g = np.ma.masked_where(~chart.unstable, chart.growth_rate)
+    g = np.ma.masked_where(~chart.unstable, chart.growth_rate / omega_scale)
     mesh = ax.pcolormesh(x, chart.eps, g, cmap=cmap, shading="nearest", rasterized=True)
     ts = _default_tongues(chart) if tongues is None else list(tongues)
     e_top = float(chart.eps.max())
@@ -80,7 +81,8 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
     cb = None
     if colorbar:
         cb = ax.figure.colorbar(mesh, ax=ax)
-        cb.set_label("growth rate [1/s]")
+        unit = "1/s" if omega_scale == 1.0 and omega_unit == "rad/s" else f"{omega_unit}, as the ω_m axis"
+        cb.set_label(f"growth rate Re λ [{unit}]")
     return {"mesh": mesh, "lines": lines, "texts": texts, "colorbar": cb}
 
 

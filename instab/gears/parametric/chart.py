@@ -17,6 +17,7 @@ import re
 import numpy as np
 
 from ...chart import UNSTABLE_TOL, StabilityChart, label_grid
+from ...damping import validate_zeta
 from ...floquet import Magnus
 from ...perturbation import tongues as compute_tongues
 from ...sweep import run_points
@@ -38,12 +39,14 @@ def band_modes(case: ParametricCase, omega_max: float) -> np.ndarray:
     return cols
 
 
-def case_engine(case: ParametricCase, cols, system=None, method=None) -> CyclicModalFloquet:
+def case_engine(case: ParametricCase, cols, system=None, method=None, zeta=0.0) -> CyclicModalFloquet:
     """The modal engine on the modes ``cols`` (indices into ``case.named.modes``); ``system`` overrides the
-    excitation."""
+    excitation; ``zeta`` is the modal damping ratio (one value or one per mode of ``cols``)."""
     md = case.named.modes
+    decay = validate_zeta(zeta, len(cols)) * md.omega[cols]
     return cyclic_modal_floquet(case.system if system is None else system, md.omega[cols], md.shapes[:, cols],
-                                case.named.d[cols], case.n_planets, case.rotation * case.z_ring, method=method)
+                                case.named.d[cols], case.n_planets, case.rotation * case.z_ring, method=method,
+                                decay=decay)
 
 
 def _kernel(engine, omega_m, eps, method):
@@ -55,7 +58,7 @@ def _kernel(engine, omega_m, eps, method):
 
 def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = None, system=None, method=None,
                executor=None, progress: bool = False, unstable_tol: float = UNSTABLE_TOL,
-               modes=None) -> StabilityChart:
+               modes=None, zeta=0.0) -> StabilityChart:
     """Stability chart of a case on the grid ``eps x omega_m`` (rad/s), every unstable point labelled.
 
     Parameters
@@ -73,6 +76,8 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
         selected modes, the paper's per-tongue view (it hides every other mode pair's tongues; say so).
     executor : concurrent.futures.Executor, optional
         As in :func:`instab.sweep.run_points`.
+    zeta : float or (r,) array
+        Modal damping ratio of the retained modes (one value or one per mode), ``0 <= zeta < 1``.
 
     Returns
     -------
@@ -85,7 +90,7 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
     omega_max = DEFAULT_BAND * case.model.omega_scale if omega_max is None else float(omega_max)
     sysm = case.system if system is None else system
     cols = band_modes(case, omega_max) if modes is None else case.named.select(modes)
-    engine = case_engine(case, cols, sysm, method)
+    engine = case_engine(case, cols, sysm, method, zeta)
     md = case.named.modes.subset(cols)
     table = compute_tongues(sysm, modes=md, include_difference=False)
     w_axis, e_axis = np.asarray(omega_m, float), np.asarray(eps, float)
@@ -145,6 +150,13 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         return "\n".join(rows)
 
     paper_omega = c.named.modes.omega[c.named.select(PAPER_MODES)]
+    n_band = band_modes(c, band_dimless * u).size
+
+    def chart(omega_m, eps, harmonics=None, executor=None, progress=True, zeta=0.0):
+        # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction)
+        sysm = None if harmonics is None else c.excited(c.fourier.only(harmonics))
+        return case_chart(c, omega_m, eps, omega_max=band_dimless * u, system=sysm, executor=executor,
+                          progress=progress, zeta=zeta)
 
     def overlay(chart):
         # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
@@ -162,11 +174,13 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 
     # 240 x 40 points: about 3 min on 2 workers at ~35 ms per point (the cyclic engine, this band)
     return ChartSpec(method=method, tongue_table=tongue_table, mode_table=mode_table, overlay=overlay, grid=(240, 40),
+        chart=chart, eps_ref=c.eps0,
         name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
-                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; modes up to {band_dimless:g} sqrt(k_zeta/m_p) "
-                     f"retained ({red.n_dof} DOF of {red.n_full})"))
+                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of the "
+                     f"{n_band} modes up to {band_dimless:g} sqrt(k_zeta/m_p) (exact modes of the {red.n_full}-DOF "
+                     f"model; system: their {red.n_dof}-DOF Galerkin projection)"))
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,

@@ -80,7 +80,8 @@ class CyclicMultipliers:
     single block, -1). ``participation`` (when requested) is, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
     dominant Floquet vector at t = 0 (A-norm shares, summing to 1; Eq. 34), shape ``sweep + (r,)``.
     ``shares`` (when requested) holds those modal shares for every multiplier, shape ``sweep + (2r, r)``.
-    ``liouville_defect`` is ``|prod(mu) - 1|`` (the modal system is trace-free for an undamped gear).
+    ``liouville_defect`` is ``|prod(mu) exp(2 T sum(decay)) - 1|`` (the modal system's trace is
+    ``-2 sum(decay)``, zero for an undamped gear).
     """
 
     omega_m: np.ndarray
@@ -90,10 +91,12 @@ class CyclicMultipliers:
     cost: dict
     participation: np.ndarray | None = None
     shares: np.ndarray | None = None
+    decay_sum: float = 0.0
 
     @property
     def liouville_defect(self) -> np.ndarray:
-        return np.abs(np.prod(self.multipliers, axis=-1) - 1.0)
+        T = 2 * np.pi / self.omega_m
+        return np.abs(np.prod(self.multipliers, axis=-1) * np.exp(2 * self.decay_sum * T) - 1.0)
 
     @property
     def spectral_radius(self) -> np.ndarray:
@@ -132,6 +135,7 @@ class CyclicModalFloquet:
     structure_defect: float
     method: Magnus
     n_harmonics: int
+    decay_sum: float = 0.0
 
     @property
     def name(self) -> str:
@@ -216,7 +220,7 @@ class CyclicModalFloquet:
         shape = omega_m.shape
         return CyclicMultipliers(omega_m.copy(), eps.copy(), mu.reshape(shape + mu.shape[-1:]),
                                  tags.reshape(shape + mu.shape[-1:]), {"expm": expm, "strategy": self.strategy},
-                                 None if share is None else share.reshape(shape + (r,)), sh)
+                                 None if share is None else share.reshape(shape + (r,)), sh, self.decay_sum)
 
     def spectral_radius(self, omega_m, eps) -> np.ndarray:
         return self.multipliers(omega_m, eps).spectral_radius
@@ -229,7 +233,7 @@ def _group_blocks(delta, N, strategy):
 
 
 def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, method: Magnus | None = None,
-                         structure_tol: float = 1e-8) -> CyclicModalFloquet:
+                         structure_tol: float = 1e-8, decay=None) -> CyclicModalFloquet:
     """Build the engine from a system's retained modes.
 
     Parameters
@@ -246,6 +250,9 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
         Step control (default order 6, ``h_rho = 0.5``, ``min_steps = 8``).
     structure_tol : float
         Largest relative coupling allowed outside the phase-index pattern (raises ``ValueError`` above it).
+    decay : (r,) float, optional
+        Modal damping: decay rate ``zeta_k w_k`` (1/s) of each retained mode, ``y_k' = (j w_k - zeta_k w_k) y_k``
+        (:mod:`instab.damping`).
     """
     N = int(n_planets)
     s = int(shift) % N
@@ -270,7 +277,8 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                          f"(structure_tol={structure_tol:g}): shift={shift} or the phase indices d do not fit "
                          "this system (mesh phases, rotation direction?)")
     strategy = "blocks" if s == 0 else "shifted" if math.gcd(s, N) == 1 else "full"
-    J0 = np.diag(1j * W)
+    mu = np.zeros(r) if decay is None else np.broadcast_to(np.asarray(decay, float), (r,))
+    J0 = np.diag(1j * W - np.concatenate([mu, mu]))
     blocks = []
     if strategy == "shifted":
         dp = np.mod(pow(s, -1, N) * delta, N)  # delta' of each column
@@ -285,4 +293,4 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                 coeffs[float(L)] = Cp[L - 1][np.ix_(cols, cols)]
                 coeffs[-float(L)] = Cm[L - 1][np.ix_(cols, cols)]
             blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size)))
-    return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H)
+    return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H, float(mu.sum()))

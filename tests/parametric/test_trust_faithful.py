@@ -1,0 +1,45 @@
+"""The main job's chart runs on exactly the retained modes of the full model (instab.reduction, issue 9 item 2)."""
+
+import re
+
+import numpy as np
+
+from instab.chart import stability_chart
+from instab.reduction import reduce_to_modes, reduced_spectrum
+
+
+def test_catalog_case_stable_at_eps0(wp_spec):
+    for case in ("I", "II"):
+        spec = wp_spec(case)
+        w = np.linspace(*spec.omega_window, 24)
+        assert not spec.chart(w, [0.0], progress=False).unstable.any()
+        assert not stability_chart(spec.system, w, [0.0], method=spec.method, progress=False).unstable.any()
+
+
+def test_main_job_chart_modes_are_full_model_modes(wp_case, wp_spec):
+    c, spec = wp_case("I"), wp_spec("I")
+    u = c.model.omega_scale
+    full = c.named.modes
+    w = np.linspace(*spec.omega_window, 16)
+    chart = spec.chart(w, [c.eps0], progress=False)
+    used = chart.tongues.modes.omega
+    err = np.min(np.abs(used[:, None] - full.omega[None, :]), axis=1) / used
+    assert used.size == np.count_nonzero(~full.rigid & (full.omega <= 3.0 * u)) and np.max(err) < 1e-12
+    assert chart.unstable.any()
+    # every label names paper modes of the band (zero-speed numbering), never one the full model lacks
+    names = {c.named.names[i] for i in np.flatnonzero(~full.rigid & (full.omega <= 3.0 * u))}
+    for lab in set(chart.label[chart.unstable]):
+        assert {f"w{m}" for m in re.findall(r"ω(\d+)", lab)} <= names, lab
+
+
+def test_second_order_projection_of_the_case_lists_its_extra_modes(wp_case):
+    """The 2-real-directions-per-mode Galerkin system of the band is not faithful; the listing says which
+    modes are extra (why the chart runs on modal coordinates instead)."""
+    c = wp_case("I")
+    u = c.model.omega_scale
+    red = reduce_to_modes(c.system, omega_max=3.0 * u, mean_modes=c.named.modes)
+    sp = reduced_spectrum(c.system, red, full_modes=c.named.modes)
+    kept = np.count_nonzero(~c.named.modes.rigid & (c.named.modes.omega <= 3.0 * u))
+    assert np.all(sp.matched[sp.omega <= 3.0 * u * (1 + 1e-9)])
+    assert np.count_nonzero(sp.matched) == kept and sp.extra.size == red.n_dof - kept > 0
+    assert "EXTRA" in sp.summary(u, "dimless")
