@@ -23,8 +23,8 @@ DEFAULT = "wang_parker_2021_case_I"
 
 #: ``[model] type`` of a model file -> ``"module:function"`` of its loader (lazy string references).
 LOADERS: dict[str, str] = {
-    "lumped": "instab.gears.modelfile:chart_spec",
-    "lumped-train": "instab.gears.modelfile:chart_spec",
+    "lumped": "instab.gears.lumped.modelfile:chart_spec",
+    "lumped-train": "instab.gears.lumped.modelfile:chart_spec",
     "elastic_parametric": "instab.gears.parametric.chart:load_chart_spec",
 }
 
@@ -61,7 +61,7 @@ class ChartSpec:
         The monodromy method suited to this system (e.g. the cyclic-symmetry engine of the elastic-ring
         cases); None means the core default.
     chart : callable or None
-        ``f(omega_m, eps, harmonics=None, executor=None, progress=True, zeta=0.0) -> StabilityChart``: the
+        ``f(omega_m, eps, harmonics=None, executor=None, zeta=0.0, progress=, store=, pilot=) -> StabilityChart``: the
         model's own chart (e.g. the elastic-ring cases' first-order modal engine on exactly the retained modes
         of the full model, :func:`instab.gears.parametric.chart.case_chart`); ``harmonics`` keeps only those
         stiffness harmonics, ``zeta`` is a modal damping ratio. None: ``instab chart`` runs
@@ -93,7 +93,7 @@ def _gyro3() -> ChartSpec:
         name="gyro3", system=system, omega_window=(1.5, 11.0), eps_max=0.3,
         description="random_gyroscopic_system(3, n_harmonics=2, seed=3): 3 DOF, gyroscopic coupling 0.3, "
                     "two stiffness harmonics; natural frequencies 1.737, 3.818, 5.273 rad/s, so the window "
-                    "holds every first-order tongue of L=1 and L=2 (physics.md §5)")
+                    "holds every first-order tongue of L=1 and L=2 (docs/theory/derivations.md §5)")
 
 
 def _mathieu() -> ChartSpec:

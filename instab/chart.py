@@ -10,9 +10,9 @@ modes of the mean system with the A-inner product of Wang & Parker 2021 Eq. (34)
 normalized to ``sum_k p_k = 1`` over the elastic modes (rigid-body modes have ``A``-norm 0 and carry
 no label information). The two modes of largest participation, l and k, and the harmonic
 ``L = round((w_l +- w_k) / w_m)`` identify the tongue in the multiple-scales table
-(:func:`instab.perturbation.tongues`; physics.md §5). Inside a first-order sum tongue the Floquet
+(:func:`instab.perturbation.tongues`; docs/theory/derivations.md §5). Inside a first-order sum tongue the Floquet
 solution is ``a_l phi_l e^{j w_l t} + conj(a_k phi_k) e^{-j w_k t}`` with ``|a_l|^2 / |a_k|^2 = w_l / w_k``
-(from the amplitude equations of physics.md §5 step 5), which is what the pair test below expects.
+(from the amplitude equations of docs/theory/derivations.md §5 step 5), which is what the pair test below expects.
 """
 
 from __future__ import annotations
@@ -334,7 +334,7 @@ def _axis(name: str, values) -> np.ndarray:
 
 def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
                     progress: bool = True, modes: Modes | None = None,
-                    unstable_tol: float = UNSTABLE_TOL) -> StabilityChart:
+                    unstable_tol: float = UNSTABLE_TOL, store=None, pilot=None) -> StabilityChart:
     """Stability chart of ``system`` on the grid ``eps x omega_m``, unstable points labelled by tongue.
 
     Parameters
@@ -360,6 +360,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
         ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
     unstable_tol : float
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
+    store, pilot : optional
+        Incremental, resumable storage of the sweep and a timing hook; see :func:`instab.sweep.run_points`.
 
     Returns
     -------
@@ -384,7 +386,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
     out, info = run_points(_chart_kernel, system, W, E, method=method, executor=executor,
-                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
+                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,),
+                           store=store, pilot=pilot)
     seconds = time.perf_counter() - t0
     defect = np.fmax(out["liouville"], np.nan_to_num(out["symplectic"], nan=0.0))
     if np.max(defect) > DEFECT_WARNING:

@@ -7,6 +7,8 @@ import os
 import textwrap
 from pathlib import Path
 
+from instab.cli import _longrun
+
 _QUICK = {"n_omega": 80, "n_eps": 12}
 _GRID = (300, 60)
 _MAX_LABELS = 12
@@ -35,6 +37,7 @@ def register(subparsers) -> None:
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                    help="worker processes (default: the number of CPUs, %(default)s; 1 = serial)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _longrun.add_options(p)
     p.set_defaults(func=run)
 
 
@@ -49,8 +52,10 @@ def run(args: argparse.Namespace) -> int:
     from instab import catalog
     from instab.chart import stability_chart
     from instab.damping import with_damping
+    from instab.io.atomic import check_output_dir
     from instab.sweep import process_pool
 
+    out = check_output_dir(args.out)
     spec = catalog.load(args.model or catalog.DEFAULT)
     system = spec.system
     lo = spec.omega_window[0] if args.omega_min is None else args.omega_min
@@ -74,21 +79,26 @@ def run(args: argparse.Namespace) -> int:
                                         for L, KL in enumerate(system.harmonics, start=1)])
     if args.zeta > 0 and spec.chart is None:
         system = with_damping(system, zeta=args.zeta)
-    out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
-    def run_chart(executor):
-        if spec.chart is not None:
-            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, progress=not args.no_progress,
-                              zeta=args.zeta)
-        return stability_chart(system, omega, eps, executor=executor, method=spec.method, progress=not args.no_progress)
+    store = _longrun.open_store(out, args.resume, {"model": spec.name, "command": "instab chart"})
+    run = {"progress": not args.no_progress, "store": store, "pilot": _longrun.pilot_hook(args.workers, args.yes)}
 
-    if args.workers > 1:
-        with process_pool(args.workers) as ex:
-            chart = run_chart(ex)
-    else:
-        chart = run_chart(None)
+    def run_chart(executor):
+        if spec.chart is not None:  # the model's own engine
+            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, zeta=args.zeta, **run)
+        return stability_chart(system, omega, eps, executor=executor, method=spec.method, **run)
+
+    try:
+        if args.workers > 1:
+            with process_pool(args.workers) as ex:
+                chart = run_chart(ex)
+        else:
+            chart = run_chart(None)
+    except _longrun.RunDeclined as exc:
+        print(f"instab chart: {exc}")
+        return 1
     written = _write(chart, spec, out)
     table = chart.tongues.in_window(lo, hi).existing()
     print(f"{spec.name}: {spec.description}")
@@ -139,6 +149,7 @@ def _write(chart, spec, out: Path) -> list[Path]:
     matplotlib.use("Agg")  # a command-line run draws to files only
     import matplotlib.pyplot as plt
 
+    from instab.io.atomic import atomic_path
     from instab.plot import plot_chart
 
     paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv"]
@@ -146,16 +157,20 @@ def _write(chart, spec, out: Path) -> list[Path]:
     overlay = None if spec.overlay is None else spec.overlay(chart)
     plot_chart(chart, ax=ax, tongues=overlay, omega_scale=spec.freq_scale, omega_unit=spec.freq_unit)
     ax.set_title(textwrap.fill(chart.system_name, 110), fontsize="small")
-    fig.savefig(paths[0], dpi=130)
+    with atomic_path(paths[0]) as tmp:
+        fig.savefig(tmp, dpi=130)
     plt.close(fig)
-    chart.to_csv(paths[1])
+    with atomic_path(paths[1]) as tmp:
+        chart.to_csv(tmp)
     lo, hi = chart.omega_m.min(), chart.omega_m.max()
-    chart.tongues.in_window(lo, hi).to_csv(paths[2])
+    with atomic_path(paths[2]) as tmp:
+        chart.tongues.in_window(lo, hi).to_csv(tmp)
     try:
         import xarray  # noqa: F401
     except ImportError:
         print("xarray not installed: no chart.nc (pip install 'instab[io]')")
     else:
         paths.append(out / "chart.nc")
-        chart.to_netcdf(paths[-1])
+        with atomic_path(paths[-1]) as tmp:
+            chart.to_netcdf(tmp)
     return paths

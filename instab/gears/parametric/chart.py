@@ -26,7 +26,7 @@ from .cyclic_floquet import CyclicModalFloquet, cyclic_modal_floquet
 
 __all__ = ["DEFAULT_BAND", "band_modes", "case_chart", "case_chart_spec", "case_engine", "load_case", "load_chart_spec"]
 
-#: Default retained band, in units of sqrt(k_zeta/m_p) (physics.md §9: L = 2 with all harmonics needs ~6-8).
+#: Default retained band, in units of sqrt(k_zeta/m_p) (docs/theory/derivations.md §9: L = 2 with all harmonics needs ~6-8).
 DEFAULT_BAND = 6.0
 
 
@@ -58,7 +58,7 @@ def _kernel(engine, omega_m, eps, method):
 
 def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = None, system=None, method=None,
                executor=None, progress: bool = False, unstable_tol: float = UNSTABLE_TOL,
-               modes=None, zeta=0.0) -> StabilityChart:
+               modes=None, zeta=0.0, store=None, pilot=None) -> StabilityChart:
     """Stability chart of a case on the grid ``eps x omega_m`` (rad/s), every unstable point labelled.
 
     Parameters
@@ -78,6 +78,8 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
         As in :func:`instab.sweep.run_points`.
     zeta : float or (r,) array
         Modal damping ratio of the retained modes (one value or one per mode), ``0 <= zeta < 1``.
+    store, pilot : optional
+        Resumable chunk store and pilot-time hook, as in :func:`instab.sweep.run_points`.
 
     Returns
     -------
@@ -96,7 +98,8 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
     w_axis, e_axis = np.asarray(omega_m, float), np.asarray(eps, float)
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
-    out, info = run_points(_kernel, engine, W, E, method=engine, executor=executor, progress=progress, desc="chart")
+    out, info = run_points(_kernel, engine, W, E, method=engine, executor=executor, progress=progress, desc="chart",
+                           store=store, pilot=pilot)
     seconds = time.perf_counter() - t0
     tol = np.maximum(unstable_tol, np.sqrt(out["liouville"]))
     unstable, index, labels = label_grid(table, W, E, out, tol)
@@ -152,11 +155,11 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
     paper_omega = c.named.modes.omega[c.named.select(PAPER_MODES)]
     n_band = band_modes(c, band_dimless * u).size
 
-    def chart(omega_m, eps, harmonics=None, executor=None, progress=True, zeta=0.0):
+    def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
         # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction)
         sysm = None if harmonics is None else c.excited(c.fourier.only(harmonics))
-        return case_chart(c, omega_m, eps, omega_max=band_dimless * u, system=sysm, executor=executor,
-                          progress=progress, zeta=zeta)
+        return case_chart(c, omega_m, eps, omega_max=band_dimless * u, system=sysm, executor=executor, zeta=zeta,
+                          **run)
 
     def overlay(chart):
         # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
@@ -199,39 +202,28 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
 
 
 def load_case(data: dict, path) -> ParametricCase:
-    """A :class:`.cases.ParametricCase` from a parsed model file: an elastic-ring model file plus
-
-    ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
-    L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0);
-    tooth numbers from ``[gear]``.
-    """
-    from ...errors import ModelError
-    from ..elastic.modelfile import read_model_dict
+    """A :class:`.cases.ParametricCase` from a parsed ``elastic_parametric`` model file (the elastic-ring model plus
+    its ``[excitation]``, ``[operating]`` and ``[gear]`` tables, :func:`..elastic.modelfile.parametric_inputs`)."""
+    from ..elastic.modelfile import check_below_critical_speed, parametric_inputs, read_model_dict
     from .cases import parametric_case
     from .harmonics import MeshFourier
 
-    for key in ("excitation", "operating", "gear"):
-        if key not in data:
-            raise ModelError(f"model file {str(path)!r} of type elastic_parametric needs a [{key}] table")
-    model = read_model_dict(data)
-    ex, op, gear = data["excitation"], data["operating"], data["gear"]
-    try:
-        ks = [complex(a, b) for a, b in ex["sun_planet_N_m"]]
-        kr = [complex(a, b) for a, b in ex["ring_planet_N_m"]]
-    except (KeyError, TypeError, ValueError):
-        raise ModelError(f"{path}: [excitation] needs sun_planet_N_m and ring_planet_N_m as lists of [re, im]") \
-            from None
-    f = MeshFourier(tuple(ks), tuple(kr), model.meshes.k_sp, model.meshes.k_rp)
-    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
-    return parametric_case(model, f, int(gear["sun_teeth"]), int(gear["ring_teeth"]), float(model.speed_rad_s(wc)),
-                           float(model.speed_rad_s(wr)), name=str(path))
+    model = read_model_dict(data, str(path))
+    inp = parametric_inputs(data, str(path))
+    f = MeshFourier(inp["sun"], inp["ring"], model.meshes.k_sp, model.meshes.k_rp)
+    wc, wr = float(model.speed_rad_s(inp["carrier_speed"])), float(model.speed_rad_s(inp["ring_speed"]))
+    rest = model.system(wc, wr)
+    check_below_critical_speed(model, rest, wc, wr, str(path), f"ring_speed_dimless = {inp['ring_speed']:g}, "
+                                                              f"carrier_speed_dimless = {inp['carrier_speed']:g}")
+    return parametric_case(model, f, inp["sun_teeth"], inp["ring_teeth"], wc, wr, name=str(path))
 
 
 def load_chart_spec(data: dict, path):
     """Catalog loader (``[model] type = "elastic_parametric"``, :func:`load_case`); ``[operating]`` may also give
     ``band_dimless`` (3.0), ``window_dimless`` ([lo, hi], default (2.2, 5.6)) and ``eps_max``."""
+    from ..elastic.modelfile import parametric_inputs
+
     c = load_case(data, path)
-    op = data["operating"]
-    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
-    return _chart_spec(c, str(path), float(op.get("band_dimless", 3.0)), tuple(op.get("window_dimless", (2.2, 5.6))),
-                       op.get("eps_max"), f"ring speed {wr:g}, carrier speed {wc:g} (dimensionless)")
+    inp = parametric_inputs(data, str(path))
+    return _chart_spec(c, str(path), inp["band"], inp["window"], inp["eps_max"],
+                       f"ring speed {inp['ring_speed']:g}, carrier speed {inp['carrier_speed']:g} (dimensionless)")
