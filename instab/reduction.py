@@ -23,8 +23,8 @@ import numpy as np
 from .modal import Modes
 from .modal import modes as compute_modes
 
-__all__ = ["BAND_TOL", "MATCH_RTOL", "BandConvergence", "ModalReduction", "ReducedSpectrum", "ReductionCheck",
-           "check_reduction", "converge_band", "matching_tongue", "reduce_to_modes", "reduced_spectrum"]
+__all__ = ["BAND_TOL", "MATCH_RTOL", "BandConvergence", "BandReach", "ModalReduction", "ReducedSpectrum", "ReductionCheck",
+           "band_reach", "check_reduction", "converge_band", "matching_tongue", "reduce_to_modes", "reduced_spectrum"]
 
 #: Relative singular value below which a direction of [Re U, Im U] is dropped (real modes have Im u = 0).
 RANK_TOL = 1e-10
@@ -408,3 +408,67 @@ def _band_result(band, bands, g, tol, floor, converged) -> BandConvergence:
         verdicts.append(int(np.count_nonzero((a > f) != (b > f))))
     return BandConvergence(float(band), tuple(bands), tuple(changes), tuple(verdicts), converged, float(tol),
                            g[-1].size)
+
+
+@dataclass(frozen=True, eq=False)
+class BandReach:
+    """First-order tongues in a chart's window that involve a mode above the retained band (:func:`band_reach`).
+
+    Attributes
+    ----------
+    band : float
+        Retained band, rad/s.
+    outside : tuple of str
+        Labels of the existing first-order tongues centred in the window, at least ``min_width`` wide at the
+        chart's largest eps, with a mode above the band (widest first).
+    widest : float
+        Largest half-width (rad/s) among them at that eps (0 when there is none).
+    eps : float
+    min_width : float
+    """
+
+    band: float
+    outside: tuple
+    widest: float
+    eps: float
+    min_width: float
+
+    @property
+    def converged(self) -> bool:
+        """No first-order tongue of the window needs a mode the band leaves out."""
+        return not self.outside
+
+    def summary(self, scale: float = 1.0, unit: str = "rad/s", n: int = 6) -> str:
+        if self.converged:
+            return (f"retained band {self.band / scale:.4g} {unit} holds every mode of the first-order tongues in the "
+                    f"window (half-width >= {self.min_width / scale:.3g} at eps={self.eps:.4g})")
+        more = f", ... ({len(self.outside)} in all)" if len(self.outside) > n else ""
+        return (f"retained band {self.band / scale:.4g} {unit} is NOT converged for this window: "
+                f"{len(self.outside)} first-order tongues with a mode above it are centred in the window (widest "
+                f"half-width {self.widest / scale:.3g} at eps={self.eps:.4g}): {', '.join(self.outside[:n])}{more}")
+
+
+def band_reach(tongues, band: float, eps: float, min_width: float = 0.0) -> BandReach:
+    """Which first-order tongues of a window a retained band cannot produce.
+
+    A mode above the band takes part in the combination tongues ``(w_a + w_b) / L`` of every harmonic L present;
+    those centred in the chart's window and at least ``min_width`` (rad/s, e.g. half a grid cell) wide at ``eps``
+    would be missing from, or distorted in, a chart of the band.
+
+    Parameters
+    ----------
+    tongues : iterable of first-order tongues
+        Tongues of the *full* model centred in the window (``omega_l``, ``omega_k``, ``exists``, ``center``,
+        ``half_width_per_eps``, ``label``), e.g. ``ParametricCase.tongues(window=...)``.
+    band : float
+        Retained band, rad/s.
+    eps : float
+        The chart's largest amplitude.
+    min_width : float
+        Smallest half-width that counts.
+    """
+    hits = sorted(((t.half_width_per_eps * eps, t.label) for t in tongues
+                   if t.exists and max(t.omega_l, t.omega_k) > band and t.half_width_per_eps * eps >= min_width),
+                  reverse=True)
+    return BandReach(float(band), tuple(lab for _, lab in hits), float(hits[0][0]) if hits else 0.0, float(eps),
+                     float(min_width))

@@ -13,11 +13,13 @@ excitation, the window holding the L = 1 and L = 2 tongues of the paper's modes,
 from __future__ import annotations
 
 import re
+import warnings
 
 import numpy as np
 
 from ...chart import UNSTABLE_TOL, StabilityChart, label_grid
 from ...damping import validate_zeta
+from ...errors import AccuracyWarning
 from ...floquet import Magnus
 from ...perturbation import tongues as compute_tongues
 from ...sweep import run_points
@@ -119,7 +121,7 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
 def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str):
     from ...catalog import ChartSpec
     from ...modal import Modes
-    from ...reduction import reduce_to_modes
+    from ...reduction import band_reach, reduce_to_modes
     from .cases import PAPER_MODES
     from .method import CyclicSymmetryMethod, cyclic_modes
 
@@ -156,10 +158,15 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
     n_band = band_modes(c, band_dimless * u).size
 
     def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
-        # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction)
-        sysm = None if harmonics is None else c.excited(c.fourier.only(harmonics))
-        return case_chart(c, omega_m, eps, omega_max=band_dimless * u, system=sysm, executor=executor, zeta=zeta,
-                          **run)
+        # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction); the
+        # band is checked against the full model's first-order tongues in the window
+        fourier = c.fourier if harmonics is None else c.fourier.only(harmonics)
+        reach = band_reach(c.tongues(window=(min(omega_m), max(omega_m)), fourier=fourier, include_vanishing=False),
+                           band_dimless * u, max(eps), (max(omega_m) - min(omega_m)) / (2 * max(len(omega_m) - 1, 1)))
+        if not reach.converged:
+            warnings.warn(reach.summary(u, "ω/√(kζ/mp)"), AccuracyWarning, stacklevel=2)
+        return case_chart(c, omega_m, eps, omega_max=band_dimless * u, system=None if harmonics is None else
+                          c.excited(fourier), executor=executor, zeta=zeta, **run)
 
     def overlay(chart):
         # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
