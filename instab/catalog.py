@@ -63,7 +63,14 @@ class ChartSpec:
         cases); None means the core default.
     nominal_eps : float or None
         The model's nominal fluctuation eps_0 (its harmonics are per unit eps; docs/conventions.md), written
-        into every output file's header; None when the model has none.
+        into every output file's header and the amplitude at which ``instab chart --zeta`` reports the
+        tongues that survive damping; None when the model has none (``eps_max`` is used there).
+    chart : callable or None
+        ``f(omega_m, eps, harmonics=None, executor=None, zeta=0.0, progress=, store=, pilot=) -> StabilityChart``: the
+        model's own chart (e.g. the elastic-ring cases' first-order modal engine on exactly the retained modes
+        of the full model, :func:`instab.gears.parametric.chart.case_chart`); ``harmonics`` keeps only those
+        stiffness harmonics, ``zeta`` is a modal damping ratio. None: ``instab chart`` runs
+        :func:`instab.chart.stability_chart` on ``system``.
     """
 
     name: str
@@ -79,6 +86,7 @@ class ChartSpec:
     grid: tuple | None = None
     method: object = None
     nominal_eps: float | None = None
+    chart: object = None
 
 
 def _gyro3() -> ChartSpec:
