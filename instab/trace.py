@@ -1,0 +1,496 @@
+"""Stability charts by tracing the tongue boundaries instead of gridding them.
+
+The unstable set at each amplitude eps is a union of omega_m intervals. Rather than resolving its ends with a
+fine grid, :func:`trace_chart` locates every end to a relative tolerance ``rtol`` with a handful of monodromies,
+in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polytech. Mech. Eng. 56 (2012) 81):
+
+1. *Seeds.* A coarse grid on every ``seed_stride``-th eps level: each grid cell whose two ends have different
+   verdicts holds a boundary. The first-order tongues (:func:`instab.perturbation.tongues`) seed the tongues
+   too narrow for the grid: a centre ``c`` not inside a known unstable interval is evaluated, and if unstable
+   both sides are searched outward from it.
+2. *Continuation.* A boundary found at the previous levels is predicted at the next level by polynomial
+   extrapolation in eps (degree up to 2, its error estimated by the change between degrees; from a single
+   level, by the slope ``(omega_b - midpoint of its interval) / eps`` of a tongue opening linearly from its
+   centre). Two probes at the prediction ``-+`` the estimated error bracket it (the bracket is widened
+   geometrically when both probes agree).
+3. *Refinement* of each bracket ``[a, b]`` (``a`` unstable, ``b`` stable) until ``|b - a| <= 2 rtol omega``:
+   the root of a quadratic (or linear) fit of the signed indicator ``g`` through the samples nearest the bracket
+   is probed at ``-+ rtol omega``, so a good estimate ends the search with one pair; a probe outside the
+   bracket falls back to the midpoint. The reported boundary is the midpoint of the final bracket, within
+   ``rtol omega`` of a true change of verdict.
+4. *Consistency.* Along each level the boundaries must alternate (stable-to-unstable, unstable-to-stable) and
+   agree with the verdicts at the window edges and, on seed levels, with the coarse grid; two consecutive
+   boundaries of the same kind enclose a missed one, which is bracketed and refined in turn.
+
+The indicator ``g``. For an undamped (Hamiltonian) system a boundary is a collision of two multipliers
+``mu_{1,2} = e^{j theta -+ ell}``: with ``D = ((log mu_1 - log mu_2) / 2)^2`` analytic in omega_m with a simple
+zero there, the unstable side has ``D = ell^2 = (log rho)^2`` and the stable side ``D = -(gamma/2)^2``, ``gamma``
+the angular gap of the pair on the unit circle (the two multipliers nearest the collision angle ``theta``, read
+at the bracket's unstable end, on either side of it). So ``g = (log rho)^2`` at unstable points and
+``-(gamma / 2)^2`` at stable ones is one smooth function through the boundary, where ``log rho`` alone has a
+square-root corner. For a damped system ``g = log rho`` (a simple zero). ``g`` only places the probes; the
+verdicts (``rho > 1 + tol``, ``tol`` as in :func:`instab.chart.stability_chart`) decide the bracket.
+
+Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy.monodromy`).
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .chart import UNSTABLE_TOL
+from .errors import AccuracyWarning
+from .floquet import monodromy
+from .perturbation import tongues as compute_tongues
+from .sweep import DEFAULT_CHUNK_SIZE, run_points
+from .system import PeriodicSystem
+
+__all__ = ["TracedChart", "trace_chart"]
+
+#: Widening factor of a continuation bracket whose two probes agree, and the most widenings.
+_GROW, _MAX_GROW = 4.0, 8
+
+#: First probe distance from an unstable seed without a first-order width, relative to its omega_m.
+_SEED_PROBE = 1e-3
+
+#: Most monodromies one boundary may take before it is reported unconverged.
+_MAX_EVALUATIONS = 80
+
+
+def _floquet_kernel(system, omega_m, eps, method):
+    """Sweep kernel: multipliers and the larger self-check defect of each point."""
+    res = monodromy(system, omega_m, eps, method=method)
+    symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
+    return {"multipliers": res.multipliers, "defect": np.fmax(res.liouville_defect, symp)}
+
+
+@dataclass
+class _Sample:
+    omega: float
+    unstable: bool
+    mu: np.ndarray  # multipliers, decreasing modulus
+    threshold: float  # log(1 + tol) of this point
+
+
+class _Evaluator:
+    """Batched verdicts with a running count of monodromies per purpose."""
+
+    def __init__(self, system, method, executor, chunk_size, unstable_tol):
+        self.system, self.method, self.executor, self.chunk_size = system, method, executor, chunk_size
+        self.unstable_tol = unstable_tol
+        self.counts = {"coarse": 0, "seeds": 0, "trace": 0}
+        self.method_name = ""
+
+    def __call__(self, omega, eps: float, purpose: str) -> list[_Sample]:
+        omega = np.asarray(omega, dtype=float)
+        if omega.size == 0:
+            return []
+        out, info = run_points(_floquet_kernel, self.system, omega, np.full(omega.shape, eps), method=self.method,
+                               executor=self.executor, chunk_size=self.chunk_size, progress=False)
+        self.method_name = info["method"]
+        self.counts[purpose] += omega.size
+        tol = np.maximum(self.unstable_tol, np.sqrt(out["defect"]))
+        rho = np.abs(out["multipliers"][:, 0])
+        return [_Sample(float(w), bool(r > 1.0 + t), m, float(np.log1p(t)))
+                for w, r, t, m in zip(omega, rho, tol, out["multipliers"])]
+
+
+def _indicator(s: _Sample, theta: float, damped: bool) -> float | None:
+    """Signed indicator g of the module docstring (positive unstable); None where the stable side has no pair."""
+    log_rho = float(np.log(np.abs(s.mu[0])))
+    if damped:
+        return log_rho - s.threshold
+    if s.unstable:
+        return log_rho**2 - s.threshold**2
+    d = np.angle(s.mu * np.exp(-1j * theta))
+    above, below = d[d >= 0], d[d < 0]
+    if above.size == 0 or below.size == 0:
+        return None
+    return -(0.5 * (above.min() - below.max())) ** 2
+
+
+class _Boundary:
+    """Search and refinement of one boundary at one level (module docstring, steps 2-3).
+
+    ``side`` is +1 when the stable side is above the boundary (an upper end of an unstable interval), -1 below.
+    """
+
+    def __init__(self, side: int, rtol: float, window, damped: bool, curve: int | None = None,
+                 a: _Sample | None = None, b: _Sample | None = None, predict=None):
+        self.side, self.rtol, self.window, self.damped, self.curve = side, rtol, window, damped, curve
+        self.a, self.b = a, b  # unstable and stable end
+        self.samples = [s for s in (a, b) if s is not None]
+        self.evaluations = 0
+        self.status = "open"
+        self.grow = 0
+        self.widths: list[float] = []  # bracket width before each refinement round
+        self.predict = predict  # (omega_p, delta) of a continuation search
+
+    # -- proposals
+    def proposals(self) -> list[float]:
+        lo, hi = self.window
+        if self.a is None or self.b is None:
+            if self.predict is not None:  # first probes of a continuation
+                w, d = self.predict
+                self.predict = None
+                return sorted({float(np.clip(w - d, lo, hi)), float(np.clip(w + d, lo, hi))})
+            return [self._widen()]
+        x0, x1 = sorted((self.a.omega, self.b.omega))
+        h = self.rtol * 0.5 * (x0 + x1)
+        if x1 - x0 <= 2.0 * h:
+            self.status = "found"
+            return []
+        if self.evaluations >= _MAX_EVALUATIONS:
+            self.status = "not converged"
+            return []
+        self.widths.append(x1 - x0)
+        if len(self.widths) >= 3 and self.widths[-1] > 0.5 * self.widths[-3]:
+            return [0.5 * (x0 + x1)]  # the estimates stall (g far from its model): bisect
+        r = self._estimate(x0, x1)
+        p = [x for x in (r - h, r + h) if x0 < x < x1]
+        return p if p else [0.5 * (x0 + x1)]
+
+    def _widen(self) -> float:
+        """Next probe beyond the known end: toward the stable side from an unstable end, or back."""
+        lo, hi = self.window
+        known = self.a if self.a is not None else self.b
+        toward = self.side if self.a is not None else -self.side
+        span = max((abs(s.omega - known.omega) for s in self.samples), default=0.0)
+        span = max(span, self.rtol * known.omega * 4)
+        self.grow += 1
+        return float(np.clip(known.omega + toward * _GROW * span, lo, hi))
+
+    def _estimate(self, x0, x1) -> float:
+        """Root of g in (x0, x1) from a quadratic through the three samples nearest the bracket, else linear."""
+        theta = float(np.angle(self.a.mu[0]))
+        mid = 0.5 * (x0 + x1)
+        near = sorted(self.samples, key=lambda s: abs(s.omega - mid))[:3]
+        pts = [(s.omega, _indicator(s, theta, self.damped)) for s in near]
+        pts = [(x, g) for x, g in pts if g is not None]
+        ga, gb = _indicator(self.a, theta, self.damped), _indicator(self.b, theta, self.damped)
+        if gb is None or ga is None or not ga > 0 > gb:
+            return mid
+        secant = self.a.omega - ga * (self.b.omega - self.a.omega) / (gb - ga)
+        if len(pts) == 3 and len({x for x, _ in pts}) == 3:
+            x = np.array([p[0] for p in pts]) - mid
+            scale = max(np.max(np.abs(x)), np.finfo(float).tiny)
+            c = np.polyfit(x / scale, [p[1] for p in pts], 2)
+            roots = np.roots(c) if np.all(np.isfinite(c)) else []
+            inside = [mid + scale * z.real for z in roots if abs(z.imag) == 0 and x0 < mid + scale * z.real < x1]
+            if inside:
+                return float(min(inside, key=lambda r: abs(r - secant)))
+        return float(secant)
+
+    # -- updates
+    def update(self, new: list[_Sample]) -> None:
+        self.evaluations += len(new)
+        self.samples += new
+        for s in new:
+            if s.unstable:
+                if self.b is not None and (s.omega - self.b.omega) * self.side > 0:
+                    continue  # beyond the stable end: another region
+                if self.a is None or (s.omega - self.a.omega) * self.side > 0:
+                    self.a = s
+            else:
+                if self.a is not None and (self.a.omega - s.omega) * self.side > 0:
+                    continue
+                if self.b is None or (self.b.omega - s.omega) * self.side > 0:
+                    self.b = s
+        if self.a is None or self.b is None:
+            lo, hi = self.window
+            known = self.a if self.a is not None else self.b
+            at_edge = known.omega <= lo or known.omega >= hi
+            if self.grow >= _MAX_GROW or at_edge:
+                self.status = "lost"
+
+    @property
+    def omega(self) -> float:
+        return 0.5 * (self.a.omega + self.b.omega)
+
+    @property
+    def root(self) -> float:
+        """Secant root of g between the bracket ends (the continuation's history; ``omega`` is what is reported)."""
+        theta = float(np.angle(self.a.mu[0]))
+        ga, gb = _indicator(self.a, theta, self.damped), _indicator(self.b, theta, self.damped)
+        if ga is None or gb is None or not ga > 0 > gb:
+            return self.omega
+        return float(self.a.omega - ga * (self.b.omega - self.a.omega) / (gb - ga))
+
+    @property
+    def error(self) -> float:
+        return 0.5 * abs(self.a.omega - self.b.omega)
+
+
+def _refine_all(bounds: list[_Boundary], evaluate, eps: float) -> None:
+    """Rounds of batched probes until every boundary is found, lost or out of evaluations."""
+    while True:
+        todo = []
+        for bd in bounds:
+            if bd.status == "open":
+                p = bd.proposals()
+                if p:
+                    todo.append((bd, p))
+        if not todo:
+            return
+        samples = evaluate(np.concatenate([p for _, p in todo]), eps, "trace")
+        k = 0
+        for bd, p in todo:
+            bd.update(samples[k:k + len(p)])
+            k += len(p)
+
+
+@dataclass(frozen=True, eq=False)
+class TracedChart:
+    """Unstable set of a chart as traced boundaries.
+
+    Attributes
+    ----------
+    eps : (n_eps,) float
+        Amplitude levels, ascending.
+    window : (float, float)
+        The omega_m range searched (rad/s).
+    intervals : tuple of (k, 2) arrays
+        Per level, the unstable omega_m intervals ``[lower, upper]`` (a window edge where the set runs out of it).
+    boundary_eps, boundary_omega : (B,) float
+        Every located boundary point.
+    boundary_error : (B,) float
+        Half the final bracket: the boundary lies within this distance of ``boundary_omega`` (rad/s).
+    stable_side : (B,) int
+        +1 for an upper end of an unstable interval (stable above), -1 for a lower end.
+    curve : (B,) int
+        Boundary curve each point was traced on (continued from level to level).
+    evaluations : (B,) int
+        Monodromies spent on each point (its continuation search and refinement).
+    rtol : float
+    method : str
+    cost : dict
+        Monodromies ``coarse`` (seed grid), ``seeds`` (first-order tongue centres), ``trace`` (search and
+        refinement), their sum ``evaluations``, ``boundary_points``, ``trace_per_point`` and ``seconds``.
+    inconsistent_levels : tuple of float
+        Levels whose boundaries did not become consistent with the edge verdicts (should be empty).
+    """
+
+    eps: np.ndarray
+    window: tuple
+    intervals: tuple
+    boundary_eps: np.ndarray
+    boundary_omega: np.ndarray
+    boundary_error: np.ndarray
+    stable_side: np.ndarray
+    curve: np.ndarray
+    evaluations: np.ndarray
+    rtol: float
+    method: str = ""
+    cost: dict = field(default_factory=dict)
+    inconsistent_levels: tuple = ()
+
+    def unstable(self, omega_m) -> np.ndarray:
+        """Verdicts on a grid: ``(n_eps, n_omega)`` bool, True inside a traced unstable interval."""
+        w = np.asarray(omega_m, dtype=float)
+        out = np.zeros((self.eps.size, w.size), dtype=bool)
+        for i, iv in enumerate(self.intervals):
+            for lo, hi in iv:
+                out[i] |= (w >= lo) & (w <= hi)
+        return out
+
+    def boundaries_at(self, i: int) -> np.ndarray:
+        """Sorted boundary omega_m of level ``i``."""
+        return np.sort(self.boundary_omega[self.boundary_eps == self.eps[i]])
+
+
+def _dedupe(bounds: list[_Boundary], rtol: float) -> list[_Boundary]:
+    """Found boundaries, ascending, without repeats (two curves that converged on one boundary: keep the older)."""
+    kept: list[_Boundary] = []
+    for bd in sorted((b for b in bounds if b.status == "found"), key=lambda b: (b.curve is None, b.omega)):
+        if not any(k.side == bd.side and abs(k.omega - bd.omega) <= 4 * rtol * bd.omega for k in kept):
+            kept.append(bd)
+    return sorted(kept, key=lambda b: b.omega)
+
+
+def _intervals(found: list[_Boundary], edges: tuple, window) -> tuple[np.ndarray, list]:
+    """Unstable intervals from the ascending boundaries and the window-edge samples, and the hidden boundaries.
+
+    Walking up from the lower edge, a boundary of the same kind as the last (or against the edge verdicts)
+    means one of the other kind was missed between them; it is returned as a bracket ``(a, b)`` (unstable end,
+    stable end) of evaluated samples next to them.
+    """
+    lo_s, hi_s = edges
+    state = lo_s.unstable
+    last_unstable, last_stable = (lo_s, None) if state else (None, lo_s)
+    start, out, gaps = window[0], [], []
+    for bd in found:
+        entering = bd.side == -1
+        if entering == state:
+            gaps.append((last_unstable, bd.b) if state else (bd.a, last_stable))
+            continue
+        if entering:
+            start, last_unstable = bd.omega, bd.a
+        else:
+            out.append((start, bd.omega))
+            last_stable = bd.b
+        state = entering
+    if state:
+        out.append((start, window[1]))
+    if state != hi_s.unstable:
+        gaps.append((last_unstable, hi_s) if state else (hi_s, last_stable))
+    gaps = [(a, b) for a, b in gaps if a is not None and b is not None and a.omega != b.omega]
+    return np.array(out, dtype=float).reshape(-1, 2), gaps
+
+
+def _predict(history: list, eps: float, partner_mid: float | None, coarse_step: float, h: float):
+    """Prediction and error estimate of a curve's boundary at ``eps`` from its last levels (module docstring).
+
+    With ``k + 1 >= 2`` levels: the degree-``k`` extrapolation (``k <= 3``), its error estimated by the change
+    from degree ``k - 1`` (floored at ``h``, so a prediction within ``h`` is bracketed by the first two probes).
+    """
+    e = np.array([p[0] for p in history[-4:]])
+    w = np.array([p[1] for p in history[-4:]])
+    if w.size >= 2:
+        x = eps - e[-1]
+        preds = [float(np.polyval(np.polyfit(e[-k - 1:] - e[-1], w[-k - 1:], k), x)) if k else float(w[-1])
+                 for k in range(w.size)]
+        return preds[-1], max(abs(preds[-1] - preds[-2]), h)
+    if partner_mid is not None and e[-1] > 0:
+        step = (w[-1] - partner_mid) / e[-1] * (eps - e[-1])
+        return w[-1] + step, max(0.5 * abs(step), h)
+    return w[-1], 0.5 * coarse_step
+
+
+def _seeds(system, window, tongues, md, order: int) -> list:
+    """``(centre, half-width per eps or None)`` of the tongues that seed narrow ones (``trace_chart``)."""
+    if not isinstance(system, PeriodicSystem):
+        return []
+    table = compute_tongues(system, modes=md, window=window)
+    first = tuple(table.existing()) if tongues is None else tuple(tongues)
+    out = [(t.center, t.half_width_per_eps) for t in first]
+    if order > 1:
+        m = table.modes
+        w = m.omega[~m.rigid & (m.krein != 0)]
+        known = {(round(t.center, 12)) for t in first}
+        for n in range(1, order * system.n_harmonics + 1):
+            for i in range(w.size):
+                for k in range(i, w.size):
+                    c = (w[i] + w[k]) / n
+                    if window[0] < c < window[1] and round(c, 12) not in known:
+                        out.append((float(c), None))
+    return [(c, hw) for c, hw in out if window[0] < c < window[1]]
+
+
+def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stride: int = 4, tongues=None,
+                seed_order: int = 1, modes=None, executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
+                unstable_tol: float = UNSTABLE_TOL) -> TracedChart:
+    """Unstable set of ``system`` on the window of ``omega_m``, at each ``eps``, by tracing its boundaries.
+
+    Parameters
+    ----------
+    system : PeriodicSystem or PiecewiseSystem
+    omega_m : 1-D array, ascending
+        Coarse seed grid (rad/s); its ends are the window.
+    eps : 1-D array, ascending
+        Amplitude levels (>= 0).
+    method : monodromy method, optional
+        Any method of :func:`instab.floquet.monodromy.monodromy` (default: the core's fast one).
+    rtol : float
+        Boundary tolerance relative to omega_m (> 0).
+    seed_stride : int
+        The coarse grid is evaluated on levels ``0, seed_stride, 2 seed_stride, ...`` and the last.
+    tongues : iterable of Tongue, optional
+        First-order tongues that seed narrow tongues (default: the existing ones of
+        :func:`instab.perturbation.tongues` in the window, for a PeriodicSystem; ``()`` for none).
+    seed_order : int
+        Also seed the centres ``(w_l + w_k) / n`` of the higher-order sum tongues up to ``n = seed_order H``
+        (``H`` harmonics; products of harmonics open them with widths ~ eps^(n/H)); 1: the first-order table only.
+    modes : Modes, optional
+        Mean-system modes for the default tongue table.
+    executor, chunk_size
+        As in :func:`instab.sweep.run_points` (each round of probes is one sweep).
+    unstable_tol : float
+        Floor of the threshold on ``spectral_radius - 1`` (raised to ``sqrt(defect)`` as in the chart).
+
+    Returns
+    -------
+    TracedChart
+    """
+    w_grid = np.asarray(omega_m, dtype=float)
+    e_levels = np.asarray(eps, dtype=float)
+    if w_grid.ndim != 1 or w_grid.size < 2 or np.any(np.diff(w_grid) <= 0):
+        raise ValueError(f"omega_m must be a 1-D ascending array of at least 2 frequencies; got {omega_m!r}")
+    if e_levels.ndim != 1 or e_levels.size == 0 or np.any(np.diff(e_levels) <= 0) or np.any(e_levels < 0):
+        raise ValueError(f"eps must be a 1-D ascending array of non-negative amplitudes; got {eps!r}")
+    if not rtol > 0:
+        raise ValueError(f"rtol must be positive; got {rtol!r}")
+    if int(seed_stride) != seed_stride or seed_stride < 1:
+        raise ValueError(f"seed_stride must be a positive integer; got {seed_stride!r}")
+    window = (float(w_grid[0]), float(w_grid[-1]))
+    if int(seed_order) != seed_order or seed_order < 1:
+        raise ValueError(f"seed_order must be a positive integer; got {seed_order!r}")
+    seeds = _seeds(system, window, tongues, modes, int(seed_order))
+    damped = bool(system.is_damped)
+    evaluate = _Evaluator(system, method, executor, chunk_size, unstable_tol)
+    coarse_step = float(np.max(np.diff(w_grid)))
+    seed_levels = set(range(0, e_levels.size, int(seed_stride))) | {e_levels.size - 1}
+    t0 = time.perf_counter()
+    curves: dict[int, list] = {}  # curve id -> [(eps, omega, side, midpoint of its interval)]
+    points, intervals, inconsistent = [], [], []
+    for i, e in enumerate(float(x) for x in e_levels):
+        make = (lambda side, **kw: _Boundary(side, rtol, window, damped, **kw))
+        # continuation of the curves found on the previous level
+        bounds = []
+        for cid, hist in curves.items():
+            if i and hist[-1][0] == e_levels[i - 1]:
+                w_p, d = _predict(hist, e, hist[-1][3], coarse_step, rtol * hist[-1][1])
+                if window[0] < w_p < window[1]:
+                    bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d)))
+        _refine_all(bounds, evaluate, e)
+        # window edges on every level, the coarse grid on seed levels: cells that change verdict
+        grid = evaluate(w_grid if i in seed_levels else w_grid[[0, -1]], e, "coarse")
+        found = _dedupe(bounds, rtol)
+        for s0, s1 in zip(grid[:-1], grid[1:]):
+            if s0.unstable != s1.unstable and not any(s0.omega <= bd.omega <= s1.omega for bd in found):
+                a, b = (s0, s1) if s0.unstable else (s1, s0)
+                bounds.append(make(1 if b.omega > a.omega else -1, a=a, b=b))
+        _refine_all(bounds, evaluate, e)
+        # tongues narrower than the grid whose centres no unstable interval holds yet
+        ivs, _ = _intervals(_dedupe(bounds, rtol), (grid[0], grid[-1]), window)
+        narrow = [(c, hw) for c, hw in seeds if e > 0 and (hw is None or hw * e < coarse_step)
+                  and not np.any((ivs[:, 0] <= c) & (c <= ivs[:, 1]))]
+        for s, (_, hw) in zip(evaluate([c for c, _ in narrow], e, "seeds"), narrow):
+            if s.unstable:
+                d = max(_SEED_PROBE * s.omega if hw is None else hw * e, rtol * s.omega)
+                bounds += [make(side, a=s, predict=(s.omega + side * d, 0.5 * d)) for side in (-1, 1)]
+        # consistency: bracket the boundaries hidden between two of the same kind
+        for _ in range(8):
+            _refine_all(bounds, evaluate, e)
+            found = _dedupe(bounds, rtol)
+            ivs, gaps = _intervals(found, (grid[0], grid[-1]), window)
+            if not gaps:
+                break
+            bounds += [make(1 if b.omega > a.omega else -1, a=a, b=b) for a, b in gaps]
+        if gaps:
+            inconsistent.append(e)
+        intervals.append(ivs)
+        for bd in bounds:
+            if bd.status == "not converged":
+                warnings.warn(f"trace_chart: boundary near omega_m={bd.omega:.6g} at eps={e:g} not converged "
+                              f"to rtol={rtol:g} after {bd.evaluations} monodromies (bracket {2 * bd.error:.3g})",
+                              AccuracyWarning, stacklevel=2)
+        for bd in found:
+            if bd.curve is None:
+                bd.curve = len(curves)
+            mids = [0.5 * (lo + hi) for lo, hi in ivs if lo <= bd.omega <= hi]
+            curves.setdefault(bd.curve, []).append((e, bd.root, bd.side, mids[0] if mids else None))
+            points.append((e, bd.omega, bd.error, bd.side, bd.curve, bd.evaluations))
+    pts = np.array(points, dtype=float).reshape(-1, 6)
+    cost = dict(evaluate.counts)
+    cost["evaluations"] = sum(evaluate.counts.values())
+    cost["boundary_points"] = int(pts.shape[0])
+    cost["trace_per_point"] = cost["trace"] / max(pts.shape[0], 1)
+    cost["seconds"] = time.perf_counter() - t0
+    return TracedChart(eps=e_levels, window=window, intervals=tuple(intervals), boundary_eps=pts[:, 0],
+                       boundary_omega=pts[:, 1], boundary_error=pts[:, 2], stable_side=pts[:, 3].astype(int),
+                       curve=pts[:, 4].astype(int), evaluations=pts[:, 5].astype(int), rtol=float(rtol),
+                       method=evaluate.method_name, cost=cost, inconsistent_levels=tuple(inconsistent))
