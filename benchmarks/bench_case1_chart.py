@@ -1,111 +1,173 @@
-"""Benchmark: Wang & Parker 2021 Case I chart (ring speed -0.05, L = 1 window) vs the naive per-point baseline.
+"""Benchmark: the main job's chart (Wang & Parker 2021 Case I / II) against the FLOP floor, the starting commit,
+the traced mode and the naive per-point solve_ivp monodromy -- every ratio from this one run.
 
-Fast engine: modal reduction to the band up to 6 sqrt(k_zeta/m_p) (checked against the band to 8), the planets'
-cyclic symmetry (in-phase Case I: N independent phase-index blocks, the conjugate ones skipped), order-6 Magnus
-with a fixed step count (checked against 3x the steps), batched points, a 2-process pool.
+* matmul rate: batched complex ``matmul`` at the engine's block sizes (the engine's kernel).
+* FLOP floor of a point: for each phase-index block of size m, ``steps x 15`` products of ``8 m^3`` real FLOPs
+  (an order-6 Magnus step is ~15 matrix products); ``floor_fraction`` = floor time / engine time per point,
+  the engine timed serially (one process, one BLAS thread) on a subsample of the grid.
+* ``speedup``: the same serial subsample with the code of the starting commit ``BASE_COMMIT`` (extracted by
+  ``git archive`` into a temporary directory and run in a subprocess), over the current code.
+* ``case2_over_case1``: chart time of Case II over Case I on the same grid and band (process pool).
+* traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6) on the chart's eps levels: ``traced_eval_ratio`` =
+  monodromies of a grid that locates boundaries to the same tolerance (spacing 2 rtol omega_m on every level)
+  over the traced mode's; its boundary error against a trace with 3x the Magnus steps at rtol 1e-8.
+* ``naive_ratio``: naive ``solve_ivp`` (DOP853, rtol 1e-9) of the full-state monodromy, timed on
+  ``--naive-points`` points, times the grid that reaches the traced accuracy, over the traced run's time.
 
-Baseline: ``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-9) of the monodromy of the full Galerkin state
-(``instab.Reference``), timed on a subsample of points and extrapolated to the grid. The same subsample checks
-the fast engine's spectral radius against the full model; its boundary error is the spectral-radius error
-divided by the chart's |d rho / d omega_m| there, plus the band and step checks on located boundaries.
-
-Usage: python benchmarks/bench_case1_chart.py [--n-omega 300] [--n-eps 100] [--workers 2] [--baseline-points 2]
-       [--band 6] [--steps 16]
-Ratios are measured in this run; nothing is asserted.
+Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2]
+The machine-readable last line: ``floor_fraction=F case2_over_case1=R speedup=S traced_eval_ratio=E naive_ratio=N``.
+Nothing is asserted; timings on a loaded machine are noisy, ratios within the run are what to read.
 """
 
 import argparse
+import json
 import os
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
+#: The commit issue 10 started from (its engine is the "before" of ``speedup``).
+BASE_COMMIT = "48bff71"
 
-def _fmt(a) -> str:
-    return "[" + ", ".join(f"{x:.2e}" for x in a) + "]"
+ROOT = Path(__file__).resolve().parent.parent
+
+#: Serial timing of the engine on a subsample, run with the package found on PYTHONPATH (current or base code).
+_SERIAL = """
+import json, sys, time
+import numpy as np
+from instab import stability_chart
+from instab.gears.parametric.chart import case_chart_spec
+case, n = sys.argv[1], int(sys.argv[2])
+spec = case_chart_spec(case)
+lo, hi = spec.omega_window
+w = np.linspace(lo, hi, n)
+stability_chart(spec.system, w[:2], [spec.eps_max], method=spec.method, progress=False)  # build the engine
+t0 = time.perf_counter()
+stability_chart(spec.system, w, [spec.eps_max], method=spec.method, progress=False)
+print(json.dumps({"seconds_per_point": (time.perf_counter() - t0) / n}))
+"""
 
 
-def _boundaries(chart):
-    """omega_m of every stable/unstable transition along each eps row (linear interpolation of rho - 1)."""
+def serial_seconds(code_root: Path, case: str, n: int) -> float:
+    env = dict(os.environ, PYTHONPATH=str(code_root))
+    out = subprocess.run([sys.executable, "-c", _SERIAL, case, str(n)], env=env, capture_output=True, text=True,
+                         check=True, cwd=tempfile.gettempdir())
+    return json.loads(out.stdout.strip().splitlines()[-1])["seconds_per_point"]
+
+
+def base_seconds(case: str, n: int) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        archive = subprocess.run(["git", "-C", str(ROOT), "archive", BASE_COMMIT, "instab"], capture_output=True,
+                                 check=True).stdout
+        subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
+        return serial_seconds(Path(tmp), case, n)
+
+
+def matmul_seconds(m: int, batch: int, reps: int = 20) -> float:
+    """Seconds per complex m x m product, batched like the engine."""
     import numpy as np
 
-    out = []
-    for i in range(chart.eps.size):
-        x = chart.spectral_radius[i] - 1.0 - chart.tolerance[i]
-        j = np.flatnonzero(np.sign(x[:-1]) != np.sign(x[1:]))
-        w = chart.omega_m
-        out.append(w[j] - x[j] * (w[j + 1] - w[j]) / (x[j + 1] - x[j]))
-    return out
+    rng = np.random.default_rng(0)
+    a = rng.standard_normal((batch, m, m)) + 1j * rng.standard_normal((batch, m, m))
+    b = a.copy()
+    a @ b
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        a @ b
+    return (time.perf_counter() - t0) / (reps * batch)
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--n-omega", type=int, default=300)
-    p.add_argument("--n-eps", type=int, default=100)
+    p.add_argument("--case", choices=("I", "II"), default="I", help="case of the floor, speedup and traced parts")
+    p.add_argument("--quick", action="store_true", help="coarse grid and subsamples (under 10 minutes)")
     p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--baseline-points", type=int, default=2)
-    p.add_argument("--steps", type=int, default=16, help="Magnus steps per period of the fast engine")
-    p.add_argument("--band", type=float, default=6.0, help="retained band, units of sqrt(k_zeta/m_p)")
+    p.add_argument("--naive-points", type=int, default=None)
     args = p.parse_args(argv)
     import numpy as np
 
-    from instab import Reference, monodromy
-    from instab.floquet import Magnus
-    from instab.gears.parametric.boundaries import floquet_boundaries
-    from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case
-    from instab.gears.parametric.chart import case_chart
+    from instab import Magnus, Reference, monodromy, stability_chart
+    from instab.gears.parametric.chart import case_chart_spec
+    from instab.gears.parametric.method import CyclicSymmetryMethod
     from instab.sweep import process_pool
+    from instab.trace import trace_chart
 
-    t0 = time.perf_counter()
-    case = wang_parker_case("I")
-    u = case.model.omega_scale
-    print(f"model: {case.system.n_dof} DOF (state {2 * case.system.n_dof}), setup {time.perf_counter() - t0:.1f} s")
-    omega = np.linspace(4.45, 5.55, args.n_omega) * u
-    eps = np.linspace(0.0, 2 * case.eps0, args.n_eps)
-    fast = Magnus(order=6, steps=args.steps)
+    n_serial = 16 if args.quick else 64
+    naive_points = args.naive_points or 1
+    specs = {c: case_chart_spec(c) for c in ("I", "II")}
+    spec = specs[args.case]
+    n_omega, n_eps = (48, 8) if args.quick else spec.grid
+    lo, hi = spec.omega_window
+    omega, eps = np.linspace(lo, hi, n_omega), np.linspace(0.0, spec.eps_max, n_eps)
+    print(f"{spec.name}: {spec.system.n_dof} DOF; grid {n_eps} x {n_omega}; {args.workers} workers; "
+          f"machine shared with other jobs (timings noisy)")
+
+    # --- charts of both cases on the same grid and band
+    t_chart = {}
     with process_pool(args.workers) as ex:
-        ex.submit(int, 0).result()  # start the workers before timing
-        chart = case_chart(case, omega, eps, method=fast, executor=ex, omega_max=args.band * u)
-    t_fast = chart.cost["seconds"]
-    n_pts = omega.size * eps.size
-    print(f"fast chart {args.n_eps} x {args.n_omega} = {n_pts} points: {t_fast:.1f} s "
-          f"({1e3 * t_fast / n_pts:.2f} ms/point, {args.workers} workers), {chart.method}")
+        ex.submit(int, 0).result()
+        for c, sp in specs.items():
+            ch = stability_chart(sp.system, omega, eps, method=sp.method, executor=ex, progress=False)
+            t_chart[c] = ch.cost["seconds"]
+            print(f"Case {c}: chart {t_chart[c]:.1f} s, {ch.cost['points'] / t_chart[c]:.1f} points/s, "
+                  f"{len(ch.labels_present())} labelled regions; {ch.method}")
+    ratio21 = t_chart["II"] / t_chart["I"]
 
-    # --- accuracy of the fast engine's own approximations: step count and band, on located boundaries
-    tab = case.tongues(PAPER_MODES, harmonics=(1,))
-    tongue = tab.find("w29", "w30", 1)
-    e_chk = np.array([case.eps0])
-    b16 = floquet_boundaries(case, tongue, e_chk, method=fast, omega_max=args.band * u)
-    b48 = floquet_boundaries(case, tongue, e_chk, method=Magnus(order=6, steps=3 * args.steps), omega_max=args.band * u)
-    b8 = floquet_boundaries(case, tongue, e_chk, method=Magnus(order=6, steps=3 * args.steps), omega_max=8 * u)
-    step_err = float(np.nanmax(np.abs(b16.upper - b48.upper)) / tongue.center)
-    band_err = float(np.nanmax(np.abs(b48.upper - b8.upper)) / tongue.center)
-    print(f"boundary checks ({tongue.label}, upper, eps_0): steps {args.steps} vs {3 * args.steps}: {step_err:.1e}; "
-          f"band {args.band:g} vs 8: {band_err:.1e} (relative to the centre)")
+    # --- the FLOP floor of the engine on this machine
+    eng = spec.method._engine(spec.system)[0]
+    steps = spec.method.magnus.steps
+    sizes = [blk.J0.shape[0] for blk in eng.blocks]
+    batch = n_serial
+    flops = sum(steps * 15 * 8 * m**3 for m in sizes)
+    floor = sum(steps * 15 * matmul_seconds(m, batch) for m in sizes)
+    t_now = serial_seconds(ROOT, args.case, n_serial)
+    print(f"engine blocks {sizes} ({eng.strategy}), {steps} Magnus-6 steps: {flops / 1e6:.1f} MFLOP per point; "
+          f"matmul floor {1e3 * floor:.2f} ms, engine {1e3 * t_now:.2f} ms per point (serial)")
+    floor_fraction = floor / t_now
+    t_base = base_seconds(args.case, n_serial)
+    speedup = t_base / t_now
+    print(f"starting commit {BASE_COMMIT}: {1e3 * t_base:.2f} ms per point -> speedup {speedup:.2f}x")
 
-    # --- naive baseline on the full Galerkin state, subsample just inside the tongue's upper boundary at eps_0
-    sub_w = float(b48.upper[0]) * (1 - np.array([2e-3, 5e-3, 1e-2, 2e-2])[:args.baseline_points])
+    # --- traced mode on the chart's levels, and its boundary error against 3x the steps at rtol 1e-8
+    rtol = 1e-6
+    coarse = np.linspace(lo, hi, 25)
+    tc = trace_chart(spec.system, coarse, eps, method=spec.method, rtol=rtol)
+    grid_equiv = eps.size * np.log(hi / lo) / (2 * rtol)
+    traced_ratio = grid_equiv / tc.cost["evaluations"]
+    print(f"traced: {tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
+          f"(coarse {tc.cost['coarse']}, seeds {tc.cost['seeds']}, trace {tc.cost['trace']}: "
+          f"{tc.cost['trace_per_point']:.2f} per point), {tc.cost['seconds']:.1f} s; a grid at the same accuracy: "
+          f"{grid_equiv:.3g} monodromies -> {traced_ratio:.3g}x fewer")
+    fine = CyclicSymmetryMethod(spec.method.R, spec.method.n_planets, spec.method.shift,
+                                Magnus(order=6, steps=3 * steps))
+    top = eps[-2:]
+    ref = trace_chart(spec.system, coarse, top, method=fine, rtol=1e-8)
+    errs = []
+    for j, e in enumerate(top):
+        mine = tc.boundaries_at(eps.size - 2 + j)
+        theirs = ref.boundaries_at(j)
+        if mine.size and theirs.size:
+            errs += list(np.min(np.abs(mine[:, None] - theirs[None, :]), axis=1) / mine)
+    berr = float(np.median(errs)) if errs else float("nan")
+    print(f"traced boundary error vs {3 * steps} steps at rtol 1e-8 (top two levels): median {berr:.1e}, "
+          f"max {max(errs, default=float('nan')):.1e} (relative)")
+
+    # --- naive per-point solve_ivp of the full state, timed on a subsample
+    w_naive = tc.boundary_omega[-naive_points:]
     t1 = time.perf_counter()
-    ref = monodromy(case.system, sub_w, case.eps0, method=Reference(integrator="DOP853", rtol=1e-9, atol=1e-12))
-    t_ref = (time.perf_counter() - t1) / sub_w.size
-    print(f"naive solve_ivp(DOP853, rtol 1e-9), full state: {t_ref:.1f} s/point ({sub_w.size} points) -> "
-          f"{t_ref * n_pts / 3600:.1f} h for the chart")
-    bound_err = {}
-    for band in sorted({args.band, 8.0}):
-        rho = case_chart(case, sub_w, np.array([case.eps0]), method=fast, omega_max=band * u).spectral_radius[0]
-        h = 1e-4 * tongue.center  # d rho / d omega_m by a centred difference of the same engine
-        rp, rm = (case_chart(case, sub_w + s_, np.array([case.eps0]), method=fast,
-                             omega_max=band * u).spectral_radius[0] for s_ in (h, -h))
-        slope = np.abs(rp - rm) / (2 * h)
-        bound_err[band] = np.abs(rho - ref.spectral_radius) / slope / tongue.center
-        print(f"band {band}: rho_fast - rho_full = {_fmt(rho - ref.spectral_radius)} -> "
-              f"boundary error {_fmt(bound_err[band])} (relative, at eps_0)")
-    print(f"SPEEDUP (same run): {t_ref * n_pts / t_fast:.0f}x  |  chart {t_fast:.0f} s  |  boundary error vs full "
-          f"model (band {args.band:g}): <= {float(np.max(bound_err[args.band])):.1e}")
-    print(f"unstable regions: {len(chart.labels_present())}; first ones: {', '.join(chart.labels_present()[:6])}")
-    n_bound = sum(len(b) for b in _boundaries(chart))
-    print(f"{n_bound} boundary crossings located on the grid")
+    monodromy(spec.system, w_naive, spec.eps_max, method=Reference(integrator="DOP853", rtol=1e-9, atol=1e-12))
+    t_naive = (time.perf_counter() - t1) / w_naive.size
+    naive_ratio = t_naive * grid_equiv / tc.cost["seconds"]
+    print(f"naive solve_ivp (DOP853, rtol 1e-9), full state: {t_naive:.1f} s per point; on the grid of the traced "
+          f"accuracy {t_naive * grid_equiv / 3600:.3g} h -> {naive_ratio:.3g}x the traced run "
+          f"(on the chart grid itself: {t_naive * omega.size * eps.size / t_chart[args.case]:.3g}x the chart)")
+    print(f"floor_fraction={floor_fraction:.3f} case2_over_case1={ratio21:.2f} speedup={speedup:.2f} "
+          f"traced_eval_ratio={traced_ratio:.3g} naive_ratio={naive_ratio:.3g}")
     return 0
 
 

@@ -79,6 +79,7 @@ API_MODULES = [
     "instab.reduction",
     "instab.chart",
     "instab.refine",
+    "instab.trace",
     "instab.sweep",
     "instab.io",
     "instab.io.atomic",
