@@ -10,7 +10,7 @@ the traced mode and the naive per-point solve_ivp monodromy -- every ratio from 
 * ``case2_over_case1``: chart time of Case II over Case I on the same grid and band (process pool).
 * traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6) on the chart's eps levels: ``traced_eval_ratio`` =
   monodromies of a grid that locates boundaries to the same tolerance (spacing 2 rtol omega_m on every level)
-  over the traced mode's; its boundary error against a trace with 3x the Magnus steps at rtol 1e-8.
+  over the traced mode's; its boundary error against 3x the Magnus steps (bisection to 1e-8, top level).
 * ``naive_ratio``: naive ``solve_ivp`` (DOP853, rtol 1e-9) of the full-state monodromy, timed on
   ``--naive-points`` points, times the grid that reaches the traced accuracy, over the traced run's time.
 
@@ -29,49 +29,85 @@ import time
 from pathlib import Path
 
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_v, "1")
+    os.environ.setdefault(_v, "1")  # before numpy loads its BLAS
+
+import numpy as np  # noqa: E402
+
+from instab import Magnus, Reference, monodromy, stability_chart  # noqa: E402
+from instab.gears.parametric.chart import case_chart_spec  # noqa: E402
+from instab.gears.parametric.method import CyclicSymmetryMethod  # noqa: E402
+from instab.sweep import process_pool  # noqa: E402
+from instab.trace import trace_chart  # noqa: E402
 
 #: The commit issue 10 started from (its engine is the "before" of ``speedup``).
 BASE_COMMIT = "48bff71"
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: Serial timing of the engine on a subsample, run with the package found on PYTHONPATH (current or base code).
-_SERIAL = """
+#: Serial timing of the engine on ``n`` points of a saved system, with the package found on PYTHONPATH: the code
+#: of the starting commit (its cyclic-symmetry method lives in instab.gears.parametric.method).
+_SERIAL_BASE = """
 import json, sys, time
 import numpy as np
-from instab import stability_chart
-from instab.gears.parametric.chart import case_chart_spec
-case, n = sys.argv[1], int(sys.argv[2])
-spec = case_chart_spec(case)
-lo, hi = spec.omega_window
-w = np.linspace(lo, hi, n)
-stability_chart(spec.system, w[:2], [spec.eps_max], method=spec.method, progress=False)  # build the engine
+from instab import Magnus, PeriodicSystem, stability_chart
+from instab.gears.parametric.method import CyclicSymmetryMethod
+d = np.load(sys.argv[1])
+system = PeriodicSystem(M=d["M"], K0=d["K0"], G=d["G"], harmonics=tuple(d["harmonics"]))
+method = CyclicSymmetryMethod(d["R"], int(d["n_planets"]), int(d["shift"]), Magnus(order=6, steps=int(d["steps"])))
+w, e = d["omega"], float(d["eps"])
+stability_chart(system, w[:2], [e], method=method, progress=False)  # build the engine
 t0 = time.perf_counter()
-stability_chart(spec.system, w, [spec.eps_max], method=spec.method, progress=False)
-print(json.dumps({"seconds_per_point": (time.perf_counter() - t0) / n}))
+stability_chart(system, w, [e], method=method, progress=False)
+print(json.dumps({"seconds_per_point": (time.perf_counter() - t0) / w.size}))
 """
 
 
-def serial_seconds(code_root: Path, case: str, n: int) -> float:
-    env = dict(os.environ, PYTHONPATH=str(code_root))
-    out = subprocess.run([sys.executable, "-c", _SERIAL, case, str(n)], env=env, capture_output=True, text=True,
-                         check=True, cwd=tempfile.gettempdir())
-    return json.loads(out.stdout.strip().splitlines()[-1])["seconds_per_point"]
+def serial_seconds(spec, omega, eps: float) -> float:
+    """Seconds per point of the current code's chart of ``spec`` on the points ``omega`` at ``eps`` (serial)."""
+    stability_chart(spec.system, omega[:2], [eps], method=spec.method, progress=False)
+    t0 = time.perf_counter()
+    stability_chart(spec.system, omega, [eps], method=spec.method, progress=False)
+    return (time.perf_counter() - t0) / omega.size
 
 
-def base_seconds(case: str, n: int) -> float:
+def base_seconds(spec, omega, eps: float) -> float:
+    """The same with the starting commit's code (``git archive`` into a temporary directory, a subprocess)."""
+    sysm, m = spec.system, spec.method
+    if sysm.is_damped:
+        raise ValueError("the base-commit timing passes an undamped system")
     with tempfile.TemporaryDirectory() as tmp:
         archive = subprocess.run(["git", "-C", str(ROOT), "archive", BASE_COMMIT, "instab"], capture_output=True,
                                  check=True).stdout
         subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
-        return serial_seconds(Path(tmp), case, n)
+        data = Path(tmp) / "system.npz"
+        np.savez(data, M=sysm.M, K0=sysm.K0, G=sysm.G, harmonics=np.array(sysm.harmonics), R=m.R,
+                 n_planets=m.n_planets, shift=m.shift, steps=m.magnus.steps, omega=omega, eps=eps)
+        out = subprocess.run([sys.executable, "-c", _SERIAL_BASE, str(data)], capture_output=True, text=True,
+                             check=True, cwd=tmp, env=dict(os.environ, PYTHONPATH=tmp))
+    return json.loads(out.stdout.strip().splitlines()[-1])["seconds_per_point"]
+
+
+def boundary_error(system, tc, method, rtol: float, n_max: int = 4):
+    """Relative distance of the traced boundaries of the top level to those of ``method``, found by batched
+    bisection from brackets of +-20 rtol around them (verdict: spectral radius > 1 + 1e-7)."""
+    i = tc.eps.size - 1
+    sel = np.flatnonzero(tc.boundary_eps == tc.eps[i])[:n_max]
+    w0, side = tc.boundary_omega[sel], tc.stable_side[sel]
+    a, b = w0 * (1 - 20 * rtol * side), w0 * (1 + 20 * rtol * side)  # unstable end, stable end
+
+    def unstable(w):
+        return monodromy(system, w, tc.eps[i], method=method).spectral_radius > 1 + 1e-7
+
+    ok = unstable(a) & ~unstable(b)
+    while np.max(np.abs(b - a) / w0) > 1e-8:
+        m = 0.5 * (a + b)
+        u = unstable(m)
+        a, b = np.where(u, m, a), np.where(u, b, m)
+    return np.where(ok, np.abs(0.5 * (a + b) - w0) / w0, np.inf)
 
 
 def matmul_seconds(m: int, batch: int, reps: int = 20) -> float:
     """Seconds per complex m x m product, batched like the engine."""
-    import numpy as np
-
     rng = np.random.default_rng(0)
     a = rng.standard_normal((batch, m, m)) + 1j * rng.standard_normal((batch, m, m))
     b = a.copy()
@@ -89,19 +125,12 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--naive-points", type=int, default=None)
     args = p.parse_args(argv)
-    import numpy as np
-
-    from instab import Magnus, Reference, monodromy, stability_chart
-    from instab.gears.parametric.chart import case_chart_spec
-    from instab.gears.parametric.method import CyclicSymmetryMethod
-    from instab.sweep import process_pool
-    from instab.trace import trace_chart
-
     n_serial = 16 if args.quick else 64
     naive_points = args.naive_points or 1
     specs = {c: case_chart_spec(c) for c in ("I", "II")}
     spec = specs[args.case]
-    n_omega, n_eps = (48, 8) if args.quick else spec.grid
+    n_omega, n_eps = (24, 4) if args.quick else spec.grid
+    n_trace = 6 if args.quick else n_eps
     lo, hi = spec.omega_window
     omega, eps = np.linspace(lo, hi, n_omega), np.linspace(0.0, spec.eps_max, n_eps)
     print(f"{spec.name}: {spec.system.n_dof} DOF; grid {n_eps} x {n_omega}; {args.workers} workers; "
@@ -125,19 +154,21 @@ def main(argv=None) -> int:
     batch = n_serial
     flops = sum(steps * 15 * 8 * m**3 for m in sizes)
     floor = sum(steps * 15 * matmul_seconds(m, batch) for m in sizes)
-    t_now = serial_seconds(ROOT, args.case, n_serial)
+    w_serial = np.linspace(lo, hi, n_serial)
+    t_now = serial_seconds(spec, w_serial, spec.eps_max)
     print(f"engine blocks {sizes} ({eng.strategy}), {steps} Magnus-6 steps: {flops / 1e6:.1f} MFLOP per point; "
           f"matmul floor {1e3 * floor:.2f} ms, engine {1e3 * t_now:.2f} ms per point (serial)")
     floor_fraction = floor / t_now
-    t_base = base_seconds(args.case, n_serial)
+    t_base = base_seconds(spec, w_serial, spec.eps_max)
     speedup = t_base / t_now
     print(f"starting commit {BASE_COMMIT}: {1e3 * t_base:.2f} ms per point -> speedup {speedup:.2f}x")
 
     # --- traced mode on the chart's levels, and its boundary error against 3x the steps at rtol 1e-8
     rtol = 1e-6
-    coarse = np.linspace(lo, hi, 25)
-    tc = trace_chart(spec.system, coarse, eps, method=spec.method, rtol=rtol)
-    grid_equiv = eps.size * np.log(hi / lo) / (2 * rtol)
+    coarse = np.linspace(lo, hi, 13 if args.quick else 25)
+    e_trace = np.linspace(0.0, spec.eps_max, n_trace)
+    tc = trace_chart(spec.system, coarse, e_trace, method=spec.method, rtol=rtol)
+    grid_equiv = e_trace.size * np.log(hi / lo) / (2 * rtol)
     traced_ratio = grid_equiv / tc.cost["evaluations"]
     print(f"traced: {tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
           f"(coarse {tc.cost['coarse']}, seeds {tc.cost['seeds']}, trace {tc.cost['trace']}: "
@@ -145,17 +176,9 @@ def main(argv=None) -> int:
           f"{grid_equiv:.3g} monodromies -> {traced_ratio:.3g}x fewer")
     fine = CyclicSymmetryMethod(spec.method.R, spec.method.n_planets, spec.method.shift,
                                 Magnus(order=6, steps=3 * steps))
-    top = eps[-2:]
-    ref = trace_chart(spec.system, coarse, top, method=fine, rtol=1e-8)
-    errs = []
-    for j, e in enumerate(top):
-        mine = tc.boundaries_at(eps.size - 2 + j)
-        theirs = ref.boundaries_at(j)
-        if mine.size and theirs.size:
-            errs += list(np.min(np.abs(mine[:, None] - theirs[None, :]), axis=1) / mine)
-    berr = float(np.median(errs)) if errs else float("nan")
-    print(f"traced boundary error vs {3 * steps} steps at rtol 1e-8 (top two levels): median {berr:.1e}, "
-          f"max {max(errs, default=float('nan')):.1e} (relative)")
+    berr = boundary_error(spec.system, tc, fine, rtol)
+    print(f"traced boundary error vs {3 * steps} steps, bisection to 1e-8 (top level, {berr.size} boundaries): "
+          f"max {np.max(berr, initial=np.nan):.1e} (relative)")
 
     # --- naive per-point solve_ivp of the full state, timed on a subsample
     w_naive = tc.boundary_omega[-naive_points:]

@@ -80,6 +80,7 @@ API_MODULES = [
     "instab.chart",
     "instab.refine",
     "instab.trace",
+    "instab.cluster",
     "instab.sweep",
     "instab.io",
     "instab.io.atomic",

@@ -341,6 +341,27 @@ def _intervals(found: list[_Boundary], edges: tuple, window) -> tuple[np.ndarray
     return np.array(out, dtype=float).reshape(-1, 2), gaps
 
 
+def _settle(bounds: list, evaluate, eps: float, edges, rtol: float, window, make):
+    """Refine every open boundary of a level and bracket the hidden ones until the level is consistent.
+
+    Returns the found boundaries (ascending, without repeats) and the unstable intervals.
+    """
+    for _ in range(8):
+        _refine_all(bounds, evaluate, eps)
+        found = _dedupe(bounds, rtol)
+        ivs, gaps = _intervals(found, edges, window)
+        if not gaps:
+            break
+        bounds += [make(1 if b.omega > a.omega else -1, a=a, b=b) for a, b in gaps]
+    return found, ivs
+
+
+def _interval_mid(ivs: np.ndarray, omega: float) -> float | None:
+    """Midpoint of the unstable interval that ends at ``omega`` (None if none does)."""
+    mids = [0.5 * (lo + hi) for lo, hi in ivs if lo <= omega <= hi]
+    return mids[0] if mids else None
+
+
 def _predict(history: list, eps: float, partner_mid: float | None, coarse_step: float, h: float):
     """Prediction and error estimate of a curve's boundary at ``eps`` from its last levels (module docstring).
 
@@ -434,10 +455,10 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     coarse_step = float(np.max(np.diff(w_grid)))
     seed_levels = set(range(0, e_levels.size, int(seed_stride))) | {e_levels.size - 1}
     t0 = time.perf_counter()
-    curves: dict[int, list] = {}  # curve id -> [(eps, omega, side, midpoint of its interval)]
-    points, intervals, inconsistent = [], [], []
+    make = (lambda side, **kw: _Boundary(side, rtol, window, damped, **kw))
+    curves: dict[int, list] = {}  # curve id -> [(eps, omega, side, midpoint of its interval)], ascending eps
+    levels = []  # per level: its boundaries and window-edge samples
     for i, e in enumerate(float(x) for x in e_levels):
-        make = (lambda side, **kw: _Boundary(side, rtol, window, damped, **kw))
         # continuation of the curves found on the previous level
         bounds = []
         for cid, hist in curves.items():
@@ -462,28 +483,46 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
             if s.unstable:
                 d = max(_SEED_PROBE * s.omega if hw is None else hw * e, rtol * s.omega)
                 bounds += [make(side, a=s, predict=(s.omega + side * d, 0.5 * d)) for side in (-1, 1)]
-        # consistency: bracket the boundaries hidden between two of the same kind
-        for _ in range(8):
-            _refine_all(bounds, evaluate, e)
-            found = _dedupe(bounds, rtol)
-            ivs, gaps = _intervals(found, (grid[0], grid[-1]), window)
-            if not gaps:
-                break
-            bounds += [make(1 if b.omega > a.omega else -1, a=a, b=b) for a, b in gaps]
-        if gaps:
-            inconsistent.append(e)
+        found, ivs = _settle(bounds, evaluate, e, (grid[0], grid[-1]), rtol, window, make)
+        levels.append((bounds, (grid[0], grid[-1])))
+        for bd in found:
+            if bd.curve is None:
+                bd.curve = len(curves)
+            curves.setdefault(bd.curve, []).append((e, bd.root, bd.side, _interval_mid(ivs, bd.omega)))
+    # backward continuation: a curve that starts above the lowest level (a tongue first seen once wide enough)
+    # is followed down while it exists
+    for i in range(e_levels.size - 2, -1, -1):
+        e = float(e_levels[i])
+        if e == 0:
+            break
+        bounds, edges = levels[i]
+        new = []
+        for cid, hist in curves.items():
+            if hist[0][0] == e_levels[i + 1]:
+                rev = hist[::-1]
+                w_p, d = _predict(rev, e, rev[-1][3], coarse_step, rtol * rev[-1][1])
+                if window[0] < w_p < window[1]:
+                    new.append(make(rev[-1][2], curve=cid, predict=(w_p, d)))
+        if not new:
+            continue
+        bounds += new
+        found, ivs = _settle(bounds, evaluate, e, edges, rtol, window, make)
+        for bd in new:
+            if bd in found:
+                curves[bd.curve].insert(0, (e, bd.root, bd.side, _interval_mid(ivs, bd.omega)))
+    points, intervals, inconsistent = [], [], []
+    for e, (bounds, edges) in zip(e_levels, levels):
+        found = _dedupe(bounds, rtol)
+        ivs, gaps = _intervals(found, edges, window)
         intervals.append(ivs)
+        if gaps:
+            inconsistent.append(float(e))
         for bd in bounds:
             if bd.status == "not converged":
                 warnings.warn(f"trace_chart: boundary near omega_m={bd.omega:.6g} at eps={e:g} not converged "
                               f"to rtol={rtol:g} after {bd.evaluations} monodromies (bracket {2 * bd.error:.3g})",
                               AccuracyWarning, stacklevel=2)
-        for bd in found:
-            if bd.curve is None:
-                bd.curve = len(curves)
-            mids = [0.5 * (lo + hi) for lo, hi in ivs if lo <= bd.omega <= hi]
-            curves.setdefault(bd.curve, []).append((e, bd.root, bd.side, mids[0] if mids else None))
-            points.append((e, bd.omega, bd.error, bd.side, bd.curve, bd.evaluations))
+        points += [(e, bd.omega, bd.error, bd.side, bd.curve, bd.evaluations) for bd in found]
     pts = np.array(points, dtype=float).reshape(-1, 6)
     cost = dict(evaluate.counts)
     cost["evaluations"] = sum(evaluate.counts.values())

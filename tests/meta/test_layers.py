@@ -27,9 +27,9 @@ ROOT = Path(__file__).resolve().parents[2]
 PKG = ROOT / "instab"
 
 GENERIC = ("instab.system", "instab.modal", "instab.perturbation", "instab.floquet", "instab.reduction",
-           "instab.sweep", "instab.chart", "instab.refine", "instab.errors")
+           "instab.sweep", "instab.chart", "instab.refine", "instab.trace", "instab.cluster", "instab.errors")
 GEARS = ("instab.gears",)
-ABOVE_GEARS = ("instab.chart", "instab.sweep", "instab.refine", "instab.catalog", "instab.cli", "instab.plot")
+ABOVE_GEARS = ("instab.chart", "instab.sweep", "instab.refine", "instab.trace", "instab.cluster", "instab.catalog", "instab.cli", "instab.plot")
 ABOVE_GENERIC = ("instab.gears", "instab.catalog", "instab.cli", "instab.plot")
 MATPLOTLIB_MODULES = ("instab.plot",)
 
