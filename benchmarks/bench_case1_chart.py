@@ -20,6 +20,7 @@ Nothing is asserted; timings on a loaded machine are noisy, ratios within the ru
 """
 
 import argparse
+import dataclasses
 import json
 import os
 import subprocess
@@ -34,8 +35,7 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 from instab import Magnus, Reference, monodromy, stability_chart  # noqa: E402
-from instab.gears.parametric.chart import case_chart_spec  # noqa: E402
-from instab.gears.parametric.method import CyclicSymmetryMethod  # noqa: E402
+from instab import catalog  # noqa: E402
 from instab.sweep import process_pool  # noqa: E402
 from instab.trace import trace_chart  # noqa: E402
 
@@ -127,7 +127,7 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     n_serial = 16 if args.quick else 64
     naive_points = args.naive_points or 1
-    specs = {c: case_chart_spec(c) for c in ("I", "II")}
+    specs = {c: catalog.get(f"wang_parker_2021_case_{c}") for c in ("I", "II")}
     spec = specs[args.case]
     n_omega, n_eps = (24, 4) if args.quick else spec.grid
     n_trace = 6 if args.quick else n_eps
@@ -167,18 +167,19 @@ def main(argv=None) -> int:
     rtol = 1e-6
     coarse = np.linspace(lo, hi, 13 if args.quick else 25)
     e_trace = np.linspace(0.0, spec.eps_max, n_trace)
-    tc = trace_chart(spec.system, coarse, e_trace, method=spec.method, rtol=rtol)
+    with process_pool(args.workers) as ex:  # each round of probes split over the workers
+        ex.submit(int, 0).result()
+        tc = trace_chart(spec.system, coarse, e_trace, method=spec.method, rtol=rtol, executor=ex, chunk_size=4)
     grid_equiv = e_trace.size * np.log(hi / lo) / (2 * rtol)
     traced_ratio = grid_equiv / tc.cost["evaluations"]
     print(f"traced: {tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
           f"(coarse {tc.cost['coarse']}, seeds {tc.cost['seeds']}, trace {tc.cost['trace']}: "
           f"{tc.cost['trace_per_point']:.2f} per point), {tc.cost['seconds']:.1f} s; a grid at the same accuracy: "
           f"{grid_equiv:.3g} monodromies -> {traced_ratio:.3g}x fewer")
-    fine = CyclicSymmetryMethod(spec.method.R, spec.method.n_planets, spec.method.shift,
-                                Magnus(order=6, steps=3 * steps))
+    fine = dataclasses.replace(spec.method, magnus=Magnus(order=6, steps=3 * steps))
     berr = boundary_error(spec.system, tc, fine, rtol)
     print(f"traced boundary error vs {3 * steps} steps, bisection to 1e-8 (top level, {berr.size} boundaries): "
-          f"max {np.max(berr, initial=np.nan):.1e} (relative)")
+          f"max {np.max(berr) if berr.size else np.nan:.1e} (relative)")
 
     # --- naive per-point solve_ivp of the full state, timed on a subsample
     w_naive = tc.boundary_omega[-naive_points:]
