@@ -11,7 +11,7 @@ import pytest
 from scipy.optimize import brentq
 from scipy.special import mathieu_a, mathieu_b
 
-from instab import mathieu_system, modes, monodromy, random_gyroscopic_system, stability_chart
+from instab import PiecewiseSystem, mathieu_system, modes, monodromy, random_gyroscopic_system, stability_chart
 from instab.trace import _seeds, trace_chart
 
 RTOL = 1e-6
@@ -140,3 +140,27 @@ def test_bad_input_names_the_parameter(kw, word):
     args = {"omega_m": [1.0, 2.0], "eps": [0.0, 0.1]} | kw
     with pytest.raises(ValueError, match=word):
         trace_chart(mathieu_system(1.0), args.pop("omega_m"), args.pop("eps"), **args)
+
+
+def test_meissner_piecewise_exact_boundaries():
+    """Another method and system kind: PiecewiseExact on a square-wave Meissner equation. Each traced boundary is
+    a root of |trace Phi| - 2 of the closed-form transfer-matrix product (Meissner 1918; Richards 1983 Sec. 4.4),
+    written out here, within rtol."""
+    m, k0, dks, durations = 1.0, 1.0, (1.0, -1.0), (0.5, 0.5)
+    system = PiecewiseSystem(M=[[m]], K0=[[k0]], deviations=[[[dk]] for dk in dks], durations=durations)
+
+    def excess(w, e):
+        T, P = 2 * np.pi / w, np.eye(2)
+        for dk, d in zip(dks, durations):
+            k, tau = k0 + e * dk, d * T
+            s = np.sqrt(k / m)
+            P = np.array([[np.cos(s * tau), np.sin(s * tau) / s], [-s * np.sin(s * tau), np.cos(s * tau)]]) @ P
+        return abs(np.trace(P)) - 2.0
+
+    tc = trace_chart(system, np.linspace(0.8, 2.6, 19), np.linspace(0.0, 0.4, 21), rtol=RTOL)
+    assert tc.inconsistent_levels == () and tc.method == "piecewise-exact"
+    assert np.sum(tc.boundary_eps == tc.eps[-1]) >= 4  # the tongues at omega_m ~ 2 and ~ 1
+    for e, w in zip(tc.boundary_eps, tc.boundary_omega):
+        root = brentq(excess, w * (1 - 3 * RTOL), w * (1 + 3 * RTOL), args=(e,), xtol=1e-14)
+        assert abs(root - w) <= RTOL * w
+    assert tc.cost["trace_per_point"] <= 5.0, tc.cost
