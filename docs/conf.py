@@ -80,6 +80,8 @@ API_MODULES = [
     "instab.reduction",
     "instab.chart",
     "instab.refine",
+    "instab.trace",
+    "instab.cluster",
     "instab.sweep",
     "instab.io",
     "instab.io.atomic",
