@@ -69,7 +69,7 @@ def with_damping(system, zeta=None, rayleigh: tuple | None = None):
         C = C + modal_damping_matrix(system, zeta)
     if rayleigh is not None:
         C = C + rayleigh_damping_matrix(system, *rayleigh)
-    common = dict(M=system.M, K0=system.K0, G=system.G, C=C, labels=system.labels, name=system.name)
+    common = {"M": system.M, "K0": system.K0, "G": system.G, "C": C, "labels": system.labels, "name": system.name}
     if isinstance(system, PeriodicSystem):
         return PeriodicSystem(**common, harmonics=system.harmonics)
     if isinstance(system, PiecewiseSystem):

@@ -17,6 +17,7 @@ growth rates (and, given tongues, to refined boundaries) against a wider band.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 
@@ -173,8 +174,8 @@ class ReducedSpectrum:
         """Text table: reduced mode, nearest full mode, errors, verdict (frequencies divided by ``scale``)."""
         head = (f"{self.omega.size} reduced modes, {np.count_nonzero(self.matched)} are modes of the full model "
                 f"(frequency and shape to {self.rtol:g}), {self.extra.size} are not")
-        rows = [head, f"{'#':>4} {'reduced [' + unit + ']':>18} {'full #':>6} {'full [' + unit + ']':>18} "
-                      f"{'freq. error':>11} {'shape res.':>10}  verdict"]
+        rows = [head, (f"{'#':>4} {'reduced [' + unit + ']':>18} {'full #':>6} {'full [' + unit + ']':>18} "
+                       f"{'freq. error':>11} {'shape res.':>10}  verdict")]
         for i in range(self.omega.size):
             rows.append(f"{i:>4} {self.omega[i] / scale:>18.10g} {self.full_index[i]:>6d} "
                         f"{self.omega_full[i] / scale:>18.10g} {self.frequency_error[i]:>11.2e} "
@@ -382,7 +383,7 @@ def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2,
         ``changes`` and ``verdict_changes`` between consecutive bands.
     """
     bands = tuple(float(b) for b in bands)
-    if len(bands) <= confirm or any(b <= a for a, b in zip(bands[:-1], bands[1:])):
+    if len(bands) <= confirm or any(b <= a for a, b in pairwise(bands)):
         raise ValueError(f"bands must be more than confirm={confirm} ascending values; got {bands}")
     if not tol > 0 or int(confirm) != confirm or confirm < 1:
         raise ValueError(f"tol must be positive and confirm a positive integer; got tol={tol!r}, confirm={confirm!r}")
@@ -401,7 +402,7 @@ def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2,
 
 def _band_result(band, bands, g, tol, floor, converged) -> BandConvergence:
     changes, verdicts = [], []
-    for a, b in zip(g[:-1], g[1:]):
+    for a, b in pairwise(g):
         peak = max(float(np.max(np.abs(b))), np.finfo(float).tiny)
         changes.append(float(np.max(np.abs(a - b))) / peak)
         f = 1e-6 * peak if floor is None else floor

@@ -115,9 +115,9 @@ def eliminate_rigid_body_modes(system, mean_modes: Modes | None = None) -> Rigid
     def stiff(K):
         return K[np.ix_(kept, kept)]
 
-    common = dict(M=T.T @ system.M @ T, G=T.T @ system.G @ T, C=stiff(system.C),
-                  K0=stiff(system.K0) + g.T @ g, labels=tuple(system.labels[i] for i in kept),
-                  name=f"{system.name} ({r} rigid-body mode{'s' if r > 1 else ''} eliminated)")
+    common = {"M": T.T @ system.M @ T, "G": T.T @ system.G @ T, "C": stiff(system.C),
+              "K0": stiff(system.K0) + g.T @ g, "labels": tuple(system.labels[i] for i in kept),
+              "name": f"{system.name} ({r} rigid-body mode{'s' if r > 1 else ''} eliminated)"}
     if isinstance(system, PeriodicSystem):
         reduced = PeriodicSystem(**common, harmonics=tuple(stiff(K) for K in system.harmonics))
     else:

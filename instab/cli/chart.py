@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import textwrap
 from pathlib import Path
@@ -133,7 +134,7 @@ def _damped_survivors(tongues, spec, zeta: float) -> str:
         if not t.exists or getattr(t, "kind", "sum") != "sum":
             continue
         lo, hi = damped_bounds(t, eps0, zeta)
-        if lo == lo:  # not NaN
+        if not math.isnan(float(lo)):
             alive.append(f"{named.label} [{lo / spec.freq_scale:.4g}, {hi / spec.freq_scale:.4g}]")
         else:
             closed.append(named.label)

@@ -4,8 +4,14 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from instab.damping import (damped_bounds, damped_center_growth, modal_damping_matrix, rayleigh_damping_matrix,
-                            validate_zeta, with_damping)
+from instab.damping import (
+    damped_bounds,
+    damped_center_growth,
+    modal_damping_matrix,
+    rayleigh_damping_matrix,
+    validate_zeta,
+    with_damping,
+)
 from instab.floquet import Magnus, monodromy
 from instab.modal import modes
 from instab.perturbation import tongues
@@ -19,7 +25,7 @@ def _growth(system, w, eps):
 
 
 def _boundaries(system, center, half, eps):
-    f = lambda w: _growth(system, w, eps)  # noqa: E731
+    f = lambda w: _growth(system, w, eps)
     return brentq(f, center - 3 * half, center, xtol=1e-13), brentq(f, center, center + 3 * half, xtol=1e-13)
 
 
@@ -68,8 +74,6 @@ def test_combination_tongue_centre_growth_with_unequal_damping():
 
 def test_modal_and_rayleigh_matrices():
     s = random_gyroscopic_system(4, gyro=0.0, seed=2)
-    w2, Phi = np.linalg.eigh(np.linalg.solve(np.linalg.cholesky(s.M), np.linalg.solve(np.linalg.cholesky(s.M),
-                                                                                        s.K0).T))
     C = modal_damping_matrix(s, 0.05)
     md = modes(s)
     # each undamped mode decays at zeta w: u^T C u = 2 zeta w u^T M u

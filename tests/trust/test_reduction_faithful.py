@@ -5,7 +5,8 @@ import pytest
 
 from instab.floquet import Magnus, monodromy
 from instab.modal import modes
-from instab.reduction import converge_band, reduce_to_modes, reduced_spectrum
+from instab.perturbation import tongues
+from instab.reduction import band_reach, converge_band, reduce_to_modes, reduced_spectrum
 from instab.system import PeriodicSystem, random_gyroscopic_system
 
 
@@ -71,3 +72,16 @@ def test_converge_band_says_when_it_cannot():
 def test_converge_band_bad_input(bands, tol):
     with pytest.raises(ValueError):
         converge_band(lambda b: np.zeros(3), bands, tol)
+
+
+def test_band_reach_names_the_window_tongues_a_band_leaves_out():
+    s, om = chain()
+    table = tongues(s).in_window(0.8, 3.6)
+    low = band_reach(table, om[1] * 1.01, 0.1)
+    expected = {t.label for t in table if t.exists and max(t.omega_l, t.omega_k) > om[1] * 1.01}
+    assert not low.converged and set(low.outside) == expected and expected
+    assert "NOT converged" in low.summary()
+    assert band_reach(table, om[-1] * 1.01, 0.1).converged
+    # a tongue narrower than min_width does not count
+    wide_only = band_reach(table, om[1] * 1.01, 0.1, min_width=low.widest * 1.001)
+    assert wide_only.converged
