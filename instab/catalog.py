@@ -146,6 +146,11 @@ def load(path_or_name) -> ChartSpec:
         except tomllib.TOMLDecodeError as exc:
             raise ModelError(f"model file {text!r} is not valid TOML: {exc}") from None
     kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
+    if kind is None and {"ring", "ring_body", "planets"} <= set(data):
+        raise ModelError(f"model file {text!r} is an elastic-ring model without a mesh-stiffness excitation (no "
+                         "[model] type): 'instab modes', 'instab matrices' and 'instab convergence' take it; to "
+                         "chart it, add [model] type = \"elastic_parametric\" with [excitation] and [operating] "
+                         "tables (as in wang_parker_2021_case_I.toml)")
     if kind is None:
         raise ModelError(f"model file {text!r} has no [model] type key (it names the kind of model)")
     if kind not in LOADERS:

@@ -9,10 +9,11 @@ def register(subparsers) -> None:
     p = subparsers.add_parser("convergence", help="truncation convergence table of an elastic-ring model",
                               description="Frequencies of an elastic-ring planetary model (instab.gears.elastic) "
                                           "for several Fourier truncations L_b = M_b = P_b, relative to the finest.")
+    p.add_argument("model_arg", nargs="?", metavar="MODEL",
+                   help="built-in elastic-ring model name or .toml file (default: wang_parker_2021_table3)")
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--model", default="wang_parker_2021_table3",
-                     help="built-in model name (default: %(default)s)")
-    src.add_argument("--file", help="TOML model file")
+    src.add_argument("--model", default=None, help="built-in model name (same as MODEL)")
+    src.add_argument("--file", help="TOML model file (same as MODEL)")
     p.add_argument("--truncations", default="6,10,15,20,30,40,60", help="comma-separated (default: %(default)s)")
     p.add_argument("--modes", type=int, default=20, help="number of modes (default: %(default)s)")
     p.add_argument("--ring-speed", type=float, default=0.0, help="dimensionless ring speed (sqrt(k_zeta/m_p) units)")
@@ -30,7 +31,11 @@ def run(args) -> int:
     from instab.gears.elastic.convergence import truncation_convergence
     from instab.gears.elastic.modelfile import load_builtin, load_model
 
-    model = load_model(args.file) if args.file else load_builtin(args.model)
+    given = [x for x in (args.model_arg, args.model, args.file) if x is not None]
+    if len(given) > 1:
+        raise ValueError(f"MODEL: give the model once (MODEL, --model or --file); got {given}")
+    name = given[0] if given else "wang_parker_2021_table3"
+    model = load_model(name) if name.endswith(".toml") else load_builtin(name)
     try:
         truncs = [int(x) for x in args.truncations.split(",") if x.strip()]
     except ValueError:

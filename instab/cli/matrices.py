@@ -26,7 +26,7 @@ def _elastic(data: dict, path, output):
         case = load_case(data, path)
         out = case.model.export_matrices(output, case.carrier_speed, case.ring_speed, case.system.harmonics)
         return case.model.name, case.system, f"ring speed {case.ring_speed:g} rad/s, carrier {case.carrier_speed:g} rad/s", out
-    model = read_model_dict(data)
+    model = read_model_dict(data, str(path))
     return model.name, model.system(), "at rest", model.export_matrices(output)
 
 

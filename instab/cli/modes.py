@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import tomllib
+from pathlib import Path
+from types import SimpleNamespace
 
 
 def register(subparsers) -> None:
@@ -20,7 +23,7 @@ def run(args: argparse.Namespace) -> int:
 
     if args.n_modes is not None and args.n_modes < 1:
         raise ValueError(f"--n-modes={args.n_modes!r}: must be at least 1")
-    spec = catalog.load(args.model or catalog.DEFAULT)
+    spec = _elastic_at_rest(args.model) or catalog.load(args.model or catalog.DEFAULT)
     md = modes(spec.system)
     print(f"{spec.name}: {spec.system.name} ({spec.system.n_dof} DOF, method {md.method}, "
           f"{'stable' if md.stable else 'UNSTABLE mean system'})")
@@ -29,3 +32,18 @@ def run(args: argparse.Namespace) -> int:
         print()
         print(spec.mode_table(md))
     return 0
+
+
+def _elastic_at_rest(model):
+    """A ChartSpec-like view of an elastic-ring model file without ``[model] type`` (Tables 1, 3): at rest."""
+    if model is None or not str(model).endswith(".toml") or not Path(model).is_file():
+        return None
+    from instab.cli.models import file_kind
+
+    data = tomllib.loads(Path(model).read_text(encoding="utf-8"))
+    if file_kind(data) != "elastic":
+        return None
+    from instab.gears.elastic.modelfile import read_model_dict
+
+    m = read_model_dict(data, str(model))
+    return SimpleNamespace(name=str(model), system=m.system(), mode_table=None)
