@@ -3,7 +3,8 @@ Fig. 6 sweep of the planet bearing positions.
 
 The paper lists frequency and family only (multiplicity not shown). Rows are matched family by family in
 ascending order; the model must have exactly the paper's number of distinct frequencies per family below
-3000 Hz. Inputs are the readings of :mod:`instab.gears.helical.examples` with the inferred base radii; nothing is fitted here.
+3000 Hz. Inputs are the readings of :mod:`instab.gears.helical.examples` with the inferred base radii; nothing
+is fitted here.
 """
 
 from __future__ import annotations
@@ -31,6 +32,8 @@ LIMIT_HZ = 3000.0
 
 @dataclass(frozen=True)
 class Table1Row:
+    """One row of Table 1: the model's frequency of a family matched to the paper's."""
+
     planets: int
     family: str
     multiplicity: int
