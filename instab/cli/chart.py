@@ -7,7 +7,7 @@ import os
 import textwrap
 from pathlib import Path
 
-from instab.cli import _longrun
+from instab.cli import _longrun, _units
 
 _QUICK = {"n_omega": 80, "n_eps": 12}
 _GRID = (300, 60)
@@ -21,8 +21,9 @@ def register(subparsers) -> None:
     p.add_argument("model", nargs="?", default=None,
                    help="catalog name or .toml model file (default: the catalog's default model)")
     p.add_argument("--out", default="instab-chart", help="output directory (default: %(default)s)")
-    p.add_argument("--omega-min", type=float, help="lowest mesh frequency, rad/s (default: the model's window)")
-    p.add_argument("--omega-max", type=float, help="highest mesh frequency, rad/s (default: the model's window)")
+    p.add_argument("--omega-min", type=float, help="lowest mesh frequency, in --unit (default: the model's window)")
+    p.add_argument("--omega-max", type=float, help="highest mesh frequency, in --unit (default: the model's window)")
+    _units.add_option(p)
     p.add_argument("--n-omega", type=int, default=None,
                    help=f"grid points in omega_m (default: the model's, else {_GRID[0]})")
     p.add_argument("--eps-max", type=float, help="largest eps (default: the model's)")
@@ -58,13 +59,14 @@ def run(args: argparse.Namespace) -> int:
     out = check_output_dir(args.out)
     spec = catalog.load(args.model or catalog.DEFAULT)
     system = spec.system
-    lo = spec.omega_window[0] if args.omega_min is None else args.omega_min
-    hi = spec.omega_window[1] if args.omega_max is None else args.omega_max
+    per = _units.factor(args.unit, spec.freq_scale, spec.freq_unit)  # rad/s per unit of the options
+    lo = spec.omega_window[0] if args.omega_min is None else args.omega_min * per
+    hi = spec.omega_window[1] if args.omega_max is None else args.omega_max * per
     eps_max = spec.eps_max if args.eps_max is None else args.eps_max
     grid = spec.grid or _GRID
     n_omega, n_eps = ((_QUICK["n_omega"], _QUICK["n_eps"]) if args.quick else
                       (grid[0] if args.n_omega is None else args.n_omega, grid[1] if args.n_eps is None else args.n_eps))
-    _check("--omega-min", lo, lo > 0, "must be positive (rad/s)")
+    _check("--omega-min", lo, lo > 0, "must be positive")
     _check("--omega-max", hi, hi > lo, f"must exceed --omega-min={lo!r}")
     _check("--eps-max", eps_max, eps_max > 0, "must be positive")
     _check("--n-omega", n_omega, n_omega >= 2, "needs at least 2 grid points")

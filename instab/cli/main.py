@@ -57,6 +57,9 @@ def main(argv=None) -> int:
     except (ValueError, FileNotFoundError) as exc:  # invalid input: message names parameter, value, rule
         print(f"instab {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # output piped into a reader that stopped early (| head): not an error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except KeyboardInterrupt as exc:
         print(f"\ninstab {args.command}: interrupted" + (f": {exc}" if str(exc) else ""), file=sys.stderr)
         return EXIT_INTERRUPTED

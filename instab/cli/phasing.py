@@ -14,6 +14,8 @@ tongues with centres in the window (dimensionless frequency) with their widths a
 
 from __future__ import annotations
 
+from instab.cli import _units
+
 
 def _pair(text: str):
     try:
@@ -32,7 +34,9 @@ def register(subparsers) -> None:
     p.add_argument("--sun", type=int, help="sun tooth number Z_s")
     p.add_argument("--ring", type=int, help="ring tooth number Z_r")
     p.add_argument("--window", type=float, nargs=2, metavar=("LO", "HI"),
-                   help="MODEL: mesh-frequency window, dimensionless (omega / sqrt(k_zeta/m_p)); default 2.2 5.6")
+                   help="MODEL: mesh-frequency window in --unit (shown: dimensionless omega / sqrt(k_zeta/m_p) for "
+                        "an elastic-ring model, default 2.2 5.6; rad/s for a helical one)")
+    _units.add_option(p)
     p.add_argument("--eps", type=float, default=None, help="MODEL: amplitude for the bounds (default eps_0)")
     p.add_argument("--modes", nargs="+", default=None,
                    help="MODEL: only tongues between these modes (paper names such as w29), default all")
@@ -80,7 +84,8 @@ def _model_tongues(args, case) -> None:
     from instab.gears.parametric.selection import scan_designs, window_tongues
 
     u = case.model.omega_scale
-    lo, hi = args.window or (2.2, 5.6)
+    per = _units.factor(args.unit, u, "dimless") / u  # dimensionless per unit of --window
+    lo, hi = (x * per for x in args.window) if args.window else (2.2, 5.6)
     if not 0 < lo < hi:
         raise ValueError(f"--window {lo:g} {hi:g}: need 0 < LO < HI (dimensionless)")
     eps = case.eps0 if args.eps is None else args.eps
@@ -178,7 +183,8 @@ def _helical_tongues(args, model) -> None:
     system = model.system()
     cls = classify_modes(system, model.symmetry_operator(), model.n_planets)
     w = cls.modes.omega
-    lo, hi = args.window or (0.9 * w[0], 2.1 * w[min(5, w.size - 1)])
+    per = _units.factor(args.unit, 1.0, "rad/s")  # rad/s per unit of --window
+    lo, hi = (x * per for x in args.window) if args.window else (0.9 * w[0], 2.1 * w[min(5, w.size - 1)])
     if not 0 < lo < hi:
         raise ValueError(f"--window {lo:g} {hi:g}: need 0 < LO < HI (rad/s for a helical model)")
     print("\n" + tongue_summary(model, cls, (lo, hi), 0.1 if args.eps is None else args.eps))
