@@ -50,11 +50,9 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     import numpy as np
 
-    from instab import Reference, monodromy
+    from instab import Reference, monodromy, refine_boundaries, stability_chart
     from instab.floquet import Magnus
-    from instab.gears.parametric.boundaries import floquet_boundaries
     from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case
-    from instab.gears.parametric.chart import case_chart
     from instab.sweep import process_pool
 
     t0 = time.perf_counter()
@@ -64,9 +62,21 @@ def main(argv=None) -> int:
     omega = np.linspace(4.45, 5.55, args.n_omega) * u
     eps = np.linspace(0.0, 2 * case.eps0, args.n_eps)
     fast = Magnus(order=6, steps=args.steps)
+
+    def method(band, magnus):
+        return case.floquet_method(case.band(band * u), magnus)
+
+    def bounds(tongue, e, band, magnus):
+        cols = case.block_of(case.band(band * u), tongue.d_l)
+        return refine_boundaries(case.system, [tongue], e, method=case.floquet_method(cols, magnus))
+
+    def rho(w, band):
+        return stability_chart(case.system, w, [case.eps0], method=method(band, fast),
+                               progress=False).spectral_radius[0]
+
     with process_pool(args.workers) as ex:
         ex.submit(int, 0).result()  # start the workers before timing
-        chart = case_chart(case, omega, eps, method=fast, executor=ex, omega_max=args.band * u)
+        chart = stability_chart(case.system, omega, eps, method=method(args.band, fast), executor=ex, progress=False)
     t_fast = chart.cost["seconds"]
     n_pts = omega.size * eps.size
     print(f"fast chart {args.n_eps} x {args.n_omega} = {n_pts} points: {t_fast:.1f} s "
@@ -76,16 +86,15 @@ def main(argv=None) -> int:
     tab = case.tongues(PAPER_MODES, harmonics=(1,))
     tongue = tab.find("w29", "w30", 1)
     e_chk = np.array([case.eps0])
-    b16 = floquet_boundaries(case, tongue, e_chk, method=fast, omega_max=args.band * u)
-    b48 = floquet_boundaries(case, tongue, e_chk, method=Magnus(order=6, steps=3 * args.steps), omega_max=args.band * u)
-    b8 = floquet_boundaries(case, tongue, e_chk, method=Magnus(order=6, steps=3 * args.steps), omega_max=8 * u)
+    fine = Magnus(order=6, steps=3 * args.steps)
+    b16, b48, b8 = bounds(tongue, e_chk, args.band, fast), bounds(tongue, e_chk, args.band, fine), bounds(tongue, e_chk, 8, fine)
     step_err = float(np.nanmax(np.abs(b16.upper - b48.upper)) / tongue.center)
     band_err = float(np.nanmax(np.abs(b48.upper - b8.upper)) / tongue.center)
     print(f"boundary checks ({tongue.label}, upper, eps_0): steps {args.steps} vs {3 * args.steps}: {step_err:.1e}; "
           f"band {args.band:g} vs 8: {band_err:.1e} (relative to the centre)")
 
     # --- naive baseline on the full Galerkin state, subsample just inside the tongue's upper boundary at eps_0
-    sub_w = float(b48.upper[0]) * (1 - np.array([2e-3, 5e-3, 1e-2, 2e-2])[:args.baseline_points])
+    sub_w = float(b48.upper[0, 0]) * (1 - np.array([2e-3, 5e-3, 1e-2, 2e-2])[:args.baseline_points])
     t1 = time.perf_counter()
     ref = monodromy(case.system, sub_w, case.eps0, method=Reference(integrator="DOP853", rtol=1e-9, atol=1e-12))
     t_ref = (time.perf_counter() - t1) / sub_w.size
@@ -93,13 +102,12 @@ def main(argv=None) -> int:
           f"{t_ref * n_pts / 3600:.1f} h for the chart")
     bound_err = {}
     for band in sorted({args.band, 8.0}):
-        rho = case_chart(case, sub_w, np.array([case.eps0]), method=fast, omega_max=band * u).spectral_radius[0]
+        r0 = rho(sub_w, band)
         h = 1e-4 * tongue.center  # d rho / d omega_m by a centred difference of the same engine
-        rp, rm = (case_chart(case, sub_w + s_, np.array([case.eps0]), method=fast,
-                             omega_max=band * u).spectral_radius[0] for s_ in (h, -h))
+        rp, rm = (rho(sub_w + s_, band) for s_ in (h, -h))
         slope = np.abs(rp - rm) / (2 * h)
-        bound_err[band] = np.abs(rho - ref.spectral_radius) / slope / tongue.center
-        print(f"band {band}: rho_fast - rho_full = {_fmt(rho - ref.spectral_radius)} -> "
+        bound_err[band] = np.abs(r0 - ref.spectral_radius) / slope / tongue.center
+        print(f"band {band}: rho_fast - rho_full = {_fmt(r0 - ref.spectral_radius)} -> "
               f"boundary error {_fmt(bound_err[band])} (relative, at eps_0)")
     print(f"SPEEDUP (same run): {t_ref * n_pts / t_fast:.0f}x  |  chart {t_fast:.0f} s  |  boundary error vs full "
           f"model (band {args.band:g}): <= {float(np.max(bound_err[args.band])):.1e}")

@@ -10,9 +10,14 @@ modes of the mean system with the A-inner product of Wang & Parker 2021 Eq. (34)
 normalized to ``sum_k p_k = 1`` over the elastic modes (rigid-body modes have ``A``-norm 0 and carry
 no label information). The two modes of largest participation, l and k, and the harmonic
 ``L = round((w_l +- w_k) / w_m)`` identify the tongue in the multiple-scales table
-(:func:`instab.perturbation.tongues`; physics.md §5). Inside a first-order sum tongue the Floquet
-solution is ``a_l phi_l e^{j w_l t} + conj(a_k phi_k) e^{-j w_k t}`` with ``|a_l|^2 / |a_k|^2 = w_l / w_k``
-(from the amplitude equations of physics.md §5 step 5), which is what the pair test below expects.
+(:func:`instab.perturbation.tongues`; docs/theory/multiple_scales.md). Inside a first-order sum tongue the
+Floquet solution is ``a_l phi_l e^{j w_l t} + conj(a_k phi_k) e^{-j w_k t}`` with
+``|a_l|^2 / |a_k|^2 = w_l / w_k`` (from the amplitude equations, docs/theory/multiple_scales.md), which is what
+the pair test below expects.
+
+A method that keeps a band of modes (a :class:`~instab.floquet.ModalMethod` without ``full_state``, e.g. the
+cyclic-symmetry method on a band) has no state monodromy; its multipliers and the modal shares of its Floquet
+vectors are used directly, and the tongue table is that of its retained modes.
 """
 
 from __future__ import annotations
@@ -24,11 +29,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import AccuracyWarning
-from .floquet import monodromy
-from .floquet.methods import StateScaling
+from .floquet import ModalMethod, scaled_monodromy
+from .floquet.result import UNSTABLE_TOL
 from .modal import Modes
 from .modal import modes as compute_modes
-from .perturbation import TongueTable
+from .perturbation import TongueTable, tongue_label
 from .perturbation import tongues as compute_tongues
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PiecewiseSystem
@@ -37,9 +42,6 @@ __all__ = ["UNSTABLE_TOL", "ModalProjector", "StabilityChart", "read_chart_csv",
 
 #: Harmonics of the Fourier equivalent used to label the tongues of a :class:`PiecewiseSystem`.
 PIECEWISE_HARMONICS = 8
-
-#: Floor of the instability threshold on ``spectral_radius - 1``.
-UNSTABLE_TOL = 1e-7
 
 #: Liouville / symplectic defect above which :func:`stability_chart` warns (AccuracyWarning).
 DEFECT_WARNING = 1e-6
@@ -86,8 +88,9 @@ class ModalProjector:
 def floquet_eigen(system, omega_m, eps, method):
     """Monodromy, multipliers and eigenvectors (state x = [q; q']) of a batch of points.
 
-    The eigenvectors are computed from the diagonally scaled monodromy (:class:`StateScaling`) and
-    mapped back, so that stiffnesses spanning decades do not spoil them.
+    The eigenvectors are computed from the diagonally scaled monodromy
+    (:class:`~instab.floquet.StateScaling`, built once for the batch) and mapped back, so that stiffnesses
+    spanning decades do not spoil them.
 
     Returns
     -------
@@ -97,10 +100,9 @@ def floquet_eigen(system, omega_m, eps, method):
     vectors : (P, 2n, 2n) complex
         Right eigenvectors in the original state, columns matching ``mu``.
     """
-    res = monodromy(system, omega_m, eps, method=method, keep_matrix=True)
-    s = StateScaling(system).s
-    mu, Vs = np.linalg.eig(res.monodromy * (s[:, None] / s[None, :]))
-    return res, mu, Vs / s[:, None]
+    res, Phi, scaling = scaled_monodromy(system, omega_m, eps, method)
+    mu, Vs = np.linalg.eig(Phi)
+    return res, mu, Vs / scaling.s[:, None]
 
 
 def _chart_kernel(system, omega_m, eps, method, projector: ModalProjector):
@@ -117,6 +119,22 @@ def _chart_kernel(system, omega_m, eps, method, projector: ModalProjector):
             "liouville": res.liouville_defect, "symplectic": symp,
             "modes": projector.index[order], "share": np.take_along_axis(p, order, axis=-1),
             "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+
+
+def _modal_chart_kernel(system, omega_m, eps, method):
+    """Sweep kernel of a band-truncated :class:`~instab.floquet.ModalMethod` (same outputs as
+    :func:`_chart_kernel`; modes index the method's retained modes)."""
+    res = method.modal_floquet(system, omega_m, eps, participation=True)
+    order = np.argsort(-res.participation, axis=-1, kind="stable")[:, :2]
+    return {"growth_rate": res.growth_rate, "spectral_radius": res.spectral_radius,
+            "liouville": res.liouville_defect, "symplectic": np.full(omega_m.size, np.nan),
+            "modes": order, "share": np.take_along_axis(res.participation, order, axis=-1),
+            "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+
+
+def truncated(method) -> bool:
+    """True for a method that keeps a band of modes and so gives modal multipliers only."""
+    return isinstance(method, ModalMethod) and not method.full_state
 
 
 def _tongue_lookup(table: TongueTable) -> dict:
@@ -179,8 +197,8 @@ def label_points(table: TongueTable, omega_m, eps, top_modes, top_share):
             labels[p] = table[best].label + ("" if best_score <= _MAX_SCORE else " (off first-order bounds)")
         else:
             a, b, L = fallback if fallback is not None else (l, l, max(round(2 * wl / omega_m[p]), 1))
-            pair = f"2ω{a}" if a == b else f"ω{min(a, b)}+ω{max(a, b)}"
-            labels[p] = f"{pair}, L={L} (order >= 2)"
+            a, b = min(a, b), max(a, b)
+            labels[p] = tongue_label(table.mode_name(a), table.mode_name(b), L) + " (order >= 2)"
     return index, labels
 
 
@@ -262,7 +280,7 @@ class StabilityChart:
         """Distinct labels of the unstable points, ordered by their first omega_m."""
         out: dict[str, float] = {}
         for lab, w in zip(self.label[self.unstable], np.broadcast_to(self.omega_m, self.shape)[self.unstable]):
-            out[lab] = min(out.get(lab, np.inf), w)
+            out[str(lab)] = min(out.get(str(lab), np.inf), w)
         return sorted(out, key=out.get)
 
     def to_xarray(self):
@@ -333,7 +351,7 @@ def _axis(name: str, values) -> np.ndarray:
 
 def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
                     progress: bool = True, modes: Modes | None = None,
-                    unstable_tol: float = UNSTABLE_TOL) -> StabilityChart:
+                    unstable_tol: float = UNSTABLE_TOL, names=None) -> StabilityChart:
     """Stability chart of ``system`` on the grid ``eps x omega_m``, unstable points labelled by tongue.
 
     Parameters
@@ -343,9 +361,10 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
         Mesh frequencies, rad/s (> 0).
     eps : 1-D array
         Fluctuation amplitudes (>= 0).
-    method : monodromy method, optional
+    method : MonodromyMethod, optional
         Default: the core's fast method (Magnus order 6 for Fourier stiffness), with per-point step
-        counts (see :mod:`instab.sweep`).
+        counts (see :mod:`instab.sweep`). A band-truncated :class:`~instab.floquet.ModalMethod` (e.g.
+        :class:`~instab.floquet.CyclicSymmetryMethod` given retained modes) charts its modal system.
     executor : concurrent.futures.Executor, optional
         Serial when None; see :func:`instab.sweep.run_points`.
     chunk_size : int
@@ -353,29 +372,50 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     progress : bool
         tqdm progress bar.
     modes : Modes, optional
-        Modes of the mean system (computed when omitted). For a :class:`~instab.system.PiecewiseSystem`
-        the mean system and the tongue table are those of its Fourier equivalent with
-        ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
+        Modes of the mean system (computed when omitted; a truncated method's retained modes). For a
+        :class:`~instab.system.PiecewiseSystem` the mean system and the tongue table are those of its Fourier
+        equivalent with ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
     unstable_tol : float
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
+    names : sequence of str, optional
+        Names of the modes for the labels and the tongue table (e.g. the paper's); default ``ω<index>``.
 
     Returns
     -------
     StabilityChart
+
+    Examples
+    --------
+    The Mathieu oscillator's principal tongue (first order ``omega_m = 2 -+ eps``; at eps = 0.1 it spans
+    1.899 ... 2.099, :func:`instab.refine_boundaries`):
+
+    >>> import numpy as np
+    >>> import instab
+    >>> ch = instab.stability_chart(instab.mathieu_system(1.0), np.linspace(1.8, 2.2, 5), [0.0, 0.1],
+    ...                             progress=False)
+    >>> ch.unstable.astype(int).tolist()
+    [[0, 0, 0, 0, 0], [0, 1, 1, 0, 0]]
+    >>> ch.labels_present()
+    ['2ω0, L=1']
     """
     import time
 
     w_axis, e_axis = _axis("omega_m", omega_m), _axis("eps", eps)
     mean = system.fourier_equivalent(PIECEWISE_HARMONICS) if isinstance(system, PiecewiseSystem) else system
-    md = compute_modes(mean) if modes is None else modes
-    table = compute_tongues(mean, modes=md)
-    projector = ModalProjector.from_modes(mean, md)
-    if projector.index.size == 0:
-        raise ValueError("the system has no elastic (oscillating) modes to label tongues with")
+    modal = truncated(method)
+    md = (method.modes if modal else compute_modes(mean)) if modes is None else modes
+    table = compute_tongues(mean, modes=md, names=names)
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
-    out, info = run_points(_chart_kernel, system, W, E, method=method, executor=executor,
-                           chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
+    if modal:
+        out, info = run_points(_modal_chart_kernel, system, W, E, method=method, executor=executor,
+                               chunk_size=chunk_size, progress=progress, desc="chart")
+    else:
+        projector = ModalProjector.from_modes(mean, md)
+        if projector.index.size == 0:
+            raise ValueError("the system has no elastic (oscillating) modes to label tongues with")
+        out, info = run_points(_chart_kernel, system, W, E, method=method, executor=executor,
+                               chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
     seconds = time.perf_counter() - t0
     defect = np.fmax(out["liouville"], np.nan_to_num(out["symplectic"], nan=0.0))
     if np.max(defect) > DEFECT_WARNING:

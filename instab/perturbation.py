@@ -2,7 +2,8 @@
 
 For ``M q'' + G q' + [K0 + eps sum_L (K_L e^{j L w_m t} + c.c.)] q = 0`` and modes normalized as in
 :mod:`instab.modal` (``phi^H A phi = kappa = +-1``, ``phi = [j w u; u]``), first-order multiple scales
-(physics.md §5; Wang & Parker 2021 Eqs. 35-36 in the notation of their Eq. 36a) give, near
+(Nayfeh & Mook, Nonlinear Oscillations, §5.4; Wang & Parker 2021 Eqs. 35-36 in the notation of their
+Eq. 36a; docs/theory/multiple_scales.md) give, near
 
     L w_m = w_l + w_k + eps sigma          (sum type, l = k included),
 
@@ -16,31 +17,55 @@ and the tongue is
 Difference type ``L w_m = w_l - w_k`` (``chi = u_l^H K_L u_k``) is unstable only for opposite Krein
 signs (``kappa_l kappa_k = -1``), which needs an indefinite ``A`` (above a divergence speed).
 Wang & Parker's Eq. (36b) ``D_lk = sum_n [k_s^(L) Delta_snl Delta_snk + k_r^(L) ... e^{-j2 pi L gamma_rn}]``
-is ``chi_lk`` written with the modal mesh deflections; with their normalization Eq. (34) the two agree.
+is ``chi_lk`` written with the modal mesh deflections; with their normalization Eq. (34) the two agree, and
+:func:`instab.gears.parametric.closed_form.closed_form_tongues` produces the same :class:`Tongue` records from
+them, named by the model and carrying the phase-index rule verdict.
 """
 
 from __future__ import annotations
 
 import csv
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from .modal import Modes
 from .modal import modes as compute_modes
 
-__all__ = ["SUPPRESSED_TOL", "Tongue", "TongueTable", "tongues"]
+__all__ = ["SUPPRESSED_TOL", "TONGUE_CSV_COLUMNS", "Tongue", "TongueTable", "tongue_csv_columns", "tongue_label",
+           "tongues"]
 
-#: Relative coupling |chi| / (|K_L| |u_l| |u_k|) below which a tongue counts as suppressed (round-off level).
+#: Relative coupling at or below which a tongue counts as suppressed (round-off level): ``|chi|`` over the
+#: largest value its terms allow (``|K_L| |u_l| |u_k|`` here; the sum of the planet terms' magnitudes in
+#: :func:`instab.gears.parametric.closed_form.closed_form_tongues`).
 SUPPRESSED_TOL = 1e-10
+
+
+def tongue_label(name_l: str, name_k: str, harmonic: int, kind: str = "sum") -> str:
+    """The one label format of a tongue: ``"2ω3, L=1"``, ``"ω3+ω5, L=1"``, ``"ω5-ω3, L=2"``."""
+    if kind == "difference":
+        pair = f"{name_l}-{name_k}"
+    else:
+        pair = f"2{name_l}" if name_l == name_k else f"{name_l}+{name_k}"
+    return f"{pair}, L={harmonic}"
+
+
+def default_mode_name(index: int) -> str:
+    """Name of mode ``index`` when the model gives none (ascending numbering of the mode list)."""
+    return f"ω{index}"
 
 
 @dataclass(frozen=True)
 class Tongue:
-    """One first-order instability tongue of harmonic L between modes l and k (mode indices of ``Modes``).
+    """One first-order instability tongue of harmonic L between modes l and k (indices into the table's modes).
 
     ``center`` and ``half_width_per_eps`` are in rad/s of ``omega_m``; the tongue at amplitude eps is
-    ``center -+ eps * half_width_per_eps``.
+    ``center -+ eps * half_width_per_eps``. ``exists``: the Krein signs allow it and the coupling is above
+    round-off (``relative_coupling > SUPPRESSED_TOL``).
+
+    A model may name the modes (``mode_l``, ``mode_k``, e.g. the paper's ``"w29"``; default ``ω<index>``),
+    give their categories and phase indices ``d_l``, ``d_k`` (cyclic gears, Wang & Parker 2021 Eq. 39), and the
+    verdict of its phase-index rule (``rule_exists``, ``rule_reason``; Eqs. 42-46), None where it has no rule.
     """
 
     l: int
@@ -53,7 +78,23 @@ class Tongue:
     relative_coupling: float
     center: float
     half_width_per_eps: float
-    exists: bool  # kappa signs allow it and the coupling is above round-off
+    exists: bool
+    mode_l: str = ""
+    mode_k: str = ""
+    category_l: str = ""
+    category_k: str = ""
+    d_l: int | None = None
+    d_k: int | None = None
+    rule_exists: bool | None = None
+    rule_reason: str = ""
+
+    @property
+    def name_l(self) -> str:
+        return self.mode_l or default_mode_name(self.l)
+
+    @property
+    def name_k(self) -> str:
+        return self.mode_k or default_mode_name(self.k)
 
     @property
     def suppressed(self) -> bool:
@@ -82,18 +123,35 @@ class Tongue:
 
     @property
     def label(self) -> str:
-        op = "+" if self.kind == "sum" else "-"
-        if self.kind == "sum" and self.l == self.k:
-            return f"2ω{self.l}, L={self.harmonic}"
-        return f"ω{self.l}{op}ω{self.k}, L={self.harmonic}"
+        return tongue_label(self.name_l, self.name_k, self.harmonic, self.kind)
+
+
+#: Columns of a tongue table CSV (``tongues.csv``, :meth:`TongueTable.to_csv`); ``{unit}`` is the frequency unit.
+TONGUE_CSV_COLUMNS = ("case", "label", "harmonic", "kind", "mode_l", "mode_k", "category_l", "category_k", "d_l",
+                      "d_k", "omega_l [{unit}]", "omega_k [{unit}]", "center [{unit}]",
+                      "half_width_per_eps [{unit}]", "relative_coupling", "exists", "rule_exists")
+
+
+def tongue_csv_columns(unit: str = "rad/s") -> list[str]:
+    """:data:`TONGUE_CSV_COLUMNS` with the frequency unit filled in."""
+    return [c.format(unit=unit) for c in TONGUE_CSV_COLUMNS]
+
+
+def _flag(x) -> str:
+    return "" if x is None else str(int(x))
 
 
 @dataclass(frozen=True, eq=False)
 class TongueTable:
-    """All tongues of a system, sorted by centre frequency. Iterable; ``len`` works."""
+    """Tongues sorted by centre frequency. Iterable; ``len`` and indexing work.
+
+    ``modes`` are the modes the tongue indices ``l``, ``k`` refer to (None when the producer had only their
+    frequencies and shapes); ``names`` optionally names every one of them (default ``ω<index>``).
+    """
 
     tongues: tuple
-    modes: Modes = field(repr=False)
+    modes: Modes | None = None
+    names: tuple | None = None
 
     def __iter__(self):
         return iter(self.tongues)
@@ -104,46 +162,80 @@ class TongueTable:
     def __getitem__(self, i):
         return self.tongues[i]
 
+    def mode_name(self, index: int) -> str:
+        """The name of mode ``index`` used in labels."""
+        return self.names[index] if self.names is not None else default_mode_name(index)
+
+    def _keep(self, pred) -> TongueTable:
+        return TongueTable(tuple(t for t in self.tongues if pred(t)), self.modes, self.names)
+
     def existing(self) -> TongueTable:
         """Only the tongues that exist at first order (allowed by Krein signs, non-zero coupling)."""
-        return TongueTable(tuple(t for t in self.tongues if t.exists), self.modes)
+        return self._keep(lambda t: t.exists)
 
     def in_window(self, lo: float, hi: float) -> TongueTable:
-        return TongueTable(tuple(t for t in self.tongues if lo <= t.center <= hi), self.modes)
+        """Tongues with ``lo <= center <= hi`` (rad/s)."""
+        return self._keep(lambda t: lo <= t.center <= hi)
 
-    def find(self, l: int, k: int, harmonic: int, kind: str = "sum") -> Tongue:
+    def between(self, names) -> TongueTable:
+        """Only tongues whose two modes are both in ``names`` (mode names)."""
+        names = set(names)
+        return self._keep(lambda t: t.name_l in names and t.name_k in names)
+
+    def find(self, l, k, harmonic: int, kind: str = "sum") -> Tongue:
+        """The tongue of modes ``l``, ``k`` (indices, or names such as ``"w29"``) at harmonic L, either order."""
         for t in self.tongues:
-            if {t.l, t.k} == {l, k} and (t.harmonic, t.kind) == (harmonic, kind):
+            pair = {t.name_l, t.name_k} if isinstance(l, str) else {t.l, t.k}
+            if pair == {l, k} and (t.harmonic, t.kind) == (harmonic, kind):
                 return t
         raise KeyError(f"no tongue (l={l}, k={k}, L={harmonic}, {kind}) in the table")
 
-    def to_csv(self, path) -> None:
-        cols = ["label", "l", "k", "harmonic", "kind", "omega_l", "omega_k", "center", "half_width_per_eps",
-                "coupling_abs", "relative_coupling", "exists"]
-        with open(path, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(cols)
-            for t in self.tongues:
-                w.writerow([t.label, t.l, t.k, t.harmonic, t.kind, repr(t.omega_l), repr(t.omega_k),
-                            repr(t.center), repr(t.half_width_per_eps), repr(abs(t.coupling)),
-                            repr(t.relative_coupling), int(t.exists)])
+    def rows(self, case: str = "", frequency_unit: float = 1.0):
+        """Rows of :func:`tongue_csv_columns`; frequencies divided by ``frequency_unit``."""
+        u = frequency_unit
+        for t in self.tongues:
+            yield (case, t.label, t.harmonic, t.kind, t.name_l, t.name_k, t.category_l, t.category_k,
+                   "" if t.d_l is None else t.d_l, "" if t.d_k is None else t.d_k, repr(t.omega_l / u),
+                   repr(t.omega_k / u), repr(t.center / u), repr(t.half_width_per_eps / u), repr(t.relative_coupling),
+                   int(t.exists), _flag(t.rule_exists))
 
-    def summary(self, n: int | None = None, eps: float | None = None) -> str:
-        head = f"{'tongue':<20} {'center [rad/s]':>15} {'half-width/eps':>15}"
+    def to_csv(self, path, case: str = "", frequency_unit: float = 1.0, unit: str = "rad/s",
+               append: bool = False) -> None:
+        """Write :func:`tongue_csv_columns` (UTF-8; the header unless appending to an existing table)."""
+        with open(path, "a" if append else "w", newline="", encoding="utf-8") as f:
+            w = csv.writer(f)
+            if not append:
+                w.writerow(tongue_csv_columns(unit))
+            w.writerows(self.rows(case, frequency_unit))
+
+    def summary(self, n: int | None = None, eps: float | None = None, frequency_unit: float = 1.0,
+                unit: str = "rad/s") -> str:
+        """A text table of the first ``n`` tongues: label, [phase indices and rule verdict,] centre, half-width
+        per eps and, with ``eps``, the bounds there; frequencies divided by ``frequency_unit``."""
+        ts = self.tongues[:n]
+        rule = any(t.rule_exists is not None for t in ts)
+        width = max([20] + [len(t.label) + 1 for t in ts])
+        u = frequency_unit
+        head = f"{'tongue':<{width}}" + (f" {'d_l,d_k':>7} {'rule':>9}" if rule else "")
+        head += f" {'center':>12} {'half-width/eps':>14}"
         if eps is not None:
-            head += f" {'lower @eps':>13} {'upper @eps':>13}"
-        rows = [head]
-        for t in self.tongues[:n]:
-            row = f"{t.label:<20} {t.center:>15.6g} {t.half_width_per_eps:>15.6g}"
+            head += f" {'lower @eps':>12} {'upper @eps':>12}"
+        rows = [head + f"   [{unit}]"]
+        for t in ts:
+            row = f"{t.label:<{width}}"
+            if rule:
+                verdict = "" if t.rule_exists is None else "exists" if t.rule_exists else "suppr."
+                row += f" {f'{t.d_l},{t.d_k}':>7} {verdict:>9}"
+            row += f" {t.center / u:>12.6g} {t.half_width_per_eps / u:>14.6g}"
             if eps is not None:
                 lo, hi = t.bounds(eps)
-                row += f" {float(lo):>13.6g} {float(hi):>13.6g}"
+                row += f" {float(lo) / u:>12.6g} {float(hi) / u:>12.6g}"
             rows.append(row)
         return "\n".join(rows)
 
 
 def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
-            include_difference: bool = True) -> TongueTable:
+            include_difference: bool = True, names=None) -> TongueTable:
     """First-order (multiple-scales) tongues for every mode pair ``l <= k`` and harmonic L.
 
     Parameters
@@ -158,13 +250,28 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
     include_difference : bool
         Add difference-type records where both Krein signs are non-zero and opposite
         (only then can a difference tongue exist at first order).
+    names : sequence of str, optional
+        A name for every mode of ``modes`` (labels, CSV, :meth:`TongueTable.find`); default ``ω<index>``.
 
     Returns
     -------
     TongueTable
         Sorted by centre, then (L, l, k).
+
+    Examples
+    --------
+    >>> import instab
+    >>> table = instab.tongues(instab.mathieu_system(1.0))
+    >>> t = table.find(0, 0, 1)
+    >>> t.label, round(t.center, 12), round(t.half_width_per_eps, 12)
+    ('2ω0, L=1', 2.0, 1.0)
     """
     md = compute_modes(system) if modes is None else modes
+    if names is not None:
+        names = tuple(str(x) for x in names)
+        if len(names) != md.n_modes:
+            raise ValueError(f"names has {len(names)} entries for {md.n_modes} modes; give one name per mode")
+    nm = (lambda i: names[i]) if names is not None else default_mode_name
     Ls = range(1, system.n_harmonics + 1) if harmonics is None else list(harmonics)
     idx = np.flatnonzero(~md.rigid & (md.krein != 0))
     U = md.shapes[:, idx]
@@ -186,16 +293,17 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
                 out.append(Tongue(int(idx[a]), int(idx[b]), L, "sum", float(w[a]), float(w[b]),
                                   complex(chi_sum[a, b]), rel, float((w[a] + w[b]) / L),
                                   float(2 * np.sqrt(w[a] * w[b]) * abs(chi_sum[a, b]) / L),
-                                  bool(kap[a] * kap[b] > 0 and rel > SUPPRESSED_TOL)))
+                                  bool(kap[a] * kap[b] > 0 and rel > SUPPRESSED_TOL), nm(idx[a]), nm(idx[b])))
                 if include_difference and a != b and kap[a] * kap[b] < 0:
                     hi, lo = (a, b) if w[a] >= w[b] else (b, a)
                     c = chi_diff[hi, lo]
                     rel = float(abs(c) / scale[a, b])
                     out.append(Tongue(int(idx[hi]), int(idx[lo]), L, "difference", float(w[hi]), float(w[lo]),
                                       complex(c), rel, float((w[hi] - w[lo]) / L),
-                                      float(2 * np.sqrt(w[hi] * w[lo]) * abs(c) / L), rel > SUPPRESSED_TOL))
+                                      float(2 * np.sqrt(w[hi] * w[lo]) * abs(c) / L), rel > SUPPRESSED_TOL,
+                                      nm(idx[hi]), nm(idx[lo])))
     if window is not None:
         lo, hi = window
         out = [t for t in out if lo <= t.center <= hi]
     out.sort(key=lambda t: (t.center, t.harmonic, t.l, t.k))
-    return TongueTable(tuple(out), md)
+    return TongueTable(tuple(out), md, names)

@@ -7,23 +7,27 @@ at each point only the multipliers whose eigenvectors have at least half of thei
 (:class:`instab.chart.ModalProjector`, A-inner product of Wang & Parker 2021 Eq. 34) on modes l and k
 count, so an overlapping tongue of another mode pair does not hide or fake the boundary. For a
 combination tongue (l != k) both modes must take part in the ratio the amplitude equations give,
-``p_l / p_k = w_l / w_k`` (physics.md §5 step 5; ``|b_l|^2 (s^2 + sigma^2/4) = w_l^2 |chi|^2 |b_k|^2`` and
+``p_l / p_k = w_l / w_k`` (docs/theory/multiple_scales.md; ``|b_l|^2 (s^2 + sigma^2/4) = w_l^2 |chi|^2 |b_k|^2`` and
 the same with l, k swapped), within a factor 4; otherwise a ``2 w_l`` tongue overlapping the ``w_l + w_k``
 one would count as the latter.
 
 Procedure for each (tongue, eps), all of them batched together:
 
 1. inside point: the tongue centre and four points at +-0.4, +-0.8 of the first-order half-width
-   (physics.md §5); the unstable one nearest the centre. None unstable: status ``"tongue closed"``.
+   (docs/theory/multiple_scales.md); the unstable one nearest the centre. None unstable: status ``"tongue closed"``.
 2. outside point, per side: probes at the first-order bound and 0.5, 1, 2, 4, 8 half-widths beyond it;
    the first stable probe going outward. None stable: status ``"not found"``.
 3. sectioning of [inside, outside] until the bracket is shorter than ``rtol * centre``; the boundary is
    the bracket midpoint (status ``"found"``). The 7 points of a round cluster around the root of the
    quadratic (or, with two samples, linear) interpolant of ``g`` through the unstable samples nearest
    the boundary, plus the bracket midpoint; ``g`` is
-   ``log|mu|^2`` for an undamped system (the growth rate of physics.md §5, ``s^2 = eps^2 w_l w_k |chi|^2
+   ``log|mu|^2`` for an undamped system (the first-order growth rate, ``s^2 = eps^2 w_l w_k |chi|^2
    - delta^2/4``, is quadratic in omega_m and vanishes linearly at a boundary) and ``log|mu|`` for a
    damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section).
+
+A band-truncated :class:`~instab.floquet.ModalMethod` (the cyclic-symmetry method on retained modes) is used
+through its modal multipliers and Floquet-vector shares; a tongue from any table of the same system is matched
+to the retained modes by frequency.
 """
 
 from __future__ import annotations
@@ -33,7 +37,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .chart import UNSTABLE_TOL, ModalProjector, floquet_eigen
+from .chart import ModalProjector, floquet_eigen, truncated
+from .floquet.result import UNSTABLE_TOL
 from .modal import Modes
 from .modal import modes as compute_modes
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
@@ -46,23 +51,35 @@ _INSIDE = np.array([0.0, -0.4, 0.4, -0.8, 0.8])  # in first-order half-widths, n
 _OUTSIDE = np.array([0.0, 0.5, 1.0, 2.0, 4.0, 8.0])  # beyond the first-order bound, in half-widths
 
 
+def _on_pair_log_rho(mu, p, omega, il, ik):
+    """``log|mu|`` of the largest multiplier whose Floquet vector lives on modes (il, ik) (shares ``p``)."""
+    rows = np.arange(mu.shape[0])
+    pl, pk = p[rows, :, il], p[rows, :, ik]  # (P, m): share of mode l / k in each eigenvector
+    pair = (il != ik)[:, None]
+    # a combination tongue's vector holds both modes in the ratio p_l / p_k = w_l / w_k (module docstring)
+    expected = (omega[il] / omega[ik])[:, None]
+    ratio = pl / np.maximum(pk, np.finfo(float).tiny) / expected
+    on_pair = np.where(pair, (pl + pk >= 0.5) & (ratio >= 0.25) & (ratio <= 4.0), pl >= 0.5)
+    return np.where(on_pair, np.log(np.abs(mu)), -np.inf).max(axis=-1)
+
+
 def _pair_kernel(system, omega_m, eps, method, mode_l, mode_k, projector: ModalProjector):
     """Sweep kernel: ``log|mu|`` of the largest multiplier living on modes (l, k) of each point."""
     res, mu, V = floquet_eigen(system, omega_m, eps, method)
-    p = projector.participation(V)  # (P, 2n, r)
     pos = {int(m): i for i, m in enumerate(projector.index)}
     il = np.array([pos[int(m)] for m in mode_l])
     ik = np.array([pos[int(m)] for m in mode_k])
-    rows = np.arange(omega_m.size)
-    pl, pk = p[rows, :, il], p[rows, :, ik]  # (P, 2n): share of mode l / k in each eigenvector
-    pair = (il != ik)[:, None]
-    # a combination tongue's vector holds both modes in the ratio p_l / p_k = w_l / w_k (module docstring)
-    expected = (projector.omega[il] / projector.omega[ik])[:, None]
-    ratio = pl / np.maximum(pk, np.finfo(float).tiny) / expected
-    on_pair = np.where(pair, (pl + pk >= 0.5) & (ratio >= 0.25) & (ratio <= 4.0), pl >= 0.5)
-    log_rho = np.where(on_pair, np.log(np.abs(mu)), -np.inf).max(axis=-1)
+    log_rho = _on_pair_log_rho(mu, projector.participation(V), projector.omega, il, ik)
     symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
     return {"log_rho": log_rho, "defect": np.fmax(res.liouville_defect, symp),
+            "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+
+
+def _modal_pair_kernel(system, omega_m, eps, method, mode_l, mode_k, omega):
+    """:func:`_pair_kernel` for a band-truncated modal method (mode indices of its retained modes)."""
+    res = method.modal_floquet(system, omega_m, eps, shares=True)
+    log_rho = _on_pair_log_rho(res.multipliers, res.shares, omega, np.asarray(mode_l, int), np.asarray(mode_k, int))
+    return {"log_rho": log_rho, "defect": res.liouville_defect,
             "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
 
 
@@ -117,7 +134,7 @@ class TongueBoundaries:
     lower, upper : (n_tongues, n_eps) float
         Numerical boundaries (rad/s); NaN unless the status is ``"found"``.
     predicted_lower, predicted_upper : (n_tongues, n_eps) float
-        First-order multiple-scales bounds ``centre -+ eps * half_width_per_eps`` (physics.md §5).
+        First-order multiple-scales bounds ``centre -+ eps * half_width_per_eps``.
     status_lower, status_upper : (n_tongues, n_eps) str
         ``"found"``, ``"tongue closed"`` (no unstable point on the tongue's modes inside the predicted
         tongue) or ``"not found"`` (no stable point within 8 half-widths beyond the predicted bound).
@@ -153,6 +170,17 @@ class TongueBoundaries:
     def upper_error(self) -> np.ndarray:
         return self.upper - self.predicted_upper
 
+    @property
+    def width(self) -> np.ndarray:
+        """``upper - lower`` (rad/s)."""
+        return self.upper - self.lower
+
+    @property
+    def deviation(self) -> np.ndarray:
+        """Larger of the two boundary errors relative to the tongue centre (the O(eps^2) of first order)."""
+        centre = 0.5 * (self.predicted_lower + self.predicted_upper)
+        return np.fmax(np.abs(self.lower_error), np.abs(self.upper_error)) / centre
+
     def to_csv(self, path) -> None:
         """One row per (tongue, eps): label, l, k, harmonic, kind, eps, bounds, predictions, statuses."""
         with open(path, "w", newline="", encoding="utf-8") as f:
@@ -167,19 +195,31 @@ class TongueBoundaries:
                                 self.status_upper[i, j]])
 
 
+def _mode_of(t, idx: int, w: float, md: Modes) -> int:
+    """Index in ``md`` of a tongue's mode: its own index when the frequency matches, else the one mode of that
+    frequency (a tongue from another table of the same system, e.g. a closed-form table of named modes)."""
+    tol = 1e-8 * max(abs(w), 1.0)
+    if 0 <= idx < md.n_modes and abs(md.omega[idx] - w) <= tol:
+        return int(idx)
+    near = np.flatnonzero(np.abs(md.omega - w) <= tol)
+    if near.size != 1:
+        raise ValueError(f"tongue {t.label} (mode {idx}, omega={w:.10g}) does not belong to this system's modes"
+                         + (" (several modes share its frequency)" if near.size else "")
+                         + "; compute it with instab.tongues(system)")
+    return int(near[0])
+
+
 def _check_tongues(tongues, md: Modes) -> tuple:
     ts = tuple(tongues)
     if not ts:
         raise ValueError("tongues is empty: select at least one tongue to refine")
+    pairs = []
     for t in ts:
-        for idx, w in ((t.l, t.omega_l), (t.k, t.omega_k)):
-            if not 0 <= idx < md.n_modes or abs(md.omega[idx] - w) > 1e-8 * max(abs(w), 1.0):
-                raise ValueError(f"tongue {t.label} (mode {idx}, omega={w:.10g}) does not belong to this system's "
-                                 "modes; compute it with instab.tongues(system)")
+        pairs.append((_mode_of(t, t.l, t.omega_l, md), _mode_of(t, t.k, t.omega_k, md)))
         if not t.exists:
             raise ValueError(f"tongue {t.label} does not exist at first order (Krein signs or zero coupling); "
                              "there is no estimate to refine from")
-    return ts
+    return ts, np.array(pairs, dtype=int).reshape(-1, 2)
 
 
 def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e-9, modes: Modes | None = None,
@@ -194,12 +234,14 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         Tongues of this system (e.g. ``instab.tongues(system).existing()`` or a selection of it).
     eps_levels : 1-D array
         Amplitudes (> 0).
-    method : monodromy method, optional
-        Default: the core's fast method.
+    method : MonodromyMethod, optional
+        Default: the core's fast method. A band-truncated :class:`~instab.floquet.ModalMethod` works on its
+        retained modes (module docstring).
     rtol : float
         Relative tolerance on the boundary omega_m (bracket length / tongue centre), > 0.
     modes : Modes, optional
-        Modes of the mean system (the ones the tongues were computed from).
+        Modes of the mean system (default: computed; a truncated method's retained modes). Tongues are matched
+        to them by index and frequency.
     executor, chunk_size
         As in :func:`instab.sweep.run_points` (each round is one sweep over all brackets).
     unstable_tol : float
@@ -210,20 +252,35 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     Returns
     -------
     TongueBoundaries
+
+    Examples
+    --------
+    The Mathieu oscillator's principal tongue at eps = 0.1: first order gives ``2 -+ 0.1``, the exact
+    boundaries are shifted by O(eps^2):
+
+    >>> import instab
+    >>> s = instab.mathieu_system(1.0)
+    >>> b = instab.refine_boundaries(s, [instab.tongues(s).find(0, 0, 1)], [0.1], rtol=1e-8)
+    >>> str(b.status_lower[0, 0]), round(float(b.lower[0, 0]), 4), round(float(b.upper[0, 0]), 4)
+    ('found', 1.8988, 2.0987)
     """
     eps = np.asarray(eps_levels, dtype=float)
     if eps.ndim != 1 or eps.size == 0 or np.any(~np.isfinite(eps)) or np.any(eps <= 0):
         raise ValueError(f"eps_levels must be a non-empty 1-D array of positive amplitudes; got {eps_levels!r}")
     if not rtol > 0:
         raise ValueError(f"rtol must be positive; got {rtol!r}")
-    md = compute_modes(system) if modes is None else modes
-    ts = _check_tongues(tongues, md)
-    projector = ModalProjector.from_modes(system, md)
+    modal = truncated(method)
+    md = (method.modes if modal else compute_modes(system)) if modes is None else modes
+    ts, pairs = _check_tongues(tongues, md)
+    if modal:
+        kernel, extra = _modal_pair_kernel, (md.omega,)
+    else:
+        kernel, extra = _pair_kernel, (ModalProjector.from_modes(system, md),)
     nt, ne = len(ts), eps.size
     centre = np.array([[t.center] * ne for t in ts])
     hw = np.array([t.half_width_per_eps for t in ts])[:, None] * eps[None, :]
-    L = np.array([t.l for t in ts])[:, None] * np.ones(ne, dtype=int)
-    K = np.array([t.k for t in ts])[:, None] * np.ones(ne, dtype=int)
+    L = pairs[:, :1] * np.ones(ne, dtype=int)
+    K = pairs[:, 1:] * np.ones(ne, dtype=int)
     E = np.broadcast_to(eps, (nt, ne))
     cost = {"evaluations": 0, "rounds": 0, "expm": 0}
 
@@ -231,8 +288,8 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
 
     def unstable(w, e, l, k):
         """Instability flags on the tongue's modes, and the secant function g (NaN at stable points)."""
-        out, info = run_points(_pair_kernel, system, w, e, method=method, executor=executor, chunk_size=chunk_size,
-                               progress=False, args=(projector,), point_args=(l, k))
+        out, info = run_points(kernel, system, w, e, method=method, executor=executor, chunk_size=chunk_size,
+                               progress=False, args=extra, point_args=(l, k))
         cost["evaluations"] += info["n_points"]
         cost["rounds"] += 1
         cost["expm"] += round(out["expm"].sum())

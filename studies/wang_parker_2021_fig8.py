@@ -2,7 +2,7 @@
 
 Writes ``fig8.png`` (full-truth Floquet charts and the paper's five-mode view with the Eq. (36) curves),
 ``tongues.csv`` (closed-form tongues of w29..w33, frequencies in units of sqrt(k_zeta/m_p)) and the chart data
-(``chart_caseI_*.csv``). See :mod:`instab.gears.parametric.study`.
+(``chart_caseI_*.csv``). See ``studies/_common.py``.
 
 Usage: python studies/wang_parker_2021_fig8.py --out DIR [--quick]
 """
@@ -14,7 +14,7 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):  # sma
 
 
 def main(argv=None) -> int:
-    from instab.gears.parametric.study import main as study_main
+    from _common import main as study_main  # imports numpy: after the thread settings above
 
     return study_main("I", argv)
 

@@ -26,7 +26,7 @@ def main(argv=None) -> int:
     p.add_argument("--case", choices=("I", "II"), default="I")
     p.add_argument("--zeta", type=float, default=0.02, help="modal damping ratio of the damped diagram")
     p.add_argument("--quick", action="store_true",
-                   help="3 speeds around the L = 1 tongues instead of 37 over the whole range (about a minute)")
+                   help="3 speeds around the L = 1 tongues instead of 37 over the whole range")
     args = p.parse_args(argv)
     if not 0 <= args.zeta < 1:
         raise SystemExit(f"--zeta={args.zeta!r}: must lie in [0, 1)")

@@ -87,8 +87,9 @@ def run(args: argparse.Namespace) -> int:
     if spec.tongue_table is not None:
         print(spec.tongue_table((lo, hi), eps_max))
     else:
-        print(f"first-order tongues in [{lo:g}, {hi:g}] rad/s (bounds at eps={eps_max:g}):")
-        print(table.summary(eps=eps_max))
+        print(f"first-order tongues in [{lo / spec.freq_scale:g}, {hi / spec.freq_scale:g}] {spec.freq_unit} "
+              f"(bounds at eps={eps_max:g}):")
+        print(table.summary(eps=eps_max, frequency_unit=spec.freq_scale, unit=spec.freq_unit))
     found = chart.labels_present()
     more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
     print(f"unstable regions found ({len(found)} tongues; mode numbers ascending in the chart's system): "
@@ -115,7 +116,7 @@ def _write(chart, spec, out: Path) -> list[Path]:
     plt.close(fig)
     chart.to_csv(paths[1])
     lo, hi = chart.omega_m.min(), chart.omega_m.max()
-    chart.tongues.in_window(lo, hi).to_csv(paths[2])
+    chart.tongues.in_window(lo, hi).to_csv(paths[2], frequency_unit=spec.freq_scale, unit=spec.freq_unit)
     try:
         import xarray  # noqa: F401
     except ImportError:

@@ -21,7 +21,7 @@ def _elastic(data: dict, path, output):
     from instab.gears.elastic.modelfile import read_model_dict
 
     if data.get("model", {}).get("type") == "elastic_parametric":
-        from instab.gears.parametric.chart import load_case
+        from instab.gears.parametric.cases import load_case
 
         case = load_case(data, path)
         out = case.model.export_matrices(output, case.omega_c, case.omega_r, case.system.harmonics)

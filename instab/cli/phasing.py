@@ -60,7 +60,7 @@ def _load_case(name: str):
     if name.endswith(".toml"):
         import tomllib
 
-        from instab.gears.parametric.chart import load_case
+        from instab.gears.parametric.cases import load_case
 
         path = Path(name)
         if not path.is_file():
@@ -88,7 +88,7 @@ def _model_tongues(args, case) -> None:
     table = window_tongues(case, args.sun, args.ring, window, args.modes, tuple(args.harmonics))
     print(f"\nEq. (36) tongues that exist with centres in [{lo:g}, {hi:g}] (dimensionless), bounds at eps={eps:.4g} "
           f"(eps_0={case.eps0:.4f}):")
-    print(table.summary(eps, u, "ω/√(kζ/mp)"))
+    print(table.summary(eps=eps, frequency_unit=u, unit="ω/√(kζ/mp)"))
     if args.scan:
         ranked = scan_designs(case, window, eps, args.ratio_tol, names=args.modes, harmonics=tuple(args.harmonics))
         print(f"\nscan: tooth numbers ranked by the largest, then total, unstable bandwidth in the window "

@@ -11,12 +11,17 @@ spoil the eigenvalues of ``Phi``.
 * :class:`Reference` -- ``scipy.integrate.solve_ivp`` (DOP853 or Radau) at tight tolerance.
 * :class:`MpmathMagnus` -- order-6 Magnus in mpmath extended precision with Richardson extrapolation
   (spot checks of small systems).
+* :class:`instab.floquet.cyclic.CyclicSymmetryMethod` -- the modal form split by phase index for cyclically
+  symmetric systems (planetary gears).
+
+Each satisfies :class:`MonodromyMethod` (the rules are written there).
 """
 
 from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 import scipy.linalg as sla
@@ -24,7 +29,57 @@ from scipy.integrate import solve_ivp
 
 from ..system import PeriodicSystem, PiecewiseSystem
 
-__all__ = ["Magnus", "MpmathMagnus", "PiecewiseExact", "Reference", "StateScaling", "default_method"]
+__all__ = ["Magnus", "ModalMethod", "MonodromyMethod", "MpmathMagnus", "PiecewiseExact", "Reference", "StateScaling",
+           "default_method"]
+
+
+@runtime_checkable
+class MonodromyMethod(Protocol):
+    """What every monodromy method provides (the ``method=`` of :func:`~instab.floquet.monodromy.monodromy`,
+    :func:`instab.stability_chart`, :func:`instab.refine_boundaries` and :func:`instab.sweep.run_points`).
+
+    Rules, in the manner of ``scipy.integrate.OdeSolver``:
+
+    * ``name`` is a string holding the method and its settings; results store it.
+    * ``compute(system, omega_m, eps, scaling)`` receives 1-D float arrays of ``P`` points, already validated
+      (``omega_m > 0``, ``eps >= 0``), and the :class:`StateScaling` of ``system`` (built once per batch by the
+      caller); it returns ``(Phi, cost)``: ``Phi`` of shape ``(P, 2n, 2n)``, the monodromy over
+      ``T = 2 pi / omega_m`` from the identity in the *scaled* state ``x~ = S x``, and ``cost``, a dict of work
+      counters (``"expm"``: matrix exponentials, ``"steps"``, ``"nfev"`` ...).
+    * A point's result depends on that point alone, never on the batch it came in, so sweeps give the same
+      numbers under any chunking or executor.
+    * The method does not modify ``system``, is immutable (a frozen dataclass) and picklable, so it can be
+      sent to process-pool workers.
+    * A system kind the method cannot integrate raises ``TypeError`` naming the method to use instead.
+    """
+
+    @property
+    def name(self) -> str: ...
+
+    def compute(self, system, omega_m: np.ndarray, eps: np.ndarray, scaling: StateScaling) -> tuple: ...
+
+
+@runtime_checkable
+class ModalMethod(Protocol):
+    """A monodromy method that works in the modal coordinates of retained modes (a Galerkin truncation when
+    they are fewer than the DOF).
+
+    Rules, on top of :class:`MonodromyMethod`:
+
+    * ``modes`` are the retained :class:`~instab.modal.Modes` (None: every mode of the system);
+      ``full_state`` is False when ``compute`` cannot give the state monodromy (a truncation).
+    * ``modal_floquet(system, omega_m, eps, participation=False, shares=False)`` returns a
+      :class:`~instab.floquet.result.FloquetResult` whose ``participation`` (dominant Floquet vector) and
+      ``shares`` (every Floquet vector) are A-norm shares of the retained modes, in their order, summing to 1.
+    """
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def full_state(self) -> bool: ...
+
+    def modal_floquet(self, system, omega_m, eps, participation: bool = False, shares: bool = False): ...
 
 
 class StateScaling:

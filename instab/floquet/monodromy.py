@@ -6,10 +6,10 @@ import time
 
 import numpy as np
 
-from .methods import StateScaling, default_method
+from .methods import Magnus, StateScaling, default_method
 from .result import FloquetResult
 
-__all__ = ["monodromy"]
+__all__ = ["monodromy", "scaled_monodromy"]
 
 
 def _validate_points(omega_m, eps):
@@ -49,6 +49,32 @@ def diagnostics(system, scaling: StateScaling, Phi_scaled: np.ndarray, omega_m: 
     return liouville, symp
 
 
+def scaled_monodromy(system, omega_m, eps, method=None, scaling: StateScaling | None = None):
+    """Monodromy matrices in the scaled state ``x~ = S x`` of 1-D batches of points, with their self-checks.
+
+    For callers that work on the scaled matrices (eigenvectors of a chart): one :class:`StateScaling` per batch
+    (pass it when already built), no round trip through the unscaled state.
+
+    Returns
+    -------
+    result : FloquetResult
+        Without the matrix.
+    Phi : (P, 2n, 2n) float
+        Scaled monodromy matrices.
+    scaling : StateScaling
+    """
+    w, e, _ = _validate_points(omega_m, eps)
+    method = default_method(system) if method is None else method
+    scaling = StateScaling(system) if scaling is None else scaling
+    t0 = time.perf_counter()
+    Phi, cost = method.compute(system, w, e, scaling)
+    cost["seconds"] = time.perf_counter() - t0
+    liou, symp = diagnostics(system, scaling, Phi, w)
+    res = FloquetResult(omega_m=w.copy(), eps=e.copy(), multipliers=_sorted_eigvals(Phi), liouville_defect=liou,
+                        symplectic_defect=symp, method=method.name, cost=cost)
+    return res, Phi, scaling
+
+
 def monodromy(system, omega_m, eps, method=None, keep_matrix: bool = False,
               step_check: bool = False) -> FloquetResult:
     """Monodromy over one period ``T = 2 pi / omega_m`` and its Floquet multipliers.
@@ -71,6 +97,19 @@ def monodromy(system, omega_m, eps, method=None, keep_matrix: bool = False,
     Returns
     -------
     FloquetResult
+
+    Examples
+    --------
+    The Mathieu oscillator ``x'' + (1 + 2 eps cos(omega_m t)) x = 0`` inside its principal tongue
+    (``omega_m`` near 2) grows, outside it does not:
+
+    >>> import numpy as np
+    >>> from instab import mathieu_system, monodromy
+    >>> res = monodromy(mathieu_system(1.0), [2.0, 2.5], 0.1)
+    >>> res.unstable().tolist()
+    [True, False]
+    >>> bool(res.liouville_defect.max() < 1e-10)
+    True
     """
     omega_m, eps, shape = _validate_points(omega_m, eps)
     method = default_method(system) if method is None else method
@@ -81,8 +120,6 @@ def monodromy(system, omega_m, eps, method=None, keep_matrix: bool = False,
     mu = _sorted_eigvals(Phi)
     step_error = None
     if step_check:
-        from .methods import Magnus
-
         if not isinstance(method, Magnus):
             raise ValueError("step_check applies to the fixed-step Magnus method only")
         S = method.n_steps(scaling, w, system.n_harmonics, e)

@@ -7,7 +7,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-__all__ = ["FloquetResult", "multiplier_distance"]
+__all__ = ["UNSTABLE_TOL", "FloquetResult", "multiplier_distance"]
+
+#: Instability threshold on ``spectral_radius - 1`` (``log|mu|`` in :func:`instab.refine_boundaries`): above the
+#: integration error of the fast methods, so a stable point is not flagged; charts raise it to the square root of
+#: a point's self-check defect (:attr:`instab.chart.StabilityChart.tolerance`).
+UNSTABLE_TOL = 1e-7
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,6 +36,15 @@ class FloquetResult:
         Name and settings of the monodromy method.
     cost : dict
         Work done: steps or function evaluations, matrix exponentials, wall time in seconds.
+    step_error : (...,) float or None
+        ``|mu_h - mu_h/2|`` per point when a step check was requested.
+    block : (..., m) int or None
+        Methods that split the system by symmetry (:class:`~instab.floquet.cyclic.CyclicSymmetryMethod`): the
+        phase index of the block each multiplier came from (-1: one block for all).
+    participation : (..., r) float or None
+        Modal methods: the dominant Floquet vector's shares of the retained modes (summing to 1).
+    shares : (..., m, r) float or None
+        Modal methods: those shares for every multiplier.
     """
 
     omega_m: np.ndarray
@@ -42,6 +56,9 @@ class FloquetResult:
     cost: dict = field(default_factory=dict)
     monodromy: np.ndarray | None = None
     step_error: np.ndarray | None = None
+    block: np.ndarray | None = None
+    participation: np.ndarray | None = None
+    shares: np.ndarray | None = None
 
     @property
     def period(self) -> np.ndarray:
@@ -61,7 +78,7 @@ class FloquetResult:
         """Largest growth rate ``log(spectral radius) / T`` in 1/s (> 0 means unstable)."""
         return np.log(self.spectral_radius) / self.period
 
-    def unstable(self, tol: float = 1e-7) -> np.ndarray:
+    def unstable(self, tol: float = UNSTABLE_TOL) -> np.ndarray:
         """Points whose spectral radius exceeds ``1 + tol`` (tol above the integration error)."""
         return self.spectral_radius > 1.0 + tol
 

@@ -18,10 +18,9 @@ one per d (:func:`phase_index_blocks`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from ..floquet.cyclic import PhaseBlock, phase_index_blocks
 from ..modal import Modes
 
 __all__ = ["PhaseBlock", "phase_index_blocks", "phase_indices", "resolve_degenerate", "symmetry_defect"]
@@ -78,33 +77,3 @@ def resolve_degenerate(system, md: Modes, R: np.ndarray, n_planets: int, rtol: f
             shapes[:, i:j] = Uc @ V[:, order]
         i = j
     return Modes(md.omega, shapes, md.krein, md.growth, md.rigid, md.residual, md.method, md.labels)
-
-
-@dataclass(frozen=True, eq=False)
-class PhaseBlock:
-    """The system restricted to phase index d: ``q = Q_d p`` with ``Q_d`` orthonormal eigenvectors of R."""
-
-    d: int
-    basis: np.ndarray  # (n_dof, n_d) complex, orthonormal columns
-    M: np.ndarray
-    G: np.ndarray
-    K0: np.ndarray
-
-
-def phase_index_blocks(system, R: np.ndarray, n_planets: int, tol: float = 1e-9) -> list[PhaseBlock]:
-    """Split M, G, K0 into N Hermitian blocks, one per phase index d (exact when R is a symmetry).
-
-    The union of the block spectra is the spectrum of the full mean system.
-    """
-    lam, Q = np.linalg.eig(R)
-    d = np.mod(np.rint(np.angle(lam) * n_planets / (2 * np.pi)).astype(int), n_planets)
-    if np.max(np.abs(lam - np.exp(2j * np.pi * d / n_planets)), initial=0.0) > 1e-8:
-        raise ValueError("R is not an N-th root of identity: its eigenvalues are not e^{j 2 pi d / N}")
-    blocks = []
-    for di in range(n_planets):
-        cols = np.flatnonzero(d == di)
-        if cols.size == 0:
-            continue
-        Qd, _ = np.linalg.qr(Q[:, cols])
-        blocks.append(PhaseBlock(di, Qd, *(Qd.conj().T @ X @ Qd for X in (system.M, system.G, system.K0))))
-    return blocks

@@ -24,7 +24,7 @@ def wp_case():
 
 @functools.cache
 def _spec(case: str):
-    from instab.gears.parametric.chart import case_chart_spec
+    from instab.catalog.elastic import case_chart_spec
 
     return case_chart_spec(case)
 

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from instab import catalog
-from instab.gears.parametric.chart import load_case
+from instab.gears.parametric.cases import load_case
 
-DATA = Path(catalog.__file__).resolve().parent / "data" / "elastic"
+DATA = Path(catalog.__file__).resolve().parents[1] / "data" / "elastic"
 
 
 @pytest.mark.parametrize("case", ["I", "II"])

@@ -48,7 +48,7 @@ def test_rule_suppressed_couplings_vanish_and_eq44_gives_the_rest(case):
     n_exist = 0
     for t in tab:
         if not t.rule_exists:
-            assert t.vanishes, (t.relative_coupling, t.rule_reason)  # round-off: ROUNDOFF = 1e-11
+            assert t.suppressed, (t.relative_coupling, t.rule_reason)  # round-off: SUPPRESSED_TOL
             continue
         n_exist += 1
         L, a, b = t.harmonic, t.l, t.k
@@ -60,9 +60,9 @@ def test_rule_suppressed_couplings_vanish_and_eq44_gives_the_rest(case):
 
 def test_case_I_single_mode_tongues_only_for_rotational_modes():
     *_, tab, _ = _table("I")
-    singles = [t for t in tab if t.l == t.k and not t.vanishes]
+    singles = [t for t in tab if t.l == t.k and not t.suppressed]
     assert singles and all(t.category_l == "rotational" for t in singles)
-    pair = [t for t in tab if {t.d_l, t.d_k} == {1, 4} and not t.vanishes]
+    pair = [t for t in tab if {t.d_l, t.d_k} == {1, 4} and not t.suppressed]
     assert pair  # split translational partners combine (d_l + d_k = N)
 
 

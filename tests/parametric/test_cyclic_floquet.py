@@ -10,8 +10,9 @@ import pytest
 from standin import classified_modes, lumped_standin
 
 from instab import monodromy
+from instab.floquet import CyclicSymmetryMethod
 from instab.gears.parametric.closed_form import closed_form_tongues
-from instab.gears.parametric.cyclic_floquet import cyclic_modal_floquet
+from instab.floquet.cyclic import cyclic_modal_floquet
 from instab.gears.parametric.harmonics import wang_parker_2021_table7, with_mesh_harmonics
 
 
@@ -46,8 +47,6 @@ def test_wrong_shift_is_refused():
 @pytest.mark.parametrize("zs, zr", [(30, 100), (29, 101)])
 def test_symmetry_method_plugs_into_core_monodromy(zs, zr):
     """The split engine as a core monodromy method: same monodromy matrices and multipliers as Magnus."""
-    from instab.gears.parametric.method import CyclicSymmetryMethod
-
     st = lumped_standin(5)
     s = with_mesh_harmonics(st.system, st.B_s, st.B_r, wang_parker_2021_table7(), zs, zr, 1)
     w = np.linspace(2e4, 4e4, 5)

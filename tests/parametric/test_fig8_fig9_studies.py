@@ -8,9 +8,10 @@ from pathlib import Path
 
 import pytest
 
+from instab.perturbation import tongue_csv_columns
+
 STUDIES = Path(__file__).resolve().parents[2] / "studies"
-COLUMNS = ["case", "harmonic", "mode_l", "mode_k", "category_l", "category_k", "d_l", "d_k", "center",
-           "half_width_per_eps", "rule_exists"]
+COLUMNS = tongue_csv_columns("ω/√(kζ/mp)")  # the one tongues.csv schema (instab chart writes it too)
 
 
 @pytest.mark.parametrize("fig, exists, suppressed", [
@@ -24,7 +25,7 @@ def test_quick_study(tmp_path, fig, exists, suppressed):
                    check=True, capture_output=True, text=True, timeout=900)
     assert (tmp_path / f"fig{fig}.png").stat().st_size > 0
     assert list(tmp_path.glob("chart_case*_L1_full.csv")) and list(tmp_path.glob("chart_case*_L2_paper.csv"))
-    with open(tmp_path / "tongues.csv", newline="") as f:
+    with open(tmp_path / "tongues.csv", newline="", encoding="utf-8") as f:
         reader = csv.DictReader(f)
         assert reader.fieldnames == COLUMNS
         verdict = {(r["mode_l"], r["mode_k"], r["harmonic"]): r["rule_exists"] for r in reader}

@@ -26,13 +26,13 @@ def test_paper_modes_phase_indices_and_values(wp_case, case):
 
 
 def _existing(tab):
-    return {(t.mode_l, t.mode_k, t.harmonic) for t in tab if not t.vanishes}
+    return {(t.mode_l, t.mode_k, t.harmonic) for t in tab if not t.suppressed}
 
 
 def test_case_I_statements(wp_case):
     tab = wp_case("I").tongues(PAPER_MODES, harmonics=(1, 2))
     ex = _existing(tab)
-    singles = [t for t in tab if t.l == t.k and not t.vanishes]
+    singles = [t for t in tab if t.l == t.k and not t.suppressed]
     assert {t.mode_l for t in singles} == {"w33"} and all(t.category_l == "rotational" for t in singles)
     for L in (1, 2):
         assert ("w29", "w30", L) in ex and ("w31", "w32", L) in ex
@@ -44,7 +44,7 @@ def test_case_II_statements(wp_case):
     for L in (1, 2):
         assert ("w29", "w30", L) not in ex and ("w31", "w32", L) not in ex
     assert ("w32", "w32", 1) in ex and ("w29", "w29", 2) in ex
-    assert {(t.mode_l, t.harmonic) for t in tab if t.l == t.k and not t.vanishes} == {("w32", 1), ("w29", 2)}
+    assert {(t.mode_l, t.harmonic) for t in tab if t.l == t.k and not t.suppressed} == {("w32", 1), ("w29", 2)}
 
 
 @pytest.mark.parametrize("case", ["I", "II"])

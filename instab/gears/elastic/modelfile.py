@@ -81,7 +81,7 @@ def _ring_body(tab: dict, ring: RingSection) -> CentralBody:
 _BODY = {"mass_kg", "inertia_kg_m2", "inertia_over_radius2_kg", "radius_mm", "translational_stiffness_N_m",
          "rotational_stiffness_N_m"}
 #: Keys each table may hold (units in the names). ``model``, ``excitation`` and ``operating`` belong to the
-#: parametric chart loader (:func:`instab.gears.parametric.chart.load_case`), which checks them itself.
+#: parametric chart loader (:func:`instab.gears.parametric.cases.load_case`), which checks them itself.
 ALLOWED = {
     "sun": _BODY, "carrier": _BODY,
     "ring_body": _BODY | {"mass_including_elastic_ring_kg", "inertia_including_elastic_ring_kg_m2"},

@@ -14,14 +14,22 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import ModelError
-from .closed_form import ClosedFormTable, closed_form_tongues
+from ...floquet import CyclicSymmetryMethod, Magnus
+from ...perturbation import TongueTable
+from ..elastic.modelfile import load_builtin, read_model_dict
+from .closed_form import closed_form_tongues
 from .harmonics import MeshFourier, wang_parker_2021_table7, with_mesh_harmonics
 from .identify import NamedModes, named_modes
 
-__all__ = ["PAPER_MODES", "ParametricCase", "parametric_case", "rotation_of", "wang_parker_case"]
+__all__ = ["DEFAULT_BAND", "PAPER_MODES", "ParametricCase", "load_case", "parametric_case", "rotation_of",
+           "wang_parker_case"]
 
 #: The five modes of Wang & Parker 2021 Figs. 7-9 (translational 29, 30; planet 31, 32; rotational 33).
 PAPER_MODES = ("w29", "w30", "w31", "w32", "w33")
+
+#: Default retained band of a case's Floquet method, in units of sqrt(k_zeta/m_p): L = 2 tongues with all five
+#: Table 7 harmonics need modes to ~6-8 (docs/theory/parametric_elastic.md; a test widens it to 8).
+DEFAULT_BAND = 6.0
 
 
 def rotation_of(omega_c: float, omega_r: float) -> int:
@@ -63,11 +71,11 @@ class ParametricCase:
 
     @property
     def mesh_frequency(self) -> float:
-        """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; physics.md §1.1)."""
+        """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; Wang & Parker 2021 Eq. 22)."""
         return self.z_ring * abs(self.omega_r - self.omega_c)
 
     def tongues(self, names=None, harmonics=None, window=None, fourier: MeshFourier | None = None,
-                include_vanishing: bool = True) -> ClosedFormTable:
+                include_vanishing: bool = True) -> TongueTable:
         """Eq. (36) tongues among the named modes (default all elastic ones) for the given harmonics."""
         md = self.named.modes
         cols = np.flatnonzero(~md.rigid) if names is None else self.named.select(names)
@@ -82,6 +90,39 @@ class ParametricCase:
         """The mean system with another excitation (e.g. ``fourier.only([2])``)."""
         Bs, Br = self.model.mesh_rows()
         return with_mesh_harmonics(self.system, Bs, Br, fourier, self.z_sun, self.z_ring, self.rotation)
+
+    def band(self, omega_max: float | None = None) -> np.ndarray:
+        """Indices (into ``named.modes``) of the elastic modes with ``omega <= omega_max`` (rad/s; default
+        :data:`DEFAULT_BAND` model units)."""
+        omega_max = DEFAULT_BAND * self.model.omega_scale if omega_max is None else float(omega_max)
+        md = self.named.modes
+        cols = np.flatnonzero(~md.rigid & (md.omega <= omega_max))
+        if cols.size == 0:
+            raise ValueError(f"no mode below omega_max={omega_max:g} rad/s")
+        return cols
+
+    def block_of(self, cols, d: int) -> np.ndarray:
+        """The modes of ``cols`` that a sum tongue of a phase-index-d mode can couple when the case is in phase
+        (``Z_r = 0 mod N``: the rule of Eq. 43 pairs d with N - d only); all of ``cols`` otherwise."""
+        cols = np.asarray(cols)
+        N = self.n_planets
+        if (self.rotation * self.z_ring) % N != 0:
+            return cols
+        dd = self.named.d[cols]
+        return cols[(dd == d % N) | (dd == (N - d) % N)]
+
+    def floquet_method(self, cols, magnus: Magnus | None = None) -> CyclicSymmetryMethod:
+        """The cyclic-symmetry monodromy method on the modes ``cols`` (indices into ``named.modes``): their
+        Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any excitation of
+        :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``)."""
+        cols = np.asarray(cols)
+        kw = {} if magnus is None else {"magnus": magnus}
+        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring, modes=self.named.modes.subset(cols),
+                                    d=self.named.d[cols], structure_tol=1e-8, **kw)
+
+    def names_of(self, cols) -> list[str]:
+        """Paper names of the modes ``cols``."""
+        return [self.named.names[i] for i in cols]
 
 
 def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, omega_c: float, omega_r: float,
@@ -108,8 +149,6 @@ def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier
     reverse : bool
         Run the gear backwards (paper §3.3): both speeds negated and the mesh waveform time-reversed.
     """
-    from ..elastic.modelfile import load_builtin
-
     if case not in ("I", "II"):
         raise ModelError(f"case must be 'I' or 'II' (Wang & Parker 2021 Table 6); got {case!r}")
     model = load_builtin(f"wang_parker_2021_case_{case}")
@@ -121,3 +160,27 @@ def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier
     return parametric_case(model, f.time_reversed() if reverse else f, zs, zr,
                            float(model.speed_rad_s(sgn * carrier_speed_dimless)),
                            float(model.speed_rad_s(sgn * ring_speed_dimless)), name=case)
+
+
+def load_case(data: dict, path) -> ParametricCase:
+    """A :class:`ParametricCase` from a parsed model file: an elastic-ring model file plus
+
+    ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
+    L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0);
+    tooth numbers from ``[gear]``.
+    """
+    for key in ("excitation", "operating", "gear"):
+        if key not in data:
+            raise ModelError(f"model file {str(path)!r} of type elastic_parametric needs a [{key}] table")
+    model = read_model_dict(data)
+    ex, op, gear = data["excitation"], data["operating"], data["gear"]
+    try:
+        ks = [complex(a, b) for a, b in ex["sun_planet_N_m"]]
+        kr = [complex(a, b) for a, b in ex["ring_planet_N_m"]]
+    except (KeyError, TypeError, ValueError):
+        raise ModelError(f"{path}: [excitation] needs sun_planet_N_m and ring_planet_N_m as lists of [re, im]") \
+            from None
+    f = MeshFourier(tuple(ks), tuple(kr), model.meshes.k_sp, model.meshes.k_rp)
+    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
+    return parametric_case(model, f, int(gear["sun_teeth"]), int(gear["ring_teeth"]), float(model.speed_rad_s(wc)),
+                           float(model.speed_rad_s(wr)), name=str(path))

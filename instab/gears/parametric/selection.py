@@ -16,12 +16,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..phasing import scan_tooth_numbers
-from .closed_form import ClosedFormTable
+from ...perturbation import TongueTable
 
 __all__ = ["DesignScore", "scan_designs", "unstable_bandwidth", "window_tongues"]
 
 
-def window_tongues(case, z_sun: int, z_ring: int, window, names=None, harmonics=None) -> ClosedFormTable:
+def window_tongues(case, z_sun: int, z_ring: int, window, names=None, harmonics=None) -> TongueTable:
     """Existing Eq. (36) tongues of ``case``'s modes re-phased for (Z_s, Z_r), centres in ``window`` (rad/s)."""
     from dataclasses import replace
 
@@ -29,7 +29,7 @@ def window_tongues(case, z_sun: int, z_ring: int, window, names=None, harmonics=
     return other.tongues(names, harmonics=harmonics, window=window, include_vanishing=False)
 
 
-def unstable_bandwidth(table: ClosedFormTable, eps: float, window) -> tuple:
+def unstable_bandwidth(table: TongueTable, eps: float, window) -> tuple:
     """``(largest, total)`` first-order unstable width (rad/s) at eps: the widest tongue and the union length."""
     lo, hi = window
     iv = sorted((max(lo, a), min(hi, b)) for t in table for a, b in [t.bounds(eps)] if b > lo and a < hi)
@@ -53,7 +53,7 @@ class DesignScore:
     in_phase: bool
     largest: float
     total: float
-    tongues: ClosedFormTable
+    tongues: TongueTable
 
     def summary(self, frequency_unit: float = 1.0) -> str:
         kind = "in-phase" if self.in_phase else "sequential"

@@ -55,7 +55,7 @@ class SpeedSweep:
         Speeds, rad/s.
     omega_m : (s,) float
         Operating mesh frequency, rad/s.
-    tables : tuple of ClosedFormTable
+    tables : tuple of TongueTable
         Existing tongues at each speed (the named modes of that speed).
     eps, zeta : float
     inside : tuple of tuple of str

@@ -1,5 +1,8 @@
 """Named built-in models for the CLI, and model files dispatched on their ``[model] type``.
 
+The catalog sits above the gear layer: it turns gear models into :class:`ChartSpec` (the system, its window and
+the model's own tables); :mod:`instab.catalog.elastic` holds the elastic-ring (Wang & Parker 2021) entries.
+
 :func:`get` returns a :class:`ChartSpec` (the system plus the chart window it is meant for);
 :func:`load` accepts a catalog name or the path of a ``.toml`` model file. A model file names its kind
 in ``[model] type = "..."``; :data:`LOADERS` maps each kind to a lazy ``"module:function"`` reference
@@ -13,8 +16,8 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import ModelError
-from .system import mathieu_system, random_gyroscopic_system
+from ..errors import ModelError
+from ..system import mathieu_system, random_gyroscopic_system
 
 __all__ = ["DEFAULT", "LOADERS", "ChartSpec", "get", "load", "names"]
 
@@ -25,7 +28,7 @@ DEFAULT = "wang_parker_2021_case_I"
 LOADERS: dict[str, str] = {
     "lumped": "instab.gears.modelfile:chart_spec",
     "lumped-train": "instab.gears.modelfile:chart_spec",
-    "elastic_parametric": "instab.gears.parametric.chart:load_chart_spec",
+    "elastic_parametric": "instab.catalog.elastic:load_chart_spec",
 }
 
 
@@ -82,7 +85,7 @@ def _gyro3() -> ChartSpec:
         name="gyro3", system=system, omega_window=(1.5, 11.0), eps_max=0.3,
         description="random_gyroscopic_system(3, n_harmonics=2, seed=3): 3 DOF, gyroscopic coupling 0.3, "
                     "two stiffness harmonics; natural frequencies 1.737, 3.818, 5.273 rad/s, so the window "
-                    "holds every first-order tongue of L=1 and L=2 (physics.md §5)")
+                    "holds every first-order tongue of L=1 and L=2 (instab.tongues)")
 
 
 def _mathieu() -> ChartSpec:
@@ -93,9 +96,8 @@ def _mathieu() -> ChartSpec:
 
 
 def _wang_parker(case: str) -> ChartSpec:
-    from .gears.parametric.chart import case_chart_spec  # builds the elastic-ring model (a few seconds)
-
-    return case_chart_spec(case)
+    # the elastic-ring entries live in a submodule, imported only when one of them is asked for
+    return _resolve("instab.catalog.elastic:case_chart_spec")(case)
 
 
 _BUILTINS = {

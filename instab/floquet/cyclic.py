@@ -1,4 +1,9 @@
-"""Fast Floquet multipliers of a cyclic planetary: modal form, split by phase index, over a fraction of the period.
+"""Floquet multipliers of a cyclically symmetric system: modal form, split by phase index, over a fraction of the period.
+
+A system with N identical sectors (a planetary gear's N equally spaced planets) has a symmetry operator ``R``
+(``R^N = I``, commuting with M, G and K0); a mode of phase index d satisfies ``R u = e^{j 2 pi d / N} u``
+(Wang & Parker 2021 Eq. 39). :func:`phase_index_blocks` splits the mean system into one block per d and
+:func:`cyclic_modes` gives modes pure in d from those blocks.
 
 **Modal form.** With the retained modes' A-normalized state vectors ``phi_k = [j w_k u_k; u_k]`` and their
 conjugates (Wang & Parker 2021 Eqs. 31-34; ``(phi_l, A phi_k) = delta_lk``, ``(phi_l, B phi_k) = -j w_l delta_lk``),
@@ -23,18 +28,80 @@ with ``s = rotation * Z_r (mod N)`` (the planet sum of Eq. 42). So:
 
 The integrator is the core's Gauss-Legendre Magnus scheme (:class:`instab.floquet.Magnus`) applied to these
 complex first-order blocks.
+
+**As a monodromy method.** :class:`CyclicSymmetryMethod` plugs the engine into :func:`instab.floquet.monodromy`,
+:func:`instab.stability_chart` and :func:`instab.refine_boundaries`. With every mode of the system kept (from
+``R``, or a complete mode list) the modal form is exact and the modal monodromy is mapped back to the state
+``x = [q; q']`` (``x = X y``, ``X = [Z; j W Z]``); with a band of retained modes it is a Galerkin truncation,
+available as modal multipliers and Floquet vectors only (:meth:`CyclicSymmetryMethod.modal_floquet`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.linalg as sla
 
-from ...floquet.methods import Magnus
+from ..modal import Modes
+from .methods import Magnus
+from .result import FloquetResult
 
-__all__ = ["CyclicModalFloquet", "CyclicMultipliers", "cyclic_modal_floquet"]
+__all__ = ["CyclicModalFloquet", "CyclicSymmetryMethod", "PhaseBlock", "cyclic_modal_floquet", "cyclic_modes",
+           "phase_index_blocks"]
+
+
+@dataclass(frozen=True, eq=False)
+class PhaseBlock:
+    """The system restricted to phase index d: ``q = Q_d p`` with ``Q_d`` orthonormal eigenvectors of R."""
+
+    d: int
+    basis: np.ndarray  # (n_dof, n_d) complex, orthonormal columns
+    M: np.ndarray
+    G: np.ndarray
+    K0: np.ndarray
+
+
+def phase_index_blocks(system, R: np.ndarray, n_planets: int) -> list[PhaseBlock]:
+    """Split M, G, K0 into N Hermitian blocks, one per phase index d (exact when R is a symmetry).
+
+    The union of the block spectra is the spectrum of the full mean system.
+    """
+    lam, Q = np.linalg.eig(R)
+    d = np.mod(np.rint(np.angle(lam) * n_planets / (2 * np.pi)).astype(int), n_planets)
+    if np.max(np.abs(lam - np.exp(2j * np.pi * d / n_planets)), initial=0.0) > 1e-8:
+        raise ValueError("R is not an N-th root of identity: its eigenvalues are not e^{j 2 pi d / N}")
+    blocks = []
+    for di in range(n_planets):
+        cols = np.flatnonzero(d == di)
+        if cols.size == 0:
+            continue
+        Qd, _ = np.linalg.qr(Q[:, cols])
+        blocks.append(PhaseBlock(di, Qd, *(Qd.conj().T @ X @ Qd for X in (system.M, system.G, system.K0))))
+    return blocks
+
+
+def cyclic_modes(system, R, n_planets: int):
+    """Modes pure in phase index by construction: the Hermitian pencil of each block of
+    :func:`phase_index_blocks` (``omega A phi = j B phi``, ``A = diag(M_d, K_d) > 0``, ``jB`` Hermitian;
+    Wang & Parker 2021 Eqs. 31-34). Returns ``omega`` (r,), A-normalized shapes ``U`` (n, r), ``d`` (r,) for the
+    positive frequencies of every block (the negative ones are the conjugates of block N - d), ascending.
+    """
+    ws, us, ds = [], [], []
+    for blk in phase_index_blocks(system, R, n_planets):
+        n = blk.M.shape[0]
+        Z0 = np.zeros((n, n))
+        A = np.block([[blk.M, Z0], [Z0, blk.K0]])
+        jB = 1j * np.block([[blk.G, blk.K0], [-blk.K0, Z0]])
+        om, Phi = sla.eigh(0.5 * (jB + jB.conj().T), 0.5 * (A + A.conj().T))
+        pos = om > 0
+        ws.append(om[pos])
+        us.append(blk.basis @ Phi[n:, pos])
+        ds.append(np.full(int(pos.sum()), blk.d))
+    omega, U, d = np.concatenate(ws), np.concatenate(us, axis=1), np.concatenate(ds)
+    order = np.argsort(omega, kind="stable")
+    return omega[order], U[:, order], d[order]
 
 
 @dataclass(frozen=True, eq=False)
@@ -70,39 +137,6 @@ def _make_block(cols, J0, coeffs, nu, phase_factor):
     norm = float(sum(np.linalg.norm(C, 2) for C in coeffs.values()))
     return _Block(np.asarray(cols), J0, coeffs, int(nu), np.asarray(phase_factor),
                   float(np.max(np.abs(np.diag(J0)))), norm)
-
-
-@dataclass(frozen=True)
-class CyclicMultipliers:
-    """Multipliers of a batch of points; sweep axes first, multiplier axis last (``2 r`` entries).
-
-    ``block`` gives, per multiplier, the phase index delta of the block it came from (the shifted frame has a
-    single block, -1). ``participation`` (when requested) is, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
-    dominant Floquet vector at t = 0 (A-norm shares, summing to 1; Eq. 34), shape ``sweep + (r,)``.
-    ``shares`` (when requested) holds those modal shares for every multiplier, shape ``sweep + (2r, r)``.
-    ``liouville_defect`` is ``|prod(mu) - 1|`` (the modal system is trace-free for an undamped gear).
-    """
-
-    omega_m: np.ndarray
-    eps: np.ndarray
-    multipliers: np.ndarray
-    block: np.ndarray
-    cost: dict
-    participation: np.ndarray | None = None
-    shares: np.ndarray | None = None
-
-    @property
-    def liouville_defect(self) -> np.ndarray:
-        return np.abs(np.prod(self.multipliers, axis=-1) - 1.0)
-
-    @property
-    def spectral_radius(self) -> np.ndarray:
-        return np.max(np.abs(self.multipliers), axis=-1)
-
-    @property
-    def growth_rate(self) -> np.ndarray:
-        """``log(rho) w_m / 2 pi`` (1/s)."""
-        return np.log(self.spectral_radius) * self.omega_m / (2 * np.pi)
 
 
 @dataclass(frozen=True, eq=False)
@@ -162,11 +196,15 @@ class CyclicModalFloquet:
                     Phi[:, cc[:, None], cc[None, :]] = np.linalg.matrix_power(Q, blk.nu).conj()
         return Phi
 
-    def multipliers(self, omega_m, eps, participation: bool = False, shares: bool = False) -> CyclicMultipliers:
+    def multipliers(self, omega_m, eps, participation: bool = False, shares: bool = False) -> FloquetResult:
         """Floquet multipliers at the points (broadcast), sorted by decreasing modulus.
 
-        With ``participation`` also the modal shares of the dominant Floquet vector, with ``shares`` those of
-        every Floquet vector (:class:`CyclicMultipliers`).
+        Returns a :class:`~instab.floquet.result.FloquetResult` whose ``block`` gives, per multiplier, the phase
+        index delta of the block it came from (-1 in the shifted frame, which has a single block);
+        ``liouville_defect`` is ``|prod(mu) - 1|`` (the modal system is trace-free for an undamped system), no
+        symplectic defect. With ``participation`` it holds, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
+        dominant Floquet vector at t = 0 (A-norm shares summing to 1; Eq. 34), shape ``sweep + (r,)``; with
+        ``shares`` those of every Floquet vector, ``sweep + (2r, r)``.
         """
         omega_m, eps = np.broadcast_arrays(np.asarray(omega_m, float), np.asarray(eps, float))
         w, e = omega_m.ravel(), eps.ravel()
@@ -214,9 +252,12 @@ class CyclicModalFloquet:
             sh = np.take_along_axis(np.concatenate(all_shares, axis=1), order[..., None], axis=1)
             sh = sh.reshape(omega_m.shape + sh.shape[1:])
         shape = omega_m.shape
-        return CyclicMultipliers(omega_m.copy(), eps.copy(), mu.reshape(shape + mu.shape[-1:]),
-                                 tags.reshape(shape + mu.shape[-1:]), {"expm": expm, "strategy": self.strategy},
-                                 None if share is None else share.reshape(shape + (r,)), sh)
+        mu = mu.reshape(shape + mu.shape[-1:])
+        return FloquetResult(omega_m=omega_m.copy(), eps=eps.copy(), multipliers=mu,
+                             liouville_defect=np.abs(np.prod(mu, axis=-1) - 1.0), symplectic_defect=None,
+                             method=self.name, cost={"expm": expm, "strategy": self.strategy},
+                             block=tags.reshape(shape + mu.shape[-1:]),
+                             participation=None if share is None else share.reshape(shape + (r,)), shares=sh)
 
     def spectral_radius(self, omega_m, eps) -> np.ndarray:
         return self.multipliers(omega_m, eps).spectral_radius
@@ -246,6 +287,28 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
         Step control (default order 6, ``h_rho = 0.5``, ``min_steps = 8``).
     structure_tol : float
         Largest relative coupling allowed outside the phase-index pattern (raises ``ValueError`` above it).
+
+    Examples
+    --------
+    A 3-sector ring of unit masses and springs whose grounding stiffness is modulated in travelling-wave phases
+    (sector n lags by ``2 pi n / 3``, shift 1): the split engine (one integration over T/3) and the core's Magnus
+    monodromy agree inside the ``w_0 + w_1`` tongue.
+
+    >>> import numpy as np
+    >>> from instab import PeriodicSystem, monodromy
+    >>> K0 = 3 * np.eye(3) - np.roll(np.eye(3), 1, 0) - np.roll(np.eye(3), -1, 0)
+    >>> K1 = 0.25 * np.diag(np.exp(-2j * np.pi * np.arange(3) / 3))
+    >>> R = np.roll(np.eye(3), 1, 0)  # sector n -> n + 1
+    >>> s = PeriodicSystem(M=np.eye(3), K0=K0, harmonics=(K1,))
+    >>> w, U, d = cyclic_modes(s, R, 3)
+    >>> w.round(12).tolist(), d.tolist()
+    ([1.0, 2.0, 2.0], [0, 1, 2])
+    >>> eng = cyclic_modal_floquet(s, w, U, d, 3, shift=1)
+    >>> eng.strategy
+    'shifted'
+    >>> fast, core = eng.multipliers(3.0, 0.3), monodromy(s, 3.0, 0.3)
+    >>> bool(fast.spectral_radius > 1.01), bool(np.isclose(fast.spectral_radius, core.spectral_radius, rtol=1e-8))
+    (True, True)
     """
     N = int(n_planets)
     s = int(shift) % N
@@ -286,3 +349,94 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                 coeffs[-float(L)] = Cm[L - 1][np.ix_(cols, cols)]
             blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size)))
     return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H)
+
+
+@dataclass(frozen=True, eq=False)
+class CyclicSymmetryMethod:
+    """Monodromy method by the system's cyclic symmetry (module docstring; :class:`~instab.floquet.MonodromyMethod`).
+
+    Parameters
+    ----------
+    R : (n, n) array or None
+        Symmetry operator in the system's coordinates; the retained modes are then all modes of each system
+        given, pure in phase index by construction (:func:`cyclic_modes`), so the method is exact.
+    n_planets : int
+        Number of sectors N.
+    shift : int
+        ``s``: how harmonic L moves the phase index (``rotation * Z_r`` for a planetary's mesh phases).
+    magnus : Magnus
+        Step control of the blocks (default order 6, ``min_steps = 8``).
+    structure_tol : float
+        Largest coupling outside the phase-index pattern, relative to the largest, that may be dropped (a
+        band-reduced model is cyclic to ~1e-9, its couplings to ~1e-7).
+    modes : Modes, optional
+        Instead of ``R``: the retained modes (A-normalized, pure in phase index ``d``). Fewer modes than DOF make
+        the method a Galerkin truncation on them: it then gives modal multipliers and Floquet vectors only
+        (:meth:`modal_floquet`; ``full_state`` is False), which :func:`instab.stability_chart` and
+        :func:`instab.refine_boundaries` use.
+    d : (r,) int, optional
+        Phase indices of ``modes``.
+    """
+
+    R: np.ndarray | None
+    n_planets: int
+    shift: int
+    magnus: Magnus = field(default_factory=lambda: Magnus(order=6, min_steps=8))
+    structure_tol: float = 1e-6
+    modes: Modes | None = None
+    d: np.ndarray | None = None
+
+    def __post_init__(self):
+        if (self.R is None) == (self.modes is None):
+            raise ValueError("CyclicSymmetryMethod needs exactly one of R (all modes) and modes (retained ones)")
+        if self.modes is not None and (self.d is None or np.shape(self.d) != (self.modes.n_modes,)):
+            raise ValueError(f"d must give the phase index of each of the {self.modes.n_modes} retained modes")
+
+    @property
+    def name(self) -> str:
+        kept = "all modes" if self.modes is None else f"{self.modes.n_modes} modes"
+        return f"cyclic-symmetry(N={self.n_planets}, shift={self.shift}, {kept}, {self.magnus.name})"
+
+    @property
+    def full_state(self) -> bool:
+        """True when every mode is kept, so the monodromy of the state ``[q; q']`` exists (:meth:`compute`)."""
+        return self.modes is None or self.modes.n_modes == self.modes.shapes.shape[0]
+
+    def _engine(self, system):
+        """The engine and the modal-to-state map of ``system``, built once per system (cached)."""
+        cache = self.__dict__.setdefault("_cache", {})
+        key = hash((system.K0.tobytes(), system.G.tobytes(), *(h.tobytes() for h in system.harmonics)))
+        if key not in cache:
+            if self.modes is None:
+                omega, U, d = cyclic_modes(system, self.R, self.n_planets)
+            else:
+                if self.modes.shapes.shape[0] != system.n_dof:
+                    raise ValueError(f"the retained modes have {self.modes.shapes.shape[0]} DOF, the system "
+                                     f"{system.n_dof}")
+                omega, U, d = self.modes.omega, self.modes.shapes, np.asarray(self.d)
+            eng = cyclic_modal_floquet(system, omega, U, d, self.n_planets, self.shift, self.magnus,
+                                       self.structure_tol)
+            X = None
+            if self.full_state:
+                Z = np.concatenate([U, U.conj()], axis=1)
+                W = np.concatenate([omega, -omega])
+                X = np.concatenate([Z, 1j * W * Z], axis=0)  # x = [q; q'] = X y
+            cache[key] = (system, eng, X, None if X is None else np.linalg.inv(X))
+        return cache[key][1:]
+
+    def modal_floquet(self, system, omega_m, eps, participation: bool = False,
+                      shares: bool = False) -> FloquetResult:
+        """Multipliers (and modal shares of the Floquet vectors) of the retained modes' modal system
+        (:meth:`CyclicModalFloquet.multipliers`); shares index the retained modes in their given order."""
+        eng, _, _ = self._engine(system)
+        return eng.multipliers(omega_m, eps, participation=participation, shares=shares)
+
+    def compute(self, system, omega_m, eps, scaling):
+        """Monodromy matrices in the core's scaled state, ``(P, 2n, 2n)``, and the cost (needs ``full_state``)."""
+        if not self.full_state:
+            raise ValueError(f"{self.name} keeps {self.modes.n_modes} of {self.modes.shapes.shape[0]} modes (a "
+                             "Galerkin truncation): it has no monodromy of the full state; use modal_floquet, "
+                             "instab.stability_chart or instab.refine_boundaries")
+        eng, X, Xinv = self._engine(system)
+        Phi = np.real(X @ eng.modal_monodromy(omega_m, eps) @ Xinv)
+        return Phi * (scaling.s[:, None] / scaling.s[None, :]), {"expm": 0}
