@@ -35,6 +35,7 @@ from .modal import Modes
 from .modal import modes as compute_modes
 from .perturbation import TongueTable, tongue_label
 from .perturbation import tongues as compute_tongues
+from .rigid import eliminate_rigid_body_modes, numbered_like_full, require_excitation
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PiecewiseSystem
 
@@ -351,7 +352,7 @@ def _axis(name: str, values) -> np.ndarray:
 
 def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
                     progress: bool = True, modes: Modes | None = None,
-                    unstable_tol: float = UNSTABLE_TOL, names=None) -> StabilityChart:
+                    unstable_tol: float = UNSTABLE_TOL, names=None, store=None, pilot=None) -> StabilityChart:
     """Stability chart of ``system`` on the grid ``eps x omega_m``, unstable points labelled by tongue.
 
     Parameters
@@ -372,13 +373,16 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     progress : bool
         tqdm progress bar.
     modes : Modes, optional
-        Modes of the mean system (computed when omitted; a truncated method's retained modes). For a
+        Modes of the mean system (computed when omitted or when rigid-body modes are eliminated; a truncated
+        method's retained modes). For a
         :class:`~instab.system.PiecewiseSystem` the mean system and the tongue table are those of its Fourier
         equivalent with ``PIECEWISE_HARMONICS`` harmonics (its K0 includes the mean of the deviations).
     unstable_tol : float
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
     names : sequence of str, optional
         Names of the modes for the labels and the tongue table (e.g. the paper's); default ``ω<index>``.
+    store, pilot : optional
+        Incremental, resumable storage of the sweep and a timing hook; see :func:`instab.sweep.run_points`.
 
     Returns
     -------
@@ -401,21 +405,33 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     import time
 
     w_axis, e_axis = _axis("omega_m", omega_m), _axis("eps", eps)
-    mean = system.fourier_equivalent(PIECEWISE_HARMONICS) if isinstance(system, PiecewiseSystem) else system
+    require_excitation(system)
     modal = truncated(method)
-    md = (method.modes if modal else compute_modes(mean)) if modes is None else modes
+    if not modal:
+        rigid = eliminate_rigid_body_modes(system)
+        if rigid.reason:
+            warnings.warn(f"stability_chart: {rigid.reason}; their unit multipliers may be flagged unstable",
+                          AccuracyWarning, stacklevel=2)
+        system = rigid.system
+    mean = system.fourier_equivalent(PIECEWISE_HARMONICS) if isinstance(system, PiecewiseSystem) else system
+    if modal:  # the retained modes are oscillating ones: the truncation has no rigid-body modes
+        md = method.modes if modes is None else modes
+    else:
+        md = compute_modes(mean) if modes is None or rigid.n_eliminated else modes
+        md = numbered_like_full(md, rigid.n_eliminated)
     table = compute_tongues(mean, modes=md, names=names)
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
     if modal:
         out, info = run_points(_modal_chart_kernel, system, W, E, method=method, executor=executor,
-                               chunk_size=chunk_size, progress=progress, desc="chart")
+                               chunk_size=chunk_size, progress=progress, desc="chart", store=store, pilot=pilot)
     else:
         projector = ModalProjector.from_modes(mean, md)
         if projector.index.size == 0:
             raise ValueError("the system has no elastic (oscillating) modes to label tongues with")
         out, info = run_points(_chart_kernel, system, W, E, method=method, executor=executor,
-                               chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,))
+                               chunk_size=chunk_size, progress=progress, desc="chart", args=(projector,),
+                               store=store, pilot=pilot)
     seconds = time.perf_counter() - t0
     defect = np.fmax(out["liouville"], np.nan_to_num(out["symplectic"], nan=0.0))
     if np.max(defect) > DEFECT_WARNING:

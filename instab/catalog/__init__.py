@@ -26,8 +26,8 @@ DEFAULT = "wang_parker_2021_case_I"
 
 #: ``[model] type`` of a model file -> ``"module:function"`` of its loader (lazy string references).
 LOADERS: dict[str, str] = {
-    "lumped": "instab.gears.modelfile:chart_spec",
-    "lumped-train": "instab.gears.modelfile:chart_spec",
+    "lumped": "instab.gears.lumped.modelfile:chart_spec",
+    "lumped-train": "instab.gears.lumped.modelfile:chart_spec",
     "elastic_parametric": "instab.catalog.elastic:load_chart_spec",
 }
 

@@ -14,6 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..floquet import CyclicSymmetryMethod, Magnus, cyclic_modes
+from ..gears.elastic.modelfile import parametric_inputs
 from ..gears.parametric.cases import PAPER_MODES, ParametricCase, load_case, wang_parker_case
 from ..modal import Modes
 from ..reduction import reduce_to_modes
@@ -99,7 +100,6 @@ def load_chart_spec(data: dict, path) -> ChartSpec:
     ``[operating]`` may also give ``band_dimless`` (3.0), ``window_dimless`` ([lo, hi], default (2.2, 5.6)) and
     ``eps_max``."""
     c = load_case(data, path)
-    op = data["operating"]
-    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
-    return _chart_spec(c, str(path), float(op.get("band_dimless", 3.0)), tuple(op.get("window_dimless", (2.2, 5.6))),
-                       op.get("eps_max"), f"ring speed {wr:g}, carrier speed {wc:g} (dimensionless)")
+    inp = parametric_inputs(data, str(path))
+    return _chart_spec(c, str(path), inp["band"], inp["window"], inp["eps_max"],
+                       f"ring speed {inp['ring_speed']:g}, carrier speed {inp['carrier_speed']:g} (dimensionless)")

@@ -16,7 +16,8 @@ import numpy as np
 from ...errors import ModelError
 from ...floquet import CyclicSymmetryMethod, Magnus
 from ...perturbation import TongueTable
-from ..elastic.modelfile import load_builtin, read_model_dict
+from ..elastic.modelfile import check_below_critical_speed, load_builtin, parametric_inputs, read_model_dict
+from ..kinematics import rotation_sign
 from .closed_form import closed_form_tongues
 from .harmonics import MeshFourier, wang_parker_2021_table7, with_mesh_harmonics
 from .identify import NamedModes, named_modes
@@ -32,11 +33,11 @@ PAPER_MODES = ("w29", "w30", "w31", "w32", "w33")
 DEFAULT_BAND = 6.0
 
 
-def rotation_of(omega_c: float, omega_r: float) -> int:
+def rotation_of(carrier_speed: float, ring_speed: float) -> int:
     """+1 when Omega_c > Omega_r (Eq. 25), -1 when Omega_c < Omega_r (Eq. 26)."""
-    if omega_c == omega_r:
-        raise ModelError(f"omega_c = omega_r = {omega_c!r}: no relative rotation, so no mesh frequency")
-    return 1 if omega_c > omega_r else -1
+    if carrier_speed == ring_speed:
+        raise ModelError(f"carrier_speed = ring_speed = {carrier_speed!r}: no relative rotation, so no mesh frequency")
+    return rotation_sign(carrier_speed, ring_speed)
 
 
 @dataclass(frozen=True, eq=False)
@@ -52,14 +53,14 @@ class ParametricCase:
     fourier: MeshFourier
     z_sun: int
     z_ring: int
-    omega_c: float
-    omega_r: float
+    carrier_speed: float
+    ring_speed: float
     system: object
     named: NamedModes
 
     @property
     def rotation(self) -> int:
-        return rotation_of(self.omega_c, self.omega_r)
+        return rotation_of(self.carrier_speed, self.ring_speed)
 
     @property
     def n_planets(self) -> int:
@@ -71,8 +72,8 @@ class ParametricCase:
 
     @property
     def mesh_frequency(self) -> float:
-        """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; Wang & Parker 2021 Eq. 22)."""
-        return self.z_ring * abs(self.omega_r - self.omega_c)
+        """Operating mesh frequency ``Z_r |Omega_r - Omega_c|`` (rad/s; docs/theory/derivations.md §1.1)."""
+        return self.z_ring * abs(self.ring_speed - self.carrier_speed)
 
     def tongues(self, names=None, harmonics=None, window=None, fourier: MeshFourier | None = None,
                 include_vanishing: bool = True) -> TongueTable:
@@ -125,14 +126,14 @@ class ParametricCase:
         return [self.named.names[i] for i in cols]
 
 
-def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, omega_c: float, omega_r: float,
+def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, carrier_speed: float, ring_speed: float,
                     name: str = "", steps: int = 6) -> ParametricCase:
     """Build a :class:`ParametricCase` (mesh phases from the relative rotation direction)."""
-    rot = rotation_of(omega_c, omega_r)
+    rot = rotation_of(carrier_speed, ring_speed)
     Bs, Br = model.mesh_rows()
-    system = with_mesh_harmonics(model.system(omega_c, omega_r), Bs, Br, fourier, z_sun, z_ring, rot)
-    return ParametricCase(name, model, fourier, int(z_sun), int(z_ring), float(omega_c), float(omega_r), system,
-                          named_modes(model, omega_c, omega_r, steps=steps))
+    system = with_mesh_harmonics(model.system(carrier_speed, ring_speed), Bs, Br, fourier, z_sun, z_ring, rot)
+    return ParametricCase(name, model, fourier, int(z_sun), int(z_ring), float(carrier_speed), float(ring_speed), system,
+                          named_modes(model, carrier_speed, ring_speed, steps=steps))
 
 
 def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier_speed_dimless: float = 0.0,
@@ -163,24 +164,13 @@ def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier
 
 
 def load_case(data: dict, path) -> ParametricCase:
-    """A :class:`ParametricCase` from a parsed model file: an elastic-ring model file plus
-
-    ``[excitation]`` ``sun_planet_N_m`` and ``ring_planet_N_m`` (lists of ``[re, im]`` planet-1 Fourier coefficients,
-    L = 1, 2, ...; Eq. 23) and ``[operating]`` ``ring_speed_dimless``, ``carrier_speed_dimless`` (default 0);
-    tooth numbers from ``[gear]``.
-    """
-    for key in ("excitation", "operating", "gear"):
-        if key not in data:
-            raise ModelError(f"model file {str(path)!r} of type elastic_parametric needs a [{key}] table")
-    model = read_model_dict(data)
-    ex, op, gear = data["excitation"], data["operating"], data["gear"]
-    try:
-        ks = [complex(a, b) for a, b in ex["sun_planet_N_m"]]
-        kr = [complex(a, b) for a, b in ex["ring_planet_N_m"]]
-    except (KeyError, TypeError, ValueError):
-        raise ModelError(f"{path}: [excitation] needs sun_planet_N_m and ring_planet_N_m as lists of [re, im]") \
-            from None
-    f = MeshFourier(tuple(ks), tuple(kr), model.meshes.k_sp, model.meshes.k_rp)
-    wr, wc = float(op["ring_speed_dimless"]), float(op.get("carrier_speed_dimless", 0.0))
-    return parametric_case(model, f, int(gear["sun_teeth"]), int(gear["ring_teeth"]), float(model.speed_rad_s(wc)),
-                           float(model.speed_rad_s(wr)), name=str(path))
+    """A :class:`ParametricCase` from a parsed ``elastic_parametric`` model file (the elastic-ring model plus its
+    ``[excitation]``, ``[operating]`` and ``[gear]`` tables, :func:`instab.gears.elastic.modelfile.parametric_inputs`)."""
+    model = read_model_dict(data, str(path))
+    inp = parametric_inputs(data, str(path))
+    f = MeshFourier(inp["sun"], inp["ring"], model.meshes.k_sp, model.meshes.k_rp)
+    wc, wr = float(model.speed_rad_s(inp["carrier_speed"])), float(model.speed_rad_s(inp["ring_speed"]))
+    rest = model.system(wc, wr)
+    check_below_critical_speed(model, rest, wc, wr, str(path), f"ring_speed_dimless = {inp['ring_speed']:g}, "
+                                                              f"carrier_speed_dimless = {inp['carrier_speed']:g}")
+    return parametric_case(model, f, inp["sun_teeth"], inp["ring_teeth"], wc, wr, name=str(path))

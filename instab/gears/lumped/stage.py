@@ -1,8 +1,8 @@
 """Single-stage lumped planetary model (Lin & Parker 1999; Cooley & Parker 2012 speed terms; Xiao et al. 2016).
 
-Coordinates in the frame rotating with the carrier (physics.md §1.2), labels ``sun.x sun.y sun.u carrier.x ...
+Coordinates in the frame rotating with the carrier (docs/theory/derivations.md §1.2), labels ``sun.x sun.y sun.u carrier.x ...
 ring.u planet1.zeta planet1.eta planet1.u ...`` (optionally prefixed ``stage1.`` in trains). Deflections are
-those of :mod:`instab.gears.geometry` (physics.md §1.3). Fidelities (:data:`~instab.gears.components.FIDELITIES`):
+those of :mod:`instab.gears.geometry` (docs/theory/derivations.md §1.3). Fidelities (:data:`~instab.gears.lumped.components.FIDELITIES`):
 
 * ``translational``: 3 DOF per body (Lin & Parker 1999).
 * ``planet-rotation`` (Xiao et al. 2016): planets keep only ``u``; their centres ride rigidly on the carrier,
@@ -16,22 +16,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ModelError
+from ...errors import ModelError
+from ..cyclic import label_symmetry_operator
+from ..geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
+from ..kinematics import rotation_sign
+from ..phasing import mesh_phases
 from .assembly import Builder, LumpedModel
 from .components import Stage
-from .geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
-from .phasing import mesh_phases
 
-__all__ = ["CENTRAL", "add_stage", "rotation_sign", "stage_model", "symmetry_matrix"]
+__all__ = ["CENTRAL", "add_stage", "stage_model"]
 
 CENTRAL = ("sun", "carrier", "ring")
 _C = ("x", "y", "u")
 _P = ("zeta", "eta", "u")
-
-
-def rotation_sign(carrier_speed: float, ring_speed: float) -> int:
-    """``sign(Omega_c - Omega_r)``: +1 when the carrier turns counter-clockwise relative to the ring (or at rest)."""
-    return -1 if carrier_speed < ring_speed else 1
 
 
 def _lab(prefix: str, body: str, coord: str) -> str:
@@ -113,27 +110,6 @@ def add_stage(b: Builder, stage: Stage, prefix: str = "", n_harmonics: int = 0, 
     return info
 
 
-def symmetry_matrix(labels, n_planets: int, prefix: str = "") -> np.ndarray:
-    """Cyclic symmetry operator R (module docstring of :mod:`instab.gears.cyclic`) on the full coordinates.
-
-    ``(R q)_planet n = q_planet (n+1)``; central translations rotated by ``-2 pi / N``; rotations unchanged.
-    """
-    idx = {lab: i for i, lab in enumerate(labels)}
-    R = np.eye(len(labels))
-    th = -2 * np.pi / n_planets
-    c, s = np.cos(th), np.sin(th)
-    for name in CENTRAL:
-        ix, iy = idx[_lab(prefix, name, "x")], idx[_lab(prefix, name, "y")]
-        R[np.ix_([ix, iy], [ix, iy])] = [[c, -s], [s, c]]
-    for n in range(n_planets):
-        for coord in _P:
-            i = idx[_lab(prefix, f"planet{n + 1}", coord)]
-            j = idx[_lab(prefix, f"planet{(n + 1) % n_planets + 1}", coord)]
-            R[i, :] = 0.0
-            R[i, j] = 1.0
-    return R
-
-
 def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.0, n_harmonics: int = 0,
                 rotation: int | None = None) -> LumpedModel:
     """Assemble one stage.
@@ -143,7 +119,7 @@ def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.
     stage : Stage
     carrier_speed, ring_speed : float
         Absolute speeds Omega_c, Omega_r (rad/s, counter-clockwise positive). Omega_c sets the gyroscopic and
-        centripetal terms (physics.md §1.2); ``sign(Omega_c - Omega_r)`` the phasing direction.
+        centripetal terms (docs/theory/derivations.md §1.2); ``sign(Omega_c - Omega_r)`` the phasing direction.
     n_harmonics : int
         Number of mesh-stiffness harmonics K_L to build (needs waveforms and tooth numbers).
     rotation : {+1, -1}, optional
@@ -153,6 +129,18 @@ def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.
     -------
     LumpedModel
         ``.system()`` gives the PeriodicSystem; ``.symmetry_operator()`` the cyclic R (equal spacing).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from instab import modes
+    >>> from instab.gears.lumped.examples import lin_parker_stage
+    >>> model = stage_model(lin_parker_stage(n_planets=4))
+    >>> model.system().n_dof, model.labels[:3]
+    (21, ('sun.x', 'sun.y', 'sun.u'))
+    >>> f_hz = modes(model.system()).omega / (2 * np.pi)
+    >>> f_hz[:2].round(2)  # the lowest translational pair, degenerate at rest
+    array([727.27, 727.27])
     """
     rot = rotation_sign(carrier_speed, ring_speed) if rotation is None else rotation
     b = Builder()
@@ -161,6 +149,6 @@ def stage_model(stage: Stage, carrier_speed: float = 0.0, ring_speed: float = 0.
     if stage.teeth is not None:
         info["mesh_frequency"] = stage.teeth.ring * abs(ring_speed - carrier_speed)
     N = stage.planets.count
-    R = symmetry_matrix(b.labels, N) if (stage.planets.equally_spaced and N >= 2) else None
+    R = label_symmetry_operator(b.labels)[0] if (stage.planets.equally_spaced and N >= 2) else None
     return b.finish(name=stage.name or f"{N}-planet stage ({stage.fidelity})", carrier_speed=carrier_speed,
                     symmetry=R, n_planets=N, info=info)

@@ -19,10 +19,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from ..errors import ModelError
+from ...errors import ModelError
 from .assembly import Builder, LumpedModel
 from .components import Stage
-from .lumped import CENTRAL, add_stage
+from .stage import CENTRAL, add_stage
 
 __all__ = ["Connection", "Coupling", "Train", "train_model"]
 
@@ -118,6 +118,18 @@ def train_model(train: Train, n_harmonics: int = 0, excited_stage: str | None = 
         Stage whose mesh fluctuations enter K_L (required when n_harmonics > 0).
     rotation : {+1, -1}
         Phasing direction of that stage (Wang & Parker 2021 Eqs. 25/26).
+
+    Returns
+    -------
+    LumpedModel
+        Labels prefixed by stage name; no cyclic symmetry (``n_planets`` is None).
+
+    Examples
+    --------
+    >>> from instab.gears.lumped.examples import zhang_2016_train
+    >>> model = train_model(zhang_2016_train())
+    >>> model.system().n_dof, model.labels[:2], model.n_planets
+    (39, ('stage1.sun.x', 'stage1.sun.y'), None)
     """
     if n_harmonics and excited_stage not in train.names:
         raise ModelError(f"excited_stage must name one of the stages {train.names} when n_harmonics > 0; "
@@ -138,4 +150,5 @@ def train_model(train: Train, n_harmonics: int = 0, excited_stage: str | None = 
                 continue  # both already held (e.g. translations of a torsional model): nothing to connect
             b.constrain(f"{c.b}.{q}", {f"{c.a}.{q}": (rb / ra if q == "u" else 1.0)})
     info["central_members"] = CENTRAL
+    info["stationary"] = True
     return b.finish(name=train.name or f"{len(train.stages)}-stage train", info=info)

@@ -3,7 +3,7 @@
 Every coupling of a lumped gear model is a spring acting on a linear deflection ``delta = b . q`` (mesh,
 bearing, support, inter-stage spring); its stiffness contributes ``k b b^T`` to K0 and, if it fluctuates,
 ``kbar c_L e^{-j 2 pi L gamma} b b^T`` to K_L (Wang & Parker 2021 Eq. 27). Bodies translating in the carrier
-frame contribute ``Omega_c G`` and ``-Omega_c^2 K_Omega`` (physics.md §1.2; Zhang et al. 2016 Eq. 13,
+frame contribute ``Omega_c G`` and ``-Omega_c^2 K_Omega`` (docs/theory/derivations.md §1.2; Zhang et al. 2016 Eq. 13,
 Appendix A): ``G = [[0, -2m], [2m, 0]]`` and ``K_Omega = diag(m, m)`` on (x, y) or (zeta, eta).
 
 Constraints ``q_dep = sum_i a_i q_i`` (a fixed coordinate has no terms; rigid connections; planets pinned to the
@@ -16,15 +16,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ModelError
-from ..system import PeriodicSystem, PiecewiseSystem
+from ...errors import ModelError
+from ...system import PeriodicSystem, PiecewiseSystem
+from ..kinematics import rotation_sign
 
 __all__ = ["Builder", "LumpedModel", "MeshRecord"]
 
 
 @dataclass(frozen=True, eq=False)
 class MeshRecord:
-    """The N meshes of one kind in one stage, for time-domain use (:mod:`instab.gears.response`).
+    """The N meshes of one kind in one stage, for time-domain use (:mod:`instab.gears.lumped.response`).
 
     ``vectors`` (N, n_full): deflections ``delta_n = vectors[n] . q_full``; ``phases`` gamma_n (mesh periods,
     Wang & Parker 2021 Eq. 24); ``first_phase``: the planet-1 phase of this mesh (gamma_rs for ring meshes).
@@ -104,6 +105,9 @@ class LumpedModel:
     def matrices(self, carrier_speed: float | None = None):
         """Reduced (M, G, K0, harmonics) at carrier speed Omega_c (default: the model's)."""
         W = self.carrier_speed if carrier_speed is None else float(carrier_speed)
+        if W and (self.info or {}).get("stationary"):
+            raise ModelError(f"carrier_speed={W!r} rad/s: {self.name!r} is a stationary train (its stages' "
+                             "translations are written in different carrier frames); use carrier_speed=0")
         T = self.transform
         M = T.T @ np.diag(self.mass) @ T
         G = W * (T.T @ self.gyro @ T)
@@ -111,8 +115,22 @@ class LumpedModel:
         H = np.einsum("ia,lij,jb->lab", T, self.harmonics, T) if self.harmonics.size else self.harmonics
         return M, G, K0, H
 
-    def system(self, carrier_speed: float | None = None, n_harmonics: int | None = None) -> PeriodicSystem:
-        """The :class:`~instab.system.PeriodicSystem` ``M q'' + Omega_c G q' + [K0 - Omega_c^2 K_Omega + eps ...] q = 0``."""
+    def system(self, carrier_speed: float | None = None, ring_speed: float | None = None,
+               n_harmonics: int | None = None) -> PeriodicSystem:
+        """The :class:`~instab.system.PeriodicSystem` ``M q'' + Omega_c G q' + [K0 - Omega_c^2 K_Omega + eps ...] q = 0``.
+
+        Parameters
+        ----------
+        carrier_speed : float, optional
+            Omega_c, rad/s (default: the speed the model was built with).
+        ring_speed : float, optional
+            Omega_r, rad/s. The rigid ring's spin does not enter M, G or K (every rigid body's speed terms use
+            Omega_c, docs/theory/derivations.md §1.2); it only sets the phasing direction of the mesh harmonics,
+            fixed when the model was built, so a ring speed that reverses the relative rotation is an error.
+        n_harmonics : int, optional
+            Number of mesh harmonics K_L to attach (default: all that were built).
+        """
+        self._check_ring_speed(carrier_speed, ring_speed)
         M, G, K0, H = self.matrices(carrier_speed)
         Hn = H.shape[0] if n_harmonics is None else int(n_harmonics)
         if Hn > H.shape[0]:
@@ -121,15 +139,34 @@ class LumpedModel:
         return PeriodicSystem(M=M, K0=K0, G=G if np.any(G) else None, harmonics=tuple(H[:Hn]),
                               labels=self.labels, name=self.name)
 
+    def _check_ring_speed(self, carrier_speed, ring_speed):
+        built = (self.info or {}).get("rotation")
+        if ring_speed is None or built is None or not self.harmonics.size:
+            return
+        wc = self.carrier_speed if carrier_speed is None else float(carrier_speed)
+        if rotation_sign(wc, ring_speed) != built:
+            raise ModelError(f"ring_speed={ring_speed!r} rad/s with carrier_speed={wc!r} rad/s reverses the relative "
+                             f"rotation the mesh phases of {self.name!r} were built for (rotation={built:+d}); "
+                             "rebuild the model with these speeds")
+
+    def mesh_rows(self):
+        """Sun-planet and ring-planet deflection rows ``(B_s, B_r)`` in the independent DOFs, one row per mesh.
+
+        ``delta_n = B[n] @ q`` (Lin & Parker 1999, compression positive); the meshes of every stage are stacked
+        in stage order.
+        """
+        rows = {kind: [r.vectors @ self.transform for r in self.meshes if r.kind == kind] for kind in ("sun", "ring")}
+        return tuple(np.vstack(rows[k]) if rows[k] else np.zeros((0, self.n_dof)) for k in ("sun", "ring"))
+
     def piecewise_system(self, stage: str = "", carrier_speed: float | None = None) -> PiecewiseSystem:
         """Exact rectangular-wave model of one stage's meshes as a :class:`~instab.system.PiecewiseSystem`.
 
         The stiffness is constant between consecutive jumps of all the stage's meshes (two-pair intervals
-        ``[gamma_n + gamma_1, gamma_n + gamma_1 + c - 1)``, physics.md §4.1), so the exact-exponential Floquet
+        ``[gamma_n + gamma_1, gamma_n + gamma_1 + c - 1)``, docs/theory/derivations.md §4.1), so the exact-exponential Floquet
         method applies. On each interval ``dK = sum_n kbar w_n b_n b_n^T`` per unit eps; its Fourier series is
         the ``K_L`` of :meth:`system` (tested).
         """
-        from .waveforms import RectangularWave
+        from ..waveforms import RectangularWave
 
         recs = [r for r in self.meshes if r.stage == stage]
         if not recs:
@@ -264,7 +301,7 @@ class Builder:
             KO[iy, iy] += m
         H = max((c.size for _, _, c, _ in self.fluct), default=0)
         KL = np.zeros((H, n, n), complex)
-        from .waveforms import mesh_harmonic_matrices
+        from ..waveforms import mesh_harmonic_matrices
 
         for kbar, bs, coeffs, phases in self.fluct:
             h = coeffs.size
