@@ -87,6 +87,7 @@ API_MODULES = [
     "instab.io.modelschema",
     "instab.catalog",
     "instab.catalog.elastic",
+    "instab.catalog.lumped",
     "instab.plot",
     "instab.plot.chart",
     "instab.plot.loci",

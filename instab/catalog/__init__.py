@@ -1,7 +1,8 @@
 """Named built-in models for the CLI, and model files dispatched on their ``[model] type``.
 
 The catalog sits above the gear layer: it turns gear models into :class:`ChartSpec` (the system, its window and
-the model's own tables); :mod:`instab.catalog.elastic` holds the elastic-ring (Wang & Parker 2021) entries.
+the model's own tables); :mod:`instab.catalog.elastic` holds the elastic-ring (Wang & Parker 2021) entries, :mod:`instab.catalog.lumped`
+the loader of the lumped model files.
 
 :func:`get` returns a :class:`ChartSpec` (the system plus the chart window it is meant for);
 :func:`load` accepts a catalog name or the path of a ``.toml`` model file. A model file names its kind
@@ -26,8 +27,8 @@ DEFAULT = "wang_parker_2021_case_I"
 
 #: ``[model] type`` of a model file -> ``"module:function"`` of its loader (lazy string references).
 LOADERS: dict[str, str] = {
-    "lumped": "instab.gears.lumped.modelfile:chart_spec",
-    "lumped-train": "instab.gears.lumped.modelfile:chart_spec",
+    "lumped": "instab.catalog.lumped:chart_spec",
+    "lumped-train": "instab.catalog.lumped:chart_spec",
     "elastic_parametric": "instab.catalog.elastic:load_chart_spec",
 }
 

@@ -12,7 +12,8 @@ from instab.errors import ModelError
 from instab.gears.lumped.components import Teeth
 from instab.gears.lumped.examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
 from instab.gears.lumped.stage import stage_model
-from instab.gears.lumped.modelfile import chart_spec, dumps, load_model, load_system, model_from_dict
+from instab.catalog.lumped import chart_spec
+from instab.gears.lumped.modelfile import dumps, load_model, load_system, model_from_dict
 from instab.gears.lumped.multistage import train_model
 
 DATA = Path(__file__).resolve().parents[2] / "instab" / "data" / "lumped"
@@ -117,11 +118,11 @@ def test_stage_assembly_errors():
 
 
 def test_catalog_dispatch_through_chart_spec(monkeypatch):
-    """How the lead registers the loader: LOADERS[type] = "instab.gears.lumped.modelfile:chart_spec"."""
+    """How the lead registers the loader: LOADERS[type] = "instab.catalog.lumped:chart_spec"."""
     from instab import catalog
 
-    monkeypatch.setitem(catalog.LOADERS, "lumped", "instab.gears.lumped.modelfile:chart_spec")
-    monkeypatch.setitem(catalog.LOADERS, "lumped-train", "instab.gears.lumped.modelfile:chart_spec")
+    monkeypatch.setitem(catalog.LOADERS, "lumped", "instab.catalog.lumped:chart_spec")
+    monkeypatch.setitem(catalog.LOADERS, "lumped-train", "instab.catalog.lumped:chart_spec")
     spec = catalog.load(DATA / "zhang_2016_two_stage.toml")
     assert spec.system.n_dof == 39 and spec.system.labels[0] == "stage1.sun.x"
     assert catalog.load(DATA / "lin_parker_n5_sequential.toml").system.n_harmonics == 2

@@ -35,18 +35,7 @@ MATPLOTLIB_MODULES = ("instab.plot",)
 
 #: Known upward imports of main at the time of writing, each removed by a branch in flight. The coordinator
 #: deletes an entry once its branch is merged; an entry that no longer matches anything is harmless.
-KNOWN_OFFENDERS = {
-    # branch arch-core deletes instab/gears/parametric/chart.py (its chart becomes instab.chart.stability_chart)
-    ("instab.gears.parametric.chart", "instab.chart"),
-    ("instab.gears.parametric.chart", "instab.sweep"),
-    ("instab.gears.parametric.chart", "instab.catalog"),
-    # branch arch-core moves the study driver instab/gears/parametric/study.py to studies/
-    ("instab.gears.parametric.study", "instab.plot"),
-    ("instab.gears.parametric.study", "matplotlib"),
-    ("instab.gears.parametric.chart", "instab.gears.parametric.study"),  # the circle chart <-> study
-    # lumped model-file chart loader: moves beside the elastic one in arch-core's instab/catalog/ package
-    ("instab.gears.lumped.modelfile", "instab.catalog"),
-}
+KNOWN_OFFENDERS: set = set()
 
 
 def _within(name: str, prefixes) -> bool:

@@ -61,7 +61,7 @@ from .components import Member, Mesh, Planets, Stage, Support, Teeth
 from .multistage import Connection, Coupling, Train, train_model
 from .stage import stage_model
 
-__all__ = ["chart_spec", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
+__all__ = ["chart_table", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
            "stage_to_dict", "train_to_dict"]
 
 _UNITS = ("_n_m_per_rad", "_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
@@ -295,30 +295,9 @@ def load_system(path):
     return load_model(path).system()
 
 
-def chart_spec(data: dict, path):
-    """Loader for :mod:`instab.catalog` (``f(data, path) -> ChartSpec``) for types ``lumped``/``lumped-train``.
-
-    Default chart window when ``[chart]`` does not give one: omega_m from half the lowest elastic frequency
-    to 2.2 times the sixth (covering the primary and first combination tongues of the lowest modes at L = 1),
-    eps up to 0.3.
-    """
-    from ...catalog import ChartSpec
-    from ...modal import modes
-
-    model = model_from_dict(data, str(path))
-    system = model.system()
-    chart = _check_table(f"{path} [chart]", "chart", data.get("chart", {}))
-    w = modes(system).omega
-    w = w[w > 0]
-    lo = chart.get("omega_min_rad_s", 0.5 * w[0] if w.size else 1.0)
-    hi = chart.get("omega_max_rad_s", 2.2 * w[min(5, w.size - 1)] if w.size else 10.0)
-    if not 0 < lo < hi:
-        raise ModelError(f"{path} [chart]: need 0 < omega_min_rad_s < omega_max_rad_s; got {lo}, {hi}")
-    from ..classify import classify
-
-    return ChartSpec(name=model.name, system=system, omega_window=(float(lo), float(hi)),
-                     eps_max=float(chart.get("eps_max", 0.3)), description=data["model"].get("description", ""),
-                     mode_table=lambda md: classify(system, modes=md).table())
+def chart_table(data: dict, path) -> dict:
+    """The model file's ``[chart]`` table, checked (empty when absent); :mod:`instab.catalog.lumped` reads it."""
+    return _check_table(f"{path} [chart]", "chart", data.get("chart", {}))
 
 
 # ------------------------------------------------------------------------------------------------------------
