@@ -234,8 +234,30 @@ class TongueTable:
         return "\n".join(rows)
 
 
+def frequency_groups(omega, rtol: float) -> list:
+    """Runs of modes whose consecutive frequencies differ by at most ``rtol * max(w, 1)`` (ascending ``omega``)."""
+    omega = np.asarray(omega, dtype=float)
+    gap = np.diff(omega) > rtol * np.maximum(np.abs(omega[:-1]), 1.0)
+    return np.split(np.arange(omega.size), np.flatnonzero(gap) + 1) if omega.size else []
+
+
+def _cluster_name(nm, members) -> str:
+    return nm(members[0]) if len(members) == 1 else "(" + ",".join(nm(i) for i in members) + ")"
+
+
+def _cluster_tongue(ga, gb, L, chi, scale, w, kap, idx, nm) -> Tongue:
+    """The one sum tongue of clusters ``ga``, ``gb`` (positions in the elastic-mode list) at harmonic L."""
+    block = chi[np.ix_(ga, gb)]
+    s_max = float(np.linalg.svd(block, compute_uv=False)[0])
+    wa, wb = float(np.mean(w[ga])), float(np.mean(w[gb]))
+    rel = s_max / float(np.max(scale[np.ix_(ga, gb)]))
+    exists = bool(kap[ga[0]] * kap[gb[0]] > 0 and rel > SUPPRESSED_TOL)
+    return Tongue(int(idx[ga[0]]), int(idx[gb[0]]), L, "sum", wa, wb, complex(s_max), rel, (wa + wb) / L,
+                  2 * np.sqrt(wa * wb) * s_max / L, exists, _cluster_name(nm, idx[ga]), _cluster_name(nm, idx[gb]))
+
+
 def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
-            include_difference: bool = True, names=None) -> TongueTable:
+            include_difference: bool = True, names=None, clusters: float | None = None) -> TongueTable:
     """First-order (multiple-scales) tongues for every mode pair ``l <= k`` and harmonic L.
 
     Parameters
@@ -252,6 +274,14 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
         (only then can a difference tongue exist at first order).
     names : sequence of str, optional
         A name for every mode of ``modes`` (labels, CSV, :meth:`TongueTable.find`); default ``ω<index>``.
+    clusters : float, optional
+        Relative frequency splitting (e.g. 1e-7) at or below which modes of one Krein sign form a degenerate
+        cluster. The amplitude equations of two clusters A, B at ``L w_m = W_A + W_B`` couple all their members,
+        ``a_a' = j W_A sum_b chi_ab conj(a_b)``, so the growth rate at exact resonance is
+        ``eps sqrt(W_A W_B) s_max(chi_AB)`` with ``s_max`` the largest singular value of the coupling block (the
+        Takagi value for A = B; Nayfeh & Mook §5.4, Lin & Parker 2002 for degenerate planetary modes): one sum
+        tongue per cluster pair, ``l``, ``k`` its first members, named ``"(ω3,ω4)"``. A single-mode cluster gives
+        exactly the per-mode record. None (default): every mode on its own.
 
     Returns
     -------
@@ -278,6 +308,11 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
     w = md.omega[idx]
     kap = md.krein[idx]
     unorm = np.linalg.norm(U, axis=0)
+    groups = [np.array([i]) for i in range(idx.size)]
+    if clusters is not None:
+        groups = [g for sign in (1, -1) for g in frequency_groups(w[kap == sign], clusters)
+                  for g in [np.flatnonzero(kap == sign)[g]]]
+        groups.sort(key=lambda g: w[g[0]])
     out = []
     for L in Ls:
         if not 1 <= L <= system.n_harmonics:
@@ -287,21 +322,24 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
         chi_sum = U.conj().T @ KL @ U.conj()  # conj(u_l)^T K_L conj(u_k), symmetric
         chi_diff = U.conj().T @ KL @ U  # u_l^H K_L u_k
         scale = np.maximum(kn * np.outer(unorm, unorm), np.finfo(float).tiny)
-        for a in range(idx.size):
-            for b in range(a, idx.size):
-                rel = float(abs(chi_sum[a, b]) / scale[a, b])
-                out.append(Tongue(int(idx[a]), int(idx[b]), L, "sum", float(w[a]), float(w[b]),
-                                  complex(chi_sum[a, b]), rel, float((w[a] + w[b]) / L),
-                                  float(2 * np.sqrt(w[a] * w[b]) * abs(chi_sum[a, b]) / L),
-                                  bool(kap[a] * kap[b] > 0 and rel > SUPPRESSED_TOL), nm(idx[a]), nm(idx[b])))
-                if include_difference and a != b and kap[a] * kap[b] < 0:
-                    hi, lo = (a, b) if w[a] >= w[b] else (b, a)
-                    c = chi_diff[hi, lo]
-                    rel = float(abs(c) / scale[a, b])
-                    out.append(Tongue(int(idx[hi]), int(idx[lo]), L, "difference", float(w[hi]), float(w[lo]),
-                                      complex(c), rel, float((w[hi] - w[lo]) / L),
-                                      float(2 * np.sqrt(w[hi] * w[lo]) * abs(c) / L), rel > SUPPRESSED_TOL,
-                                      nm(idx[hi]), nm(idx[lo])))
+        for ga, gb in ((ga, gb) for i, ga in enumerate(groups) for gb in groups[i:]):
+            if ga.size > 1 or gb.size > 1:
+                out.append(_cluster_tongue(ga, gb, L, chi_sum, scale, w, kap, idx, nm))
+                continue
+            a, b = int(ga[0]), int(gb[0])
+            rel = float(abs(chi_sum[a, b]) / scale[a, b])
+            out.append(Tongue(int(idx[a]), int(idx[b]), L, "sum", float(w[a]), float(w[b]),
+                              complex(chi_sum[a, b]), rel, float((w[a] + w[b]) / L),
+                              float(2 * np.sqrt(w[a] * w[b]) * abs(chi_sum[a, b]) / L),
+                              bool(kap[a] * kap[b] > 0 and rel > SUPPRESSED_TOL), nm(idx[a]), nm(idx[b])))
+            if include_difference and a != b and kap[a] * kap[b] < 0:
+                hi, lo = (a, b) if w[a] >= w[b] else (b, a)
+                c = chi_diff[hi, lo]
+                rel = float(abs(c) / scale[a, b])
+                out.append(Tongue(int(idx[hi]), int(idx[lo]), L, "difference", float(w[hi]), float(w[lo]),
+                                  complex(c), rel, float((w[hi] - w[lo]) / L),
+                                  float(2 * np.sqrt(w[hi] * w[lo]) * abs(c) / L), rel > SUPPRESSED_TOL,
+                                  nm(idx[hi]), nm(idx[lo])))
     if window is not None:
         lo, hi = window
         out = [t for t in out if lo <= t.center <= hi]
