@@ -111,8 +111,9 @@ def run(args: argparse.Namespace) -> int:
     if spec.tongue_table is not None:
         print(spec.tongue_table((lo, hi), eps_max))
     else:
-        print(f"first-order tongues in [{lo:g}, {hi:g}] rad/s (bounds at eps={eps_max:g}):")
-        print(table.summary(eps=eps_max))
+        print(f"first-order tongues in [{lo / spec.freq_scale:g}, {hi / spec.freq_scale:g}] {spec.freq_unit} "
+              f"(bounds at eps={eps_max:g}):")
+        print(table.summary(eps=eps_max, frequency_unit=spec.freq_scale, unit=spec.freq_unit))
     if args.zeta > 0:
         print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta))
     found = chart.labels_present()
@@ -173,7 +174,7 @@ def _write(chart, spec, out: Path) -> list[Path]:
     chart.to_csv(paths[1], meta={**meta, "model": chart.system_name})
     lo, hi = chart.omega_m.min(), chart.omega_m.max()
     with atomic_path(paths[2]) as tmp:
-        chart.tongues.in_window(lo, hi).to_csv(tmp)
+        chart.tongues.in_window(lo, hi).to_csv(tmp, frequency_unit=spec.freq_scale, unit=spec.freq_unit)
     try:
         import xarray  # noqa: F401
     except ImportError:

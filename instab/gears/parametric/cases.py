@@ -13,16 +13,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...damping import validate_zeta
 from ...errors import ModelError
+from ...floquet import CyclicSymmetryMethod, Magnus
+from ...perturbation import TongueTable
+from ..elastic.modelfile import check_below_critical_speed, load_builtin, parametric_inputs, read_model_dict
 from ..kinematics import rotation_sign
-from .closed_form import ClosedFormTable, closed_form_tongues
+from .closed_form import closed_form_tongues
 from .harmonics import MeshFourier, wang_parker_2021_table7, with_mesh_harmonics
 from .identify import NamedModes, named_modes
 
-__all__ = ["PAPER_MODES", "ParametricCase", "parametric_case", "rotation_of", "wang_parker_case"]
+__all__ = ["DEFAULT_BAND", "PAPER_MODES", "ParametricCase", "load_case", "parametric_case", "rotation_of",
+           "wang_parker_case"]
 
 #: The five modes of Wang & Parker 2021 Figs. 7-9 (translational 29, 30; planet 31, 32; rotational 33).
 PAPER_MODES = ("w29", "w30", "w31", "w32", "w33")
+
+#: Default retained band of a case's Floquet method, in units of sqrt(k_zeta/m_p): L = 2 tongues with all five
+#: Table 7 harmonics need modes to ~6-8 (docs/theory/parametric_elastic.md; a test widens it to 8).
+DEFAULT_BAND = 6.0
 
 
 def rotation_of(carrier_speed: float, ring_speed: float) -> int:
@@ -68,7 +77,7 @@ class ParametricCase:
         return self.z_ring * abs(self.ring_speed - self.carrier_speed)
 
     def tongues(self, names=None, harmonics=None, window=None, fourier: MeshFourier | None = None,
-                include_vanishing: bool = True) -> ClosedFormTable:
+                include_vanishing: bool = True) -> TongueTable:
         """Eq. (36) tongues among the named modes (default all elastic ones) for the given harmonics."""
         md = self.named.modes
         cols = np.flatnonzero(~md.rigid) if names is None else self.named.select(names)
@@ -83,6 +92,42 @@ class ParametricCase:
         """The mean system with another excitation (e.g. ``fourier.only([2])``)."""
         Bs, Br = self.model.mesh_rows()
         return with_mesh_harmonics(self.system, Bs, Br, fourier, self.z_sun, self.z_ring, self.rotation)
+
+    def band(self, omega_max: float | None = None) -> np.ndarray:
+        """Indices (into ``named.modes``) of the elastic modes with ``omega <= omega_max`` (rad/s; default
+        :data:`DEFAULT_BAND` model units)."""
+        omega_max = DEFAULT_BAND * self.model.omega_scale if omega_max is None else float(omega_max)
+        md = self.named.modes
+        cols = np.flatnonzero(~md.rigid & (md.omega <= omega_max))
+        if cols.size == 0:
+            raise ValueError(f"no mode below omega_max={omega_max:g} rad/s")
+        return cols
+
+    def block_of(self, cols, d: int) -> np.ndarray:
+        """The modes of ``cols`` that a sum tongue of a phase-index-d mode can couple when the case is in phase
+        (``Z_r = 0 mod N``: the rule of Eq. 43 pairs d with N - d only); all of ``cols`` otherwise."""
+        cols = np.asarray(cols)
+        N = self.n_planets
+        if (self.rotation * self.z_ring) % N != 0:
+            return cols
+        dd = self.named.d[cols]
+        return cols[(dd == d % N) | (dd == (N - d) % N)]
+
+    def floquet_method(self, cols, magnus: Magnus | None = None, zeta=0.0) -> CyclicSymmetryMethod:
+        """The cyclic-symmetry monodromy method on the modes ``cols`` (indices into ``named.modes``): their
+        Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any excitation of
+        :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``); ``zeta`` is the
+        modal damping ratio (one value or one per mode of ``cols``, :func:`instab.damping.validate_zeta`)."""
+        cols = np.asarray(cols)
+        md = self.named.modes.subset(cols)
+        kw = {} if magnus is None else {"magnus": magnus}
+        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring, modes=md,
+                                    d=self.named.d[cols], structure_tol=1e-8,
+                                    decay=validate_zeta(zeta, cols.size) * md.omega, **kw)
+
+    def names_of(self, cols) -> list[str]:
+        """Paper names of the modes ``cols``."""
+        return [self.named.names[i] for i in cols]
 
 
 def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, carrier_speed: float, ring_speed: float,
@@ -109,8 +154,6 @@ def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier
     reverse : bool
         Run the gear backwards (paper §3.3): both speeds negated and the mesh waveform time-reversed.
     """
-    from ..elastic.modelfile import load_builtin
-
     if case not in ("I", "II"):
         raise ModelError(f"case must be 'I' or 'II' (Wang & Parker 2021 Table 6); got {case!r}")
     model = load_builtin(f"wang_parker_2021_case_{case}")
@@ -122,3 +165,16 @@ def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier
     return parametric_case(model, f.time_reversed() if reverse else f, zs, zr,
                            float(model.speed_rad_s(sgn * carrier_speed_dimless)),
                            float(model.speed_rad_s(sgn * ring_speed_dimless)), name=case)
+
+
+def load_case(data: dict, path) -> ParametricCase:
+    """A :class:`ParametricCase` from a parsed ``elastic_parametric`` model file (the elastic-ring model plus its
+    ``[excitation]``, ``[operating]`` and ``[gear]`` tables, :func:`instab.gears.elastic.modelfile.parametric_inputs`)."""
+    model = read_model_dict(data, str(path))
+    inp = parametric_inputs(data, str(path))
+    f = MeshFourier(inp["sun"], inp["ring"], model.meshes.k_sp, model.meshes.k_rp)
+    wc, wr = float(model.speed_rad_s(inp["carrier_speed"])), float(model.speed_rad_s(inp["ring_speed"]))
+    rest = model.system(wc, wr)
+    check_below_critical_speed(model, rest, wc, wr, str(path), f"ring_speed_dimless = {inp['ring_speed']:g}, "
+                                                              f"carrier_speed_dimless = {inp['carrier_speed']:g}")
+    return parametric_case(model, f, inp["sun_teeth"], inp["ring_teeth"], wc, wr, name=str(path))
