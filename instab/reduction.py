@@ -9,7 +9,7 @@ reduced second-order system also has as many *extra* modes, Ritz approximations 
 at all: no real second-order projection holds exactly the retained modes of a gyroscopic system unless
 their Re/Im spans pair up. :func:`reduced_spectrum` lists every reduced mode against the full model's
 (:class:`ReducedSpectrum`); the faithful reduction keeps the retained modes' first-order modal coordinates
-(Wang & Parker 2021 Eqs. 31-34, the engine of :mod:`instab.gears.parametric.cyclic_floquet`), whose
+(Wang & Parker 2021 Eqs. 31-34, the engine of :mod:`instab.floquet.cyclic`), whose
 mean spectrum is exactly the retained modes. :func:`check_reduction` measures what a truncation does to
 growth rates (and, given tongues, to refined boundaries) against a wider band.
 """
