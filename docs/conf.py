@@ -168,6 +168,10 @@ API_MODULES = [
     "instab.rotor.campbell",
     "instab.rotor.campbell_plot",
     "instab.rotor.seed004",
+    "instab.damping",
+    "instab.io.csvfile",
+    "instab.cli.models",
+    "instab.rotor.parametric",
 ]
 
 SECTION_MARK = "<!-- section toctrees -->"

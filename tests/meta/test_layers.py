@@ -5,8 +5,8 @@ level or inside a function (a function-level import of an upper layer is still a
 
 Layers, bottom up:
 
-* generic: ``instab.system``, ``modal``, ``perturbation``, ``floquet``, ``reduction``, ``sweep``, ``chart``,
-  ``refine``, ``errors`` -- they know nothing about gears;
+* generic: ``instab.system``, ``modal``, ``rigid``, ``damping``, ``perturbation``, ``floquet``, ``reduction``,
+  ``sweep``, ``chart``, ``refine``, ``errors`` and the file helpers ``instab.io`` -- they know nothing about gears;
 * model layer: ``instab.gears`` and ``instab.rotor`` (geared rotors) -- builds systems and names things; it does not run charts, sweeps or
   boundary searches, build catalog entries or CLI objects, or draw;
 * above both: ``instab.catalog``, ``instab.plot``, ``instab.cli`` and the package root ``instab``.
