@@ -12,6 +12,7 @@ import pytest
 from instab.errors import ModelError
 from instab.gears.helical import eritenel_parker_2009, helical_model
 from instab import tongues
+from instab.chart import read_chart_csv
 from instab.gears.cyclic import frequency_clusters
 from instab.gears.helical.classify import classify_modes, family_of
 from instab.gears.helical.meshes import helical_mesh_wave
@@ -35,7 +36,7 @@ def study(tmp_path_factory, run_study):
     run_study("helical_3d_instability.py", out, "--quick")
     assert (out / "charts.png").stat().st_size > 0
     return {"tongues": _read(out / "tongues.csv"), "checks": _read(out / "checks.csv"),
-            "charts": {c: _read(out / f"chart_{c}.csv") for c in Z_RING}}
+            "charts": {c: read_chart_csv(out / f"chart_{c}.csv") for c in Z_RING}}
 
 
 def test_tongue_table_schema_families_and_phase_indices(study):
@@ -105,15 +106,16 @@ def test_every_unstable_chart_point_belongs_to_a_rule_allowed_tongue(study):
         rows = [r for r in study["tongues"] if r["case"] == case]
         cl = _clusters(rows)
         allowed = {(r["mode_l"], r["mode_k"], r["harmonic"]) for r in rows if r["rule_exists"] == "1"}
-        unstable = [p for p in study["charts"][case] if p["unstable"] == "1"]
-        assert unstable
-        for p in unstable:
-            m = re.fullmatch(r"(?:2ω(\d+)|ω(\d+)\+ω(\d+)), L=(\d)", p["label"])
-            assert m, p["label"]
+        chart = study["charts"][case]
+        unstable = chart["label"][chart["unstable"]]
+        assert unstable.size
+        for label in unstable:
+            m = re.fullmatch(r"(?:2ω(\d+)|ω(\d+)\+ω(\d+)), L=(\d)", label)
+            assert m, label
             a, b = (m.group(1), m.group(1)) if m.group(1) else (m.group(2), m.group(3))
             ok = any((x, y, m.group(4)) in allowed or (y, x, m.group(4)) in allowed
                      for x in cl[f"w{a}"] for y in cl[f"w{b}"])
-            assert ok, (case, p["label"])
+            assert ok, (case, label)
 
 
 def test_helical_mesh_wave_from_the_total_contact_ratio():
