@@ -97,6 +97,7 @@ API_MODULES = [
     "instab.cli.phasing",
     "instab.cli.matrices",
     "instab.cli.convergence",
+    "instab.cli.campbell",
     "instab.gears",
     "instab.gears.contract",
     "instab.gears.geometry",
@@ -150,6 +151,20 @@ API_MODULES = [
     "instab.gears.parametric.cyclic_floquet",
     "instab.gears.parametric.method",
     "instab.gears.parametric.study",
+    "instab.rotor",
+    "instab.rotor.timoshenko",
+    "instab.rotor.components",
+    "instab.rotor.gearbox",
+    "instab.rotor.assembly",
+    "instab.rotor.geared",
+    "instab.rotor.modelfile",
+    "instab.rotor.classify",
+    "instab.rotor.pairing",
+    "instab.rotor.sensitivity",
+    "instab.rotor.seed004",
+    "instab.rotor.campbell",
+    "instab.rotor.campbell_plot",
+    "instab.rotor.parametric",
 ]
 
 SECTION_MARK = "<!-- section toctrees -->"

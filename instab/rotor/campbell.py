@@ -51,6 +51,8 @@ def excitation_orders(rotor: GearedRotor) -> dict:
 
 @dataclass(frozen=True)
 class CriticalSpeed:
+    """Curve ``curve`` meets excitation ``order`` at ``speed_rpm`` (input shaft), frequency in Hz."""
+
     curve: int
     order: str
     speed_rpm: float

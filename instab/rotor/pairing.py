@@ -79,12 +79,18 @@ def pair_modes(base_omega, base_shapes, base_types, new_omega, new_shapes, new_t
 
     Parameters
     ----------
-    base_omega, new_omega : (r,), (s,) arrays
-        Frequencies (rad/s), s >= r.
-    base_shapes, new_shapes : (n, r), (n, s) arrays
-        Mode shapes on the same DOFs.
-    base_types, new_types : sequences of str
-        Mode types (:data:`~instab.rotor.classify.MODE_TYPES`).
+    base_omega : (r,) array
+        Baseline frequencies, rad/s.
+    base_shapes : (n, r) array
+        Baseline mode shapes.
+    base_types : sequence of str
+        Baseline mode types (:data:`~instab.rotor.classify.MODE_TYPES`).
+    new_omega : (s,) array
+        Changed frequencies, rad/s (s >= r).
+    new_shapes : (n, s) array
+        Changed mode shapes on the same DOFs.
+    new_types : sequence of str
+        Changed mode types.
     """
     wb, wn = np.asarray(base_omega, float), np.asarray(new_omega, float)
     mac = subspace_mac(base_shapes, wb, new_shapes, wn)

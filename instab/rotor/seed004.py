@@ -43,6 +43,8 @@ def paper_modes(variant: str, n_planets: int):
 
 @dataclass(frozen=True)
 class ModeRow:
+    """One mode at rest beside the seed's printed frequency, type and gearbox energy."""
+
     variant: str
     planets: int
     index: int  # 1-based, the seed's numbering

@@ -69,6 +69,8 @@ class ModalState:
 
 @dataclass(frozen=True)
 class SensitivityRow:
+    """One baseline mode under one case: frequencies (Hz), shift (%), MAC, baseline and changed type."""
+
     parameter: str
     index: int
     baseline_hz: float

@@ -167,7 +167,12 @@ def element_matrices(section: Section, length: float):
 
     Returns
     -------
-    M, K, G : (12, 12) ndarrays
+    M : (12, 12) ndarray
+        Mass.
+    K : (12, 12) ndarray
+        Stiffness.
+    G : (12, 12) ndarray
+        Gyroscopic matrix per unit spin (skew).
     """
     if not (math.isfinite(length) and length > 0):
         raise ModelError(f"element length={length!r}: must be a positive finite number")
