@@ -71,7 +71,8 @@ def test_eq6_eq8_planet_bearing():
     rng = np.random.default_rng(2)
     q = _random_q(g, rng)
     cen, pl, alphas = _frames(g)
-    ec, ep, rsp, t = g.carrier.offset, g.planet.offset, g.sun_radius + g.planet_radius, np.tan(g.sun_mesh.pressure_angle)
+    ec, ep = g.carrier.offset, g.planet.offset
+    rsp, t = g.sun_radius + g.planet_radius, np.tan(g.sun_mesh.pressure_angle)
     c = {k: q[f"carrier.{k}"] for k in ("phi", "theta", "beta", "x", "y", "z")}
     for i, (f, a) in enumerate(zip(pl, alphas)):
         p = {k: q[f"planet{i + 1}.{k}"] for k in ("phi", "theta", "beta", "x", "y", "z")}
@@ -120,7 +121,8 @@ def test_ring_mesh_closed_form():
     g = _asymmetric()
     cen, pl, alphas = _frames(g)
     ep, c, rp, rr = g.planet.offset, g.ring_mesh.centre, g.planet_radius, g.ring_radius
-    psi, S, trp = g.helix_angle, g.sun_mesh.pressure_angle + g.ring_mesh.pressure_angle, np.tan(g.ring_mesh.pressure_angle)
+    psi, trp = g.helix_angle, np.tan(g.ring_mesh.pressure_angle)
+    S = g.sun_mesh.pressure_angle + g.ring_mesh.pressure_angle
     for i, (f, a) in enumerate(zip(pl, alphas)):
         row = ring_mesh_rows(g, cen["ring"], f).translation
         pre = f"planet{i + 1}."
@@ -271,3 +273,33 @@ def test_gear_model_contract():
         np.testing.assert_allclose(B @ R, np.roll(B, -1, axis=0), atol=1e-14 * np.abs(B).max())
     with pytest.raises(ModelError, match="ring_speed=40.0"):
         m.system(carrier_speed=20.0, ring_speed=40.0)
+
+
+def test_arbitrary_planet_positions():
+    """Unequal spacing: no cyclic operator (a clear error), rigid-body invariance still exact."""
+    g = replace(_free(_asymmetric(4)), angles_deg=(0.0, 80.0, 185.0, 270.0))
+    m = helical_model(g)
+    with pytest.raises(ModelError, match="no cyclic symmetry"):
+        m.symmetry_operator()
+    K = m.system().K0
+    idx = {lab: i for i, lab in enumerate(m.labels)}
+    frames = [central_frame(n, getattr(g, n).offset) for n in ("sun", "ring", "carrier")]
+    frames += [planet_frame(g, i + 1, np.deg2rad(a)) for i, a in enumerate(g.angles_deg)]
+    w = np.array([0.3, -0.7, 0.5])
+    q = np.zeros(m.n_dof)
+    for f in frames:
+        for c, v in zip(("phi", "theta", "beta", "x", "y", "z"),
+                        np.concatenate([f.basis.T @ w, f.basis.T @ np.cross(w, f.centre)])):
+            q[idx[f"{f.name}.{c}"]] = v
+    assert np.linalg.norm(K @ q) <= 1e-14 * np.linalg.norm(K) * np.linalg.norm(q)
+
+
+def test_rotation_override_at_rest_builds_systems():
+    """A phasing direction given explicitly (rotation=-1) with the gear at rest is usable; a speed that turns the
+    other way is refused."""
+    g = eritenel_parker_2009(4, teeth=Teeth(30, 70, 20), sun_waveform=RectangularWave(1.6),
+                             ring_waveform=RectangularWave(1.6))
+    m = helical_model(g, n_harmonics=1, rotation=-1)
+    assert m.system().n_harmonics == 1 and m.system(0.0, 5.0).n_harmonics == 1
+    with pytest.raises(ModelError, match="carrier_speed=5.0"):
+        m.system(carrier_speed=5.0)

@@ -64,7 +64,8 @@ from .stage import stage_model
 __all__ = ["chart_spec", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
            "stage_to_dict", "train_to_dict"]
 
-_UNITS = ("_n_m_per_rad", "_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
+_UNITS = ("_n_m_per_rad",
+          "_n_per_m", "_kg_m2", "_rad_s", "_periods", "_deg", "_rpm", "_kg", "_m", "_hz", "_mm", "_g", "_rad",
           "_n_per_mm", "_kg_mm2")
 
 _NUM, _INT, _STR, _LIST, _BOOL = "number", "integer", "string", "list", "boolean"
@@ -132,14 +133,20 @@ def _check_table(where: str, kind: str, table, allowed_subtables=(), tables=None
     return table
 
 
-def _wrap(where: str, fn, *args, table: dict | None = None, **kw):
-    """Call a component constructor; its ModelError gets ``where`` in front and, given the file's ``table``,
-    the keys that break the dialect's rules (:func:`instab.io.modelschema.breaches`) behind."""
+def _wrap(where: str, fn, *args, table: dict | None = None, context: str = "", **kw):
+    """Call a component constructor; its ModelError gets ``where`` in front and behind it the file's keys it
+    came from: ``context`` (e.g. ``"contact_ratio = 1.6, ramp_periods = 0.7"``) and, given the ``table``, the
+    keys that break the dialect's rules (:func:`instab.io.modelschema.breaches`)."""
     try:
         return fn(*args, **kw)
     except ModelError as exc:
-        bad = breaches(table) if table is not None else []
-        raise ModelError(f"{where}: {exc}" + (f" (from {'; '.join(bad)})" if bad else "")) from None
+        keys = ([context] if context else []) + (breaches(table) if table is not None else [])
+        raise ModelError(f"{where}: {exc}" + (f" (from {'; '.join(keys)})" if keys else "")) from None
+
+
+def _keys(table: dict, *names) -> str:
+    """``"a = 1, b = 2"`` for the given keys of a table (those present)."""
+    return ", ".join(f"{k} = {table[k]!r}" for k in names if k in table)
 
 
 def _member(where, t) -> Member:
@@ -177,14 +184,16 @@ def _waveform(where, t):
         if k not in t:
             raise ModelError(f"{where}: waveform {kind!r} needs key {k!r}")
     if kind == "rectangular":
-        wave = _wrap(where, RectangularWave, t["contact_ratio"])
+        wave = _wrap(where, RectangularWave, t["contact_ratio"], context=_keys(t, "contact_ratio"))
     elif kind == "trapezoidal":
-        wave = _wrap(where, TrapezoidalWave, t["contact_ratio"], t["ramp_periods"])
+        wave = _wrap(where, TrapezoidalWave, t["contact_ratio"], t["ramp_periods"],
+                     context=_keys(t, "contact_ratio", "ramp_periods"))
     elif kind == "fourier":
         re_, im_ = t["coefficients_re"], t.get("coefficients_im", [0.0] * len(t["coefficients_re"]))
         if len(re_) != len(im_):
             raise ModelError(f"{where}: coefficients_re and coefficients_im must have the same length")
-        wave = _wrap(where, FourierWave, [complex(a, b) for a, b in zip(re_, im_)])
+        wave = _wrap(where, FourierWave, [complex(a, b) for a, b in zip(re_, im_)],
+                     context=_keys(t, "coefficients_re", "coefficients_im"))
     else:
         wave = None
     return wave
@@ -199,14 +208,20 @@ def _stage(where, t, fidelity, name="") -> Stage:
     teeth, phase = None, None
     if "teeth" in t:
         tt = _check_table(f"{where}[teeth]", "teeth", t["teeth"])
-        teeth = _wrap(f"{where}[teeth]", Teeth, tt["sun"], tt["ring"], tt.get("planet"))
+        teeth = _wrap(f"{where}[teeth]", Teeth, tt["sun"], tt["ring"], tt.get("planet"),
+                      context=_keys(tt, "sun", "ring", "planet"))
         phase = tt.get("sun_ring_phase_periods")
-    try:
-        return Stage(teeth=teeth, fidelity=fidelity, sun_ring_phase=phase, name=name, **parts)
-    except ModelError as exc:  # a stage-level rule (assembly, phasing) joins several tables' keys
-        keys = f"[planets] count = {t['planets']['count']!r}" + (
-            f", [teeth] sun = {t['teeth'].get('sun')!r}, ring = {t['teeth'].get('ring')!r}" if teeth is not None else "")
-        raise ModelError(f"{where}: {exc} (from {keys})") from None
+    return _wrap(where, Stage, teeth=teeth, fidelity=fidelity, sun_ring_phase=phase, name=name, **parts,
+                 context=_teeth_context(t))
+
+
+def _teeth_context(t: dict) -> str:
+    """The keys behind a stage-level rule (assembly, phasing): ``[planets] count`` and ``[teeth] sun, ring``."""
+    planets = t.get("planets", {}) if isinstance(t.get("planets"), dict) else {}
+    teeth = t.get("teeth", {}) if isinstance(t.get("teeth"), dict) else {}
+    return ", ".join(x for x in (f"[planets] {_keys(planets, 'count')}" if "count" in planets else "",
+                                 f"[teeth] {_keys(teeth, 'sun', 'ring', 'sun_ring_phase_periods')}" if teeth else "")
+                     if x)
 
 
 def _speed(where, t):
@@ -334,16 +349,30 @@ def _member_dict(m: Member) -> dict:
 
 
 def _mesh_dict(m: Mesh) -> dict:
-    d = {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": m.pressure_angle_deg}
-    w = m.waveform
+    return {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": m.pressure_angle_deg,
+            **_waveform_dict(m.waveform)}
+
+
+def _waveform_dict(w) -> dict:
+    """The waveform keys of a mesh table (the inverse of :func:`_waveform`); also used by the 3-D model files."""
     if isinstance(w, TrapezoidalWave):
-        d.update(waveform="trapezoidal", contact_ratio=w.contact_ratio, ramp_periods=w.ramp)
-    elif isinstance(w, RectangularWave):
-        d.update(waveform="rectangular", contact_ratio=w.contact_ratio)
-    elif isinstance(w, FourierWave):
-        d.update(waveform="fourier", coefficients_re=[c.real for c in w.values],
-                 coefficients_im=[c.imag for c in w.values])
-    return d
+        return {"waveform": "trapezoidal", "contact_ratio": w.contact_ratio, "ramp_periods": w.ramp}
+    if isinstance(w, RectangularWave):
+        return {"waveform": "rectangular", "contact_ratio": w.contact_ratio}
+    if isinstance(w, FourierWave):
+        return {"waveform": "fourier", "coefficients_re": [c.real for c in w.values],
+                "coefficients_im": [c.imag for c in w.values]}
+    return {}
+
+
+def _teeth_dict(teeth: Teeth, sun_ring_phase) -> dict:
+    """The [teeth] table; also used by the 3-D model files."""
+    t = {"sun": teeth.sun, "ring": teeth.ring}
+    if teeth.planet is not None:
+        t["planet"] = teeth.planet
+    if sun_ring_phase is not None:
+        t["sun_ring_phase_periods"] = sun_ring_phase
+    return t
 
 
 def stage_to_dict(stage: Stage) -> dict:
@@ -356,12 +385,7 @@ def stage_to_dict(stage: Stage) -> dict:
     d = {"sun": _member_dict(stage.sun), "carrier": _member_dict(stage.carrier), "ring": _member_dict(stage.ring),
          "planets": pd, "sun_mesh": _mesh_dict(stage.sun_mesh), "ring_mesh": _mesh_dict(stage.ring_mesh)}
     if stage.teeth is not None:
-        t = {"sun": stage.teeth.sun, "ring": stage.teeth.ring}
-        if stage.teeth.planet is not None:
-            t["planet"] = stage.teeth.planet
-        if stage.sun_ring_phase is not None:
-            t["sun_ring_phase_periods"] = stage.sun_ring_phase
-        d["teeth"] = t
+        d["teeth"] = _teeth_dict(stage.teeth, stage.sun_ring_phase)
     return d
 
 

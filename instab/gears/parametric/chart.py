@@ -13,10 +13,13 @@ excitation, the window holding the L = 1 and L = 2 tongues of the paper's modes,
 from __future__ import annotations
 
 import re
+import warnings
 
 import numpy as np
 
 from ...chart import UNSTABLE_TOL, StabilityChart, label_grid
+from ...damping import validate_zeta
+from ...errors import AccuracyWarning
 from ...floquet import Magnus
 from ...perturbation import tongues as compute_tongues
 from ...sweep import run_points
@@ -38,12 +41,14 @@ def band_modes(case: ParametricCase, omega_max: float) -> np.ndarray:
     return cols
 
 
-def case_engine(case: ParametricCase, cols, system=None, method=None) -> CyclicModalFloquet:
+def case_engine(case: ParametricCase, cols, system=None, method=None, zeta=0.0) -> CyclicModalFloquet:
     """The modal engine on the modes ``cols`` (indices into ``case.named.modes``); ``system`` overrides the
-    excitation."""
+    excitation; ``zeta`` is the modal damping ratio (one value or one per mode of ``cols``)."""
     md = case.named.modes
+    decay = validate_zeta(zeta, len(cols)) * md.omega[cols]
     return cyclic_modal_floquet(case.system if system is None else system, md.omega[cols], md.shapes[:, cols],
-                                case.named.d[cols], case.n_planets, case.rotation * case.z_ring, method=method)
+                                case.named.d[cols], case.n_planets, case.rotation * case.z_ring, method=method,
+                                decay=decay)
 
 
 def _kernel(engine, omega_m, eps, method):
@@ -55,7 +60,7 @@ def _kernel(engine, omega_m, eps, method):
 
 def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = None, system=None, method=None,
                executor=None, progress: bool = False, unstable_tol: float = UNSTABLE_TOL,
-               modes=None) -> StabilityChart:
+               modes=None, zeta=0.0, store=None, pilot=None) -> StabilityChart:
     """Stability chart of a case on the grid ``eps x omega_m`` (rad/s), every unstable point labelled.
 
     Parameters
@@ -73,6 +78,10 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
         selected modes, the paper's per-tongue view (it hides every other mode pair's tongues; say so).
     executor : concurrent.futures.Executor, optional
         As in :func:`instab.sweep.run_points`.
+    zeta : float or (r,) array
+        Modal damping ratio of the retained modes (one value or one per mode), ``0 <= zeta < 1``.
+    store, pilot : optional
+        Resumable chunk store and pilot-time hook, as in :func:`instab.sweep.run_points`.
 
     Returns
     -------
@@ -85,13 +94,14 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
     omega_max = DEFAULT_BAND * case.model.omega_scale if omega_max is None else float(omega_max)
     sysm = case.system if system is None else system
     cols = band_modes(case, omega_max) if modes is None else case.named.select(modes)
-    engine = case_engine(case, cols, sysm, method)
+    engine = case_engine(case, cols, sysm, method, zeta)
     md = case.named.modes.subset(cols)
     table = compute_tongues(sysm, modes=md, include_difference=False)
     w_axis, e_axis = np.asarray(omega_m, float), np.asarray(eps, float)
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
-    out, info = run_points(_kernel, engine, W, E, method=engine, executor=executor, progress=progress, desc="chart")
+    out, info = run_points(_kernel, engine, W, E, method=engine, executor=executor, progress=progress, desc="chart",
+                           store=store, pilot=pilot)
     seconds = time.perf_counter() - t0
     tol = np.maximum(unstable_tol, np.sqrt(out["liouville"]))
     unstable, index, labels = label_grid(table, W, E, out, tol)
@@ -111,7 +121,7 @@ def case_chart(case: ParametricCase, omega_m, eps, omega_max: float | None = Non
 def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str):
     from ...catalog import ChartSpec
     from ...modal import Modes
-    from ...reduction import reduce_to_modes
+    from ...reduction import band_reach, reduce_to_modes
     from .cases import PAPER_MODES
     from .method import CyclicSymmetryMethod, cyclic_modes
 
@@ -145,6 +155,18 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         return "\n".join(rows)
 
     paper_omega = c.named.modes.omega[c.named.select(PAPER_MODES)]
+    n_band = band_modes(c, band_dimless * u).size
+
+    def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
+        # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction); the
+        # band is checked against the full model's first-order tongues in the window
+        fourier = c.fourier if harmonics is None else c.fourier.only(harmonics)
+        reach = band_reach(c.tongues(window=(min(omega_m), max(omega_m)), fourier=fourier, include_vanishing=False),
+                           band_dimless * u, max(eps), (max(omega_m) - min(omega_m)) / (2 * max(len(omega_m) - 1, 1)))
+        if not reach.converged:
+            warnings.warn(reach.summary(u, "ω/√(kζ/mp)"), AccuracyWarning, stacklevel=2)
+        return case_chart(c, omega_m, eps, omega_max=band_dimless * u, system=None if harmonics is None else
+                          c.excited(fourier), executor=executor, zeta=zeta, **run)
 
     def overlay(chart):
         # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
@@ -162,11 +184,14 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 
     # 240 x 40 points: about 3 min on 2 workers at ~35 ms per point (the cyclic engine, this band)
     return ChartSpec(method=method, tongue_table=tongue_table, mode_table=mode_table, overlay=overlay, grid=(240, 40),
+        chart=chart,
         name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit="ω/√(kζ/mp)",
+        nominal_eps=float(c.eps0),
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
-                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; modes up to {band_dimless:g} sqrt(k_zeta/m_p) "
-                     f"retained ({red.n_dof} DOF of {red.n_full})"))
+                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of the "
+                     f"{n_band} modes up to {band_dimless:g} sqrt(k_zeta/m_p) (exact modes of the {red.n_full}-DOF "
+                     f"model; system: their {red.n_dof}-DOF Galerkin projection)"))
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,
