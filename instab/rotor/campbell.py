@@ -51,7 +51,7 @@ def excitation_orders(rotor: GearedRotor) -> dict:
 
 @dataclass(frozen=True)
 class CriticalSpeed:
-    """A crossing of a Campbell curve with an excitation order: speed, frequency, whirl and mode type."""
+    """Curve ``curve`` meets excitation ``order`` at ``speed_rpm`` (input shaft), frequency in Hz."""
 
     curve: int
     order: str

@@ -43,7 +43,7 @@ def paper_modes(variant: str, n_planets: int):
 
 @dataclass(frozen=True)
 class ModeRow:
-    """One mode at rest beside the seed paper's printed frequency, type and gearbox energy share."""
+    """One mode at rest beside the seed's printed frequency, type and gearbox energy."""
 
     variant: str
     planets: int

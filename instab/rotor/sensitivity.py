@@ -69,7 +69,7 @@ class ModalState:
 
 @dataclass(frozen=True)
 class SensitivityRow:
-    """Frequency shift and MAC of one mode when one parameter changes."""
+    """One baseline mode under one case: frequencies (Hz), shift (%), MAC, baseline and changed type."""
 
     parameter: str
     index: int

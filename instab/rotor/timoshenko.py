@@ -168,11 +168,11 @@ def element_matrices(section: Section, length: float):
     Returns
     -------
     M : (12, 12) ndarray
-        Mass matrix.
+        Mass.
     K : (12, 12) ndarray
-        Stiffness matrix.
+        Stiffness.
     G : (12, 12) ndarray
-        Gyroscopic matrix per unit spin speed.
+        Gyroscopic matrix per unit spin (skew).
     """
     if not (math.isfinite(length) and length > 0):
         raise ModelError(f"element length={length!r}: must be a positive finite number")
