@@ -33,8 +33,9 @@ def file_kind(data: dict) -> str | None:
 def file_commands(data: dict) -> tuple[str, ...]:
     """The commands that take a parsed model file (``chart`` only when it has a stiffness fluctuation).
 
-    A helical file is taken by ``chart``, ``modes``, ``phasing`` and ``matrices`` once its ``[model] type`` has
-    a catalog loader (:data:`instab.catalog.LOADERS`), which those commands share.
+    A helical file is taken by ``chart``, ``modes`` and ``matrices`` once its ``[model] type`` has a catalog
+    loader (:data:`instab.catalog.LOADERS`), which those commands share; by ``phasing`` when it also has
+    ``[teeth]`` and mesh harmonics.
     """
     from instab import catalog
 
@@ -48,8 +49,8 @@ def file_commands(data: dict) -> tuple[str, ...]:
         cmds.append("chart")
     if loadable or kind == "elastic":
         cmds.append("modes")
-    if kind == "elastic_parametric" or (kind == "helical" and loadable):
-        cmds.append("phasing")
+    if kind == "elastic_parametric" or (kind == "helical" and loadable and fluctuates and "teeth" in data):
+        cmds.append("phasing")  # a helical file's tongues need its teeth and mesh harmonics
     if kind in ("lumped", "lumped-train", "elastic", "elastic_parametric") or (kind == "helical" and loadable):
         cmds.append("matrices")
     if kind in ("elastic", "elastic_parametric"):

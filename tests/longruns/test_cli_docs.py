@@ -78,8 +78,19 @@ def _kind_unregistered(argv) -> str | None:
     return None
 
 
+_BUILT = {}
+
+
+def _cached_get(name, _get=catalog.get):
+    """The catalog's built-in model, built once per test session (the commands, not the builds, are tested)."""
+    if name not in _BUILT:
+        _BUILT[name] = _get(name)
+    return _BUILT[name]
+
+
 def _run(argv, tmp, monkeypatch):
     monkeypatch.chdir(ROOT)
+    monkeypatch.setattr(catalog, "get", _cached_get)
     return main(_small(argv, tmp))
 
 
