@@ -6,8 +6,8 @@ in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polyte
 
 1. *Seeds.* A coarse grid on every ``seed_stride``-th eps level: each grid cell whose two ends have different
    verdicts holds a boundary. The first-order tongues (:func:`instab.perturbation.tongues`) seed the tongues
-   too narrow for the grid: a centre ``c`` not inside a known unstable interval is evaluated, and if unstable
-   both sides are searched outward from it.
+   too narrow for the grid, on the seed levels and the first level above eps = 0: a centre ``c`` not inside a
+   known unstable interval is evaluated, and if unstable both sides are searched outward from it.
 2. *Continuation.* A boundary found at the previous levels is predicted at the next level by polynomial
    extrapolation in eps (degree up to 2, its error estimated by the change between degrees; from a single
    level, by the slope ``(omega_b - midpoint of its interval) / eps`` of a tongue opening linearly from its
@@ -18,7 +18,9 @@ in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polyte
    is probed at ``-+ rtol omega``, so a good estimate ends the search with one pair; a probe outside the
    bracket falls back to the midpoint. The reported boundary is the midpoint of the final bracket, within
    ``rtol omega`` of a true change of verdict.
-4. *Consistency.* Along each level the boundaries must alternate (stable-to-unstable, unstable-to-stable) and
+4. *Backward continuation.* A curve first found above the lowest level (a tongue first seen on a later seed
+   level) is followed down the levels while it exists.
+5. *Consistency.* Along each level the boundaries must alternate (stable-to-unstable, unstable-to-stable) and
    agree with the verdicts at the window edges and, on seed levels, with the coarse grid; two consecutive
    boundaries of the same kind enclose a missed one, which is bracketed and refined in turn.
 
@@ -418,7 +420,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     rtol : float
         Boundary tolerance relative to omega_m (> 0).
     seed_stride : int
-        The coarse grid is evaluated on levels ``0, seed_stride, 2 seed_stride, ...`` and the last.
+        The coarse grid and the tongue seeds are evaluated on levels ``0, seed_stride, 2 seed_stride, ...`` and
+        the last (the seeds also on the first level above eps = 0).
     tongues : iterable of Tongue, optional
         First-order tongues that seed narrow tongues (default: the existing ones of
         :func:`instab.perturbation.tongues` in the window, for a PeriodicSystem; ``()`` for none).
@@ -477,7 +480,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         _refine_all(bounds, evaluate, e)
         # tongues narrower than the grid whose centres no unstable interval holds yet
         ivs, _ = _intervals(_dedupe(bounds, rtol), (grid[0], grid[-1]), window)
-        narrow = [(c, hw) for c, hw in seeds if e > 0 and (hw is None or hw * e < coarse_step)
+        seed_here = e > 0 and (i in seed_levels or e_levels[i - 1] == 0)
+        narrow = [(c, hw) for c, hw in seeds if seed_here and (hw is None or hw * e < coarse_step)
                   and not np.any((ivs[:, 0] <= c) & (c <= ivs[:, 1]))]
         for s, (_, hw) in zip(evaluate([c for c, _ in narrow], e, "seeds"), narrow):
             if s.unstable:
