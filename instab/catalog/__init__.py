@@ -30,6 +30,7 @@ LOADERS: dict[str, str] = {
     "lumped": "instab.catalog.lumped:chart_spec",
     "lumped-train": "instab.catalog.lumped:chart_spec",
     "elastic_parametric": "instab.catalog.elastic:load_chart_spec",
+    "helical": "instab.catalog:helical_chart_spec",
 }
 
 
@@ -64,6 +65,16 @@ class ChartSpec:
     method : monodromy method or None
         The monodromy method suited to this system (e.g. the cyclic-symmetry engine of the elastic-ring
         cases); None means the core default.
+    nominal_eps : float or None
+        The model's nominal fluctuation eps_0 (its harmonics are per unit eps; docs/conventions.md), written
+        into every output file's header and the amplitude at which ``instab chart --zeta`` reports the
+        tongues that survive damping; None when the model has none (``eps_max`` is used there).
+    chart : callable or None
+        ``f(omega_m, eps, harmonics=None, executor=None, zeta=0.0, progress=, store=, pilot=) -> StabilityChart``: the
+        model's own chart (e.g. the elastic-ring cases' first-order modal engine on exactly the retained modes
+        of the full model, :mod:`instab.catalog.elastic`); ``harmonics`` keeps only those
+        stiffness harmonics, ``zeta`` is a modal damping ratio. None: ``instab chart`` runs
+        :func:`instab.chart.stability_chart` on ``system``.
     """
 
     name: str
@@ -78,6 +89,8 @@ class ChartSpec:
     overlay: object = None
     grid: tuple | None = None
     method: object = None
+    nominal_eps: float | None = None
+    chart: object = None
 
 
 def _gyro3() -> ChartSpec:
@@ -107,6 +120,13 @@ _BUILTINS = {
     "wang_parker_2021_case_I": lambda: _wang_parker("I"),
     "wang_parker_2021_case_II": lambda: _wang_parker("II"),
 }
+
+
+def helical_chart_spec(data: dict, path) -> ChartSpec:
+    """Loader of ``[model] type = "helical"`` files (:func:`instab.gears.helical.modelfile.chart_fields`)."""
+    from .gears.helical.modelfile import chart_fields
+
+    return ChartSpec(**chart_fields(data, path))
 
 
 def names() -> list[str]:
@@ -145,6 +165,11 @@ def load(path_or_name) -> ChartSpec:
         except tomllib.TOMLDecodeError as exc:
             raise ModelError(f"model file {text!r} is not valid TOML: {exc}") from None
     kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
+    if kind is None and {"ring", "ring_body", "planets"} <= set(data):
+        raise ModelError(f"model file {text!r} is an elastic-ring model without a mesh-stiffness excitation (no "
+                         "[model] type): 'instab modes', 'instab matrices' and 'instab convergence' take it; to "
+                         "chart it, add [model] type = \"elastic_parametric\" with [excitation] and [operating] "
+                         "tables (as in wang_parker_2021_case_I.toml)")
     if kind is None:
         raise ModelError(f"model file {text!r} has no [model] type key (it names the kind of model)")
     if kind not in LOADERS:

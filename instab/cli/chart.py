@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import textwrap
 from pathlib import Path
 
-from instab.cli import _longrun
+from instab.cli import _longrun, _units
 
 _QUICK = {"n_omega": 80, "n_eps": 12}
 _GRID = (300, 60)
@@ -21,8 +22,9 @@ def register(subparsers) -> None:
     p.add_argument("model", nargs="?", default=None,
                    help="catalog name or .toml model file (default: the catalog's default model)")
     p.add_argument("--out", default="instab-chart", help="output directory (default: %(default)s)")
-    p.add_argument("--omega-min", type=float, help="lowest mesh frequency, rad/s (default: the model's window)")
-    p.add_argument("--omega-max", type=float, help="highest mesh frequency, rad/s (default: the model's window)")
+    p.add_argument("--omega-min", type=float, help="lowest mesh frequency, in --unit (default: the model's window)")
+    p.add_argument("--omega-max", type=float, help="highest mesh frequency, in --unit (default: the model's window)")
+    _units.add_option(p)
     p.add_argument("--n-omega", type=int, default=None,
                    help=f"grid points in omega_m (default: the model's, else {_GRID[0]})")
     p.add_argument("--eps-max", type=float, help="largest eps (default: the model's)")
@@ -30,6 +32,8 @@ def register(subparsers) -> None:
                    help=f"grid points in eps, from 0 (default: the model's, else {_GRID[1]})")
     p.add_argument("--harmonics", type=int, nargs="+", metavar="L",
                    help="keep only these stiffness harmonics (the others set to zero)")
+    p.add_argument("--zeta", type=float, default=0.0,
+                   help="modal viscous damping ratio of every mode, 0 <= zeta < 1 (default: %(default)s, undamped)")
     p.add_argument("--quick", action="store_true",
                    help=f"coarse grid ({_QUICK['n_omega']} x {_QUICK['n_eps']}) for a fast look")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
@@ -49,42 +53,52 @@ def run(args: argparse.Namespace) -> int:
 
     from instab import catalog
     from instab.chart import stability_chart
+    from instab.damping import with_damping
     from instab.io.atomic import check_output_dir
     from instab.sweep import process_pool
 
     out = check_output_dir(args.out)
     spec = catalog.load(args.model or catalog.DEFAULT)
     system = spec.system
-    lo = spec.omega_window[0] if args.omega_min is None else args.omega_min
-    hi = spec.omega_window[1] if args.omega_max is None else args.omega_max
+    per = _units.factor(args.unit, spec.freq_scale, spec.freq_unit)  # rad/s per unit of the options
+    lo = spec.omega_window[0] if args.omega_min is None else args.omega_min * per
+    hi = spec.omega_window[1] if args.omega_max is None else args.omega_max * per
     eps_max = spec.eps_max if args.eps_max is None else args.eps_max
     grid = spec.grid or _GRID
     n_omega, n_eps = ((_QUICK["n_omega"], _QUICK["n_eps"]) if args.quick else
                       (grid[0] if args.n_omega is None else args.n_omega, grid[1] if args.n_eps is None else args.n_eps))
-    _check("--omega-min", lo, lo > 0, "must be positive (rad/s)")
+    _check("--omega-min", lo, lo > 0, "must be positive")
     _check("--omega-max", hi, hi > lo, f"must exceed --omega-min={lo!r}")
     _check("--eps-max", eps_max, eps_max > 0, "must be positive")
     _check("--n-omega", n_omega, n_omega >= 2, "needs at least 2 grid points")
     _check("--n-eps", n_eps, n_eps >= 2, "needs at least 2 grid points")
     _check("--workers", args.workers, args.workers >= 1, "must be at least 1")
+    _check("--zeta", args.zeta, 0 <= args.zeta < 1, "a modal damping ratio must satisfy 0 <= zeta < 1")
     if args.harmonics:
         n_h = getattr(system, "n_harmonics", 0)
         bad = [L for L in args.harmonics if not 1 <= L <= n_h]
         _check("--harmonics", bad, not bad, f"harmonics must lie in 1..{n_h} for model {spec.name!r}")
         system = system.with_harmonics([KL if L in args.harmonics else np.zeros_like(KL)
                                         for L, KL in enumerate(system.harmonics, start=1)])
+    if args.zeta > 0 and spec.chart is None:
+        system = with_damping(system, zeta=args.zeta)
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
-    store = _longrun.open_store(out, args.resume, {"model": spec.name, "command": "instab chart"})
-    run = {"method": spec.method, "progress": not args.no_progress, "store": store,
-           "pilot": _longrun.pilot_hook(args.workers, args.yes)}
+    store = _longrun.open_store(out, args.resume, {"command": "instab chart", **_file_meta(spec)})
+    run = {"progress": not args.no_progress, "store": store, "pilot": _longrun.pilot_hook(args.workers, args.yes)}
+
+    def run_chart(executor):
+        if spec.chart is not None:  # the model's own engine
+            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, zeta=args.zeta, **run)
+        return stability_chart(system, omega, eps, executor=executor, method=spec.method, **run)
+
     try:
         if args.workers > 1:
             with process_pool(args.workers) as ex:
-                chart = stability_chart(system, omega, eps, executor=ex, **run)
+                chart = run_chart(ex)
         else:
-            chart = stability_chart(system, omega, eps, **run)
+            chart = run_chart(None)
     except _longrun.RunDeclined as exc:
         print(f"instab chart: {exc}")
         return 1
@@ -100,6 +114,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"first-order tongues in [{lo / spec.freq_scale:g}, {hi / spec.freq_scale:g}] {spec.freq_unit} "
               f"(bounds at eps={eps_max:g}):")
         print(table.summary(eps=eps_max, frequency_unit=spec.freq_scale, unit=spec.freq_unit))
+    if args.zeta > 0:
+        print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta))
     found = chart.labels_present()
     more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
     print(f"unstable regions found ({len(found)} tongues; mode numbers ascending in the chart's system): "
@@ -107,6 +123,34 @@ def run(args: argparse.Namespace) -> int:
     for path in written:
         print(f"wrote {path}")
     return 0
+
+
+def _file_meta(spec) -> dict:
+    """Header entries of every file the command writes (CSV header block, NetCDF / Zarr attributes)."""
+    return {"model": spec.name, "frequency_scale_rad_s": float(spec.freq_scale), "frequency_unit": spec.freq_unit,
+            "nominal_eps": "none" if spec.nominal_eps is None else float(spec.nominal_eps)}
+
+
+def _damped_survivors(tongues, spec, zeta: float) -> str:
+    """Which first-order tongues (of the table or the overlay) survive modal damping zeta at the spec's reference
+    amplitude, by the damped bounds of Nayfeh & Mook Sec. 5.4 (:func:`instab.damping.damped_bounds`)."""
+    from instab.damping import damped_bounds
+
+    eps0 = spec.nominal_eps or spec.eps_max
+    alive, closed = [], []
+    for named in tongues:
+        t = getattr(named, "tongue", named)  # an overlay entry renames a tongue
+        if not t.exists or getattr(t, "kind", "sum") != "sum":
+            continue
+        lo, hi = damped_bounds(t, eps0, zeta)
+        if not math.isnan(float(lo)):
+            alive.append(f"{named.label} [{lo / spec.freq_scale:.4g}, {hi / spec.freq_scale:.4g}]")
+        else:
+            closed.append(named.label)
+    return (f"with modal damping zeta={zeta:g} at eps={eps0:.4g}: {len(alive)} first-order tongues survive "
+            f"(damped bounds in {spec.freq_unit})"
+            + (": " + ", ".join(alive) if alive else "") + f"; {len(closed)} closed by damping"
+            + (": " + ", ".join(closed) if closed else ""))
 
 
 def _write(chart, spec, out: Path) -> list[Path]:
@@ -126,8 +170,8 @@ def _write(chart, spec, out: Path) -> list[Path]:
     with atomic_path(paths[0]) as tmp:
         fig.savefig(tmp, dpi=130)
     plt.close(fig)
-    with atomic_path(paths[1]) as tmp:
-        chart.to_csv(tmp)
+    meta = _file_meta(spec)
+    chart.to_csv(paths[1], meta={**meta, "model": chart.system_name})
     lo, hi = chart.omega_m.min(), chart.omega_m.max()
     with atomic_path(paths[2]) as tmp:
         chart.tongues.in_window(lo, hi).to_csv(tmp, frequency_unit=spec.freq_scale, unit=spec.freq_unit)
@@ -138,5 +182,5 @@ def _write(chart, spec, out: Path) -> list[Path]:
     else:
         paths.append(out / "chart.nc")
         with atomic_path(paths[-1]) as tmp:
-            chart.to_netcdf(tmp)
+            chart.to_netcdf(tmp, attrs=meta)
     return paths

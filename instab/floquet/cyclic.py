@@ -166,6 +166,7 @@ class CyclicModalFloquet:
     structure_defect: float
     method: Magnus
     n_harmonics: int
+    decay_sum: float = 0.0
 
     @property
     def name(self) -> str:
@@ -201,7 +202,7 @@ class CyclicModalFloquet:
 
         Returns a :class:`~instab.floquet.result.FloquetResult` whose ``block`` gives, per multiplier, the phase
         index delta of the block it came from (-1 in the shifted frame, which has a single block);
-        ``liouville_defect`` is ``|prod(mu) - 1|`` (the modal system is trace-free for an undamped system), no
+        ``liouville_defect`` is ``|prod(mu) exp(2 T sum(decay)) - 1|`` (the modal system's trace is ``-2 sum(decay)``), no
         symplectic defect. With ``participation`` it holds, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
         dominant Floquet vector at t = 0 (A-norm shares summing to 1; Eq. 34), shape ``sweep + (r,)``; with
         ``shares`` those of every Floquet vector, ``sweep + (2r, r)``.
@@ -254,7 +255,8 @@ class CyclicModalFloquet:
         shape = omega_m.shape
         mu = mu.reshape(shape + mu.shape[-1:])
         return FloquetResult(omega_m=omega_m.copy(), eps=eps.copy(), multipliers=mu,
-                             liouville_defect=np.abs(np.prod(mu, axis=-1) - 1.0), symplectic_defect=None,
+                             liouville_defect=np.abs(np.prod(mu, axis=-1) * np.exp(4 * np.pi * self.decay_sum / omega_m)
+                                                     - 1.0), symplectic_defect=None,
                              method=self.name, cost={"expm": expm, "strategy": self.strategy},
                              block=tags.reshape(shape + mu.shape[-1:]),
                              participation=None if share is None else share.reshape(shape + (r,)), shares=sh)
@@ -270,7 +272,7 @@ def _group_blocks(delta, N, strategy):
 
 
 def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, method: Magnus | None = None,
-                         structure_tol: float = 1e-8) -> CyclicModalFloquet:
+                         structure_tol: float = 1e-8, decay=None) -> CyclicModalFloquet:
     """Build the engine from a system's retained modes.
 
     Parameters
@@ -287,6 +289,9 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
         Step control (default order 6, ``h_rho = 0.5``, ``min_steps = 8``).
     structure_tol : float
         Largest relative coupling allowed outside the phase-index pattern (raises ``ValueError`` above it).
+    decay : (r,) float, optional
+        Modal damping: decay rate ``zeta_k w_k`` (1/s) of each retained mode, ``y_k' = (j w_k - zeta_k w_k) y_k``
+        (:mod:`instab.damping`).
 
     Examples
     --------
@@ -333,7 +338,8 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                          f"(structure_tol={structure_tol:g}): shift={shift} or the phase indices d do not fit "
                          "this system (mesh phases, rotation direction?)")
     strategy = "blocks" if s == 0 else "shifted" if math.gcd(s, N) == 1 else "full"
-    J0 = np.diag(1j * W)
+    mu = np.zeros(r) if decay is None else np.broadcast_to(np.asarray(decay, float), (r,))
+    J0 = np.diag(1j * W - np.concatenate([mu, mu]))
     blocks = []
     if strategy == "shifted":
         dp = np.mod(pow(s, -1, N) * delta, N)  # delta' of each column
@@ -348,7 +354,7 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                 coeffs[float(L)] = Cp[L - 1][np.ix_(cols, cols)]
                 coeffs[-float(L)] = Cm[L - 1][np.ix_(cols, cols)]
             blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size)))
-    return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H)
+    return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H, float(mu.sum()))
 
 
 @dataclass(frozen=True, eq=False)
@@ -376,6 +382,8 @@ class CyclicSymmetryMethod:
         :func:`instab.refine_boundaries` use.
     d : (r,) int, optional
         Phase indices of ``modes``.
+    decay : (r,) float, optional
+        Modal damping of the retained ``modes``: decay rate ``zeta_k w_k`` (1/s) of each (:func:`cyclic_modal_floquet`).
     """
 
     R: np.ndarray | None
@@ -385,6 +393,7 @@ class CyclicSymmetryMethod:
     structure_tol: float = 1e-6
     modes: Modes | None = None
     d: np.ndarray | None = None
+    decay: np.ndarray | None = None
 
     def __post_init__(self):
         if (self.R is None) == (self.modes is None):
@@ -415,7 +424,7 @@ class CyclicSymmetryMethod:
                                      f"{system.n_dof}")
                 omega, U, d = self.modes.omega, self.modes.shapes, np.asarray(self.d)
             eng = cyclic_modal_floquet(system, omega, U, d, self.n_planets, self.shift, self.magnus,
-                                       self.structure_tol)
+                                       self.structure_tol, decay=self.decay if self.modes is not None else None)
             X = None
             if self.full_state:
                 Z = np.concatenate([U, U.conj()], axis=1)

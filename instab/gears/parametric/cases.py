@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...damping import validate_zeta
 from ...errors import ModelError
 from ...floquet import CyclicSymmetryMethod, Magnus
 from ...perturbation import TongueTable
@@ -112,14 +113,17 @@ class ParametricCase:
         dd = self.named.d[cols]
         return cols[(dd == d % N) | (dd == (N - d) % N)]
 
-    def floquet_method(self, cols, magnus: Magnus | None = None) -> CyclicSymmetryMethod:
+    def floquet_method(self, cols, magnus: Magnus | None = None, zeta=0.0) -> CyclicSymmetryMethod:
         """The cyclic-symmetry monodromy method on the modes ``cols`` (indices into ``named.modes``): their
-        Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any excitation of
-        :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``)."""
+        first-order modal Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any
+        excitation of :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``),
+        ``zeta`` the modal damping ratio (one value or one per mode of ``cols``, ``0 <= zeta < 1``)."""
         cols = np.asarray(cols)
         kw = {} if magnus is None else {"magnus": magnus}
-        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring, modes=self.named.modes.subset(cols),
-                                    d=self.named.d[cols], structure_tol=1e-8, **kw)
+        decay = validate_zeta(zeta, len(cols)) * self.named.modes.omega[cols]
+        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring,
+                                    modes=self.named.modes.subset(cols), d=self.named.d[cols], structure_tol=1e-8,
+                                    decay=decay if np.any(decay) else None, **kw)
 
     def names_of(self, cols) -> list[str]:
         """Paper names of the modes ``cols``."""
