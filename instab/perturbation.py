@@ -25,10 +25,12 @@ them, named by the model and carrying the phase-index rule verdict.
 from __future__ import annotations
 
 import csv
+import os
 from dataclasses import dataclass
 
 import numpy as np
 
+from .io.csvfile import EPS_CONVENTION, write_csv
 from .modal import Modes
 from .modal import modes as compute_modes
 
@@ -126,10 +128,11 @@ class Tongue:
         return tongue_label(self.name_l, self.name_k, self.harmonic, self.kind)
 
 
-#: Columns of a tongue table CSV (``tongues.csv``, :meth:`TongueTable.to_csv`); ``{unit}`` is the frequency unit.
+#: Columns of a tongue table CSV (``tongues.csv``, :meth:`TongueTable.to_csv`): ``name [unit]`` as in
+#: :func:`instab.io.csvfile.column`, ``{unit}`` the frequency unit.
 TONGUE_CSV_COLUMNS = ("case", "label", "harmonic", "kind", "mode_l", "mode_k", "category_l", "category_k", "d_l",
                       "d_k", "omega_l [{unit}]", "omega_k [{unit}]", "center [{unit}]",
-                      "half_width_per_eps [{unit}]", "relative_coupling", "exists", "rule_exists")
+                      "half_width_per_eps [{unit}]", "relative_coupling [1]", "exists", "rule_exists")
 
 
 def tongue_csv_columns(unit: str = "rad/s") -> list[str]:
@@ -200,13 +203,20 @@ class TongueTable:
                    int(t.exists), _flag(t.rule_exists))
 
     def to_csv(self, path, case: str = "", frequency_unit: float = 1.0, unit: str = "rad/s",
-               append: bool = False) -> None:
-        """Write :func:`tongue_csv_columns` (UTF-8; the header unless appending to an existing table)."""
-        with open(path, "a" if append else "w", newline="", encoding="utf-8") as f:
-            w = csv.writer(f)
-            if not append:
-                w.writerow(tongue_csv_columns(unit))
-            w.writerows(self.rows(case, frequency_unit))
+               append: bool = False, meta: dict | None = None) -> None:
+        """Write the table as a self-describing CSV (:func:`instab.io.csvfile.write_csv`: UTF-8, a ``#`` header
+        block with the frequency scale, the eps convention and ``meta``, then :func:`tongue_csv_columns`); with
+        ``append`` and an existing file, the rows are added under its header (e.g. a second case)."""
+        if append and os.path.exists(path):
+            with open(path, "a", newline="", encoding="utf-8") as f:
+                csv.writer(f).writerows(self.rows(case, frequency_unit))
+            return
+        rows = list(self.rows(case, frequency_unit))
+        titles = tongue_csv_columns(unit)
+        cols = {title: [r[i] for r in rows] for i, title in enumerate(titles)}
+        head = {"frequency_scale_rad_s": float(frequency_unit), "frequency_unit": unit,
+                "eps_convention": EPS_CONVENTION, **(meta or {})}
+        write_csv(path, cols, head, "tongues")
 
     def summary(self, n: int | None = None, eps: float | None = None, frequency_unit: float = 1.0,
                 unit: str = "rad/s") -> str:

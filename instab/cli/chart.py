@@ -173,8 +173,8 @@ def _write(chart, spec, out: Path) -> list[Path]:
     meta = _file_meta(spec)
     chart.to_csv(paths[1], meta={**meta, "model": chart.system_name})
     lo, hi = chart.omega_m.min(), chart.omega_m.max()
-    with atomic_path(paths[2]) as tmp:
-        chart.tongues.in_window(lo, hi).to_csv(tmp, frequency_unit=spec.freq_scale, unit=spec.freq_unit)
+    chart.tongues.in_window(lo, hi).to_csv(paths[2], frequency_unit=spec.freq_scale, unit=spec.freq_unit,
+                                           meta={**meta, "model": chart.system_name})
     try:
         import xarray  # noqa: F401
     except ImportError:

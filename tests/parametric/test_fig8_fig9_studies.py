@@ -26,7 +26,7 @@ def test_quick_study(tmp_path, fig, exists, suppressed):
     assert (tmp_path / f"fig{fig}.png").stat().st_size > 0
     assert list(tmp_path.glob("chart_case*_L1_full.csv")) and list(tmp_path.glob("chart_case*_L2_paper.csv"))
     with open(tmp_path / "tongues.csv", newline="", encoding="utf-8") as f:
-        reader = csv.DictReader(f)
+        reader = csv.DictReader(line for line in f if not line.startswith("#"))  # after the header block
         assert reader.fieldnames == COLUMNS
         verdict = {(r["mode_l"], r["mode_k"], r["harmonic"]): r["rule_exists"] for r in reader}
     for key in exists:
