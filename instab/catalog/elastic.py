@@ -61,19 +61,19 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         return "\n".join(rows)
 
     paper_omega = c.named.modes.omega[c.named.select(PAPER_MODES)]
-    cols = c.band(band_dimless * u)
+    band = c.band(band_dimless * u)
 
     def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
-        # first-order modal coordinates of exactly the band's modes of the full model (their cyclic-symmetry
-        # Galerkin truncation); the band is checked against the full model's first-order tongues in the window
+        # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction), modes named
+        # as in the paper; the band is checked against the full model's first-order tongues in the window
         fourier = c.fourier if harmonics is None else c.fourier.only(harmonics)
         reach = band_reach(c.tongues(window=(min(omega_m), max(omega_m)), fourier=fourier, include_vanishing=False),
                            band_dimless * u, max(eps), (max(omega_m) - min(omega_m)) / (2 * max(len(omega_m) - 1, 1)))
         if not reach.converged:
             warnings.warn(reach.summary(u, UNIT), AccuracyWarning, stacklevel=2)
-        system = c.system if harmonics is None else c.excited(fourier)
-        return stability_chart(system, omega_m, eps, method=c.floquet_method(cols, zeta=zeta), executor=executor,
-                               names=c.names_of(cols), **run)
+        return stability_chart(c.system if harmonics is None else c.excited(fourier), omega_m, eps,
+                               method=c.floquet_method(band, zeta=zeta), names=c.names_of(band), executor=executor,
+                               **run)
 
     def overlay(chart):
         # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
@@ -89,11 +89,12 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 
     # grid = (n_omega, n_eps) of the main job for this model
     return ChartSpec(method=method, tongue_table=tongue_table, mode_table=mode_table, overlay=overlay, grid=(240, 40),
-        chart=chart, nominal_eps=float(c.eps0), name=name, system=red.system, omega_window=(window_dimless[0] * u, window_dimless[1] * u),
+        chart=chart, nominal_eps=float(c.eps0), name=name, system=red.system,
+        omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit=UNIT,
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
                      f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of the "
-                     f"{cols.size} modes up to {band_dimless:g} sqrt(k_zeta/m_p) (exact modes of the {red.n_full}-DOF "
+                     f"{band.size} modes up to {band_dimless:g} sqrt(k_zeta/m_p) (exact modes of the {red.n_full}-DOF "
                      f"model; system: their {red.n_dof}-DOF Galerkin projection)"))
 
 

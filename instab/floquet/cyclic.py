@@ -202,7 +202,7 @@ class CyclicModalFloquet:
 
         Returns a :class:`~instab.floquet.result.FloquetResult` whose ``block`` gives, per multiplier, the phase
         index delta of the block it came from (-1 in the shifted frame, which has a single block);
-        ``liouville_defect`` is ``|prod(mu) - 1|`` (the modal system is trace-free for an undamped system), no
+        ``liouville_defect`` is ``|prod(mu) exp(2 T sum(decay)) - 1|`` (the modal system's trace is ``-2 sum(decay)``), no
         symplectic defect. With ``participation`` it holds, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
         dominant Floquet vector at t = 0 (A-norm shares summing to 1; Eq. 34), shape ``sweep + (r,)``; with
         ``shares`` those of every Floquet vector, ``sweep + (2r, r)``.
@@ -254,10 +254,9 @@ class CyclicModalFloquet:
             sh = sh.reshape(omega_m.shape + sh.shape[1:])
         shape = omega_m.shape
         mu = mu.reshape(shape + mu.shape[-1:])
-        # the modal system's trace is -2 sum(decay): det of the monodromy is exp(-2 T sum(decay)) (Liouville)
-        liouville = np.abs(np.prod(mu, axis=-1) * np.exp(2 * self.decay_sum * 2 * np.pi / omega_m) - 1.0)
         return FloquetResult(omega_m=omega_m.copy(), eps=eps.copy(), multipliers=mu,
-                             liouville_defect=liouville, symplectic_defect=None,
+                             liouville_defect=np.abs(np.prod(mu, axis=-1) * np.exp(4 * np.pi * self.decay_sum / omega_m)
+                                                     - 1.0), symplectic_defect=None,
                              method=self.name, cost={"expm": expm, "strategy": self.strategy},
                              block=tags.reshape(shape + mu.shape[-1:]),
                              participation=None if share is None else share.reshape(shape + (r,)), shares=sh)
@@ -384,7 +383,7 @@ class CyclicSymmetryMethod:
     d : (r,) int, optional
         Phase indices of ``modes``.
     decay : (r,) float, optional
-        Modal damping of ``modes``: decay rate ``zeta_k w_k`` (1/s) of each (:func:`cyclic_modal_floquet`).
+        Modal damping of the retained ``modes``: decay rate ``zeta_k w_k`` (1/s) of each (:func:`cyclic_modal_floquet`).
     """
 
     R: np.ndarray | None
@@ -401,8 +400,6 @@ class CyclicSymmetryMethod:
             raise ValueError("CyclicSymmetryMethod needs exactly one of R (all modes) and modes (retained ones)")
         if self.modes is not None and (self.d is None or np.shape(self.d) != (self.modes.n_modes,)):
             raise ValueError(f"d must give the phase index of each of the {self.modes.n_modes} retained modes")
-        if self.decay is not None and (self.modes is None or np.shape(self.decay) != (self.modes.n_modes,)):
-            raise ValueError("decay must give one decay rate per retained mode (and needs modes=)")
 
     @property
     def name(self) -> str:
@@ -427,7 +424,7 @@ class CyclicSymmetryMethod:
                                      f"{system.n_dof}")
                 omega, U, d = self.modes.omega, self.modes.shapes, np.asarray(self.d)
             eng = cyclic_modal_floquet(system, omega, U, d, self.n_planets, self.shift, self.magnus,
-                                       self.structure_tol, decay=self.decay)
+                                       self.structure_tol, decay=self.decay if self.modes is not None else None)
             X = None
             if self.full_state:
                 Z = np.concatenate([U, U.conj()], axis=1)

@@ -29,7 +29,7 @@ def test_main_job_chart_modes_are_full_model_modes(wp_case, wp_spec):
     # every label names paper modes of the band (zero-speed numbering), never one the full model lacks
     names = {c.named.names[i] for i in np.flatnonzero(~full.rigid & (full.omega <= 3.0 * u))}
     for lab in set(chart.label[chart.unstable]):
-        assert {f"w{m}" for m in re.findall(r"ω(\d+)", lab)} <= names, lab
+        assert set(re.findall(r"w\d+", lab)) <= names and re.findall(r"w\d+", lab), lab
 
 
 def test_second_order_projection_of_the_case_lists_its_extra_modes(wp_case):

@@ -115,15 +115,15 @@ class ParametricCase:
 
     def floquet_method(self, cols, magnus: Magnus | None = None, zeta=0.0) -> CyclicSymmetryMethod:
         """The cyclic-symmetry monodromy method on the modes ``cols`` (indices into ``named.modes``): their
-        Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any excitation of
-        :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``); ``zeta`` is the
-        modal damping ratio (one value or one per mode of ``cols``, :func:`instab.damping.validate_zeta`)."""
+        first-order modal Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any
+        excitation of :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``),
+        ``zeta`` the modal damping ratio (one value or one per mode of ``cols``, ``0 <= zeta < 1``)."""
         cols = np.asarray(cols)
-        md = self.named.modes.subset(cols)
         kw = {} if magnus is None else {"magnus": magnus}
-        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring, modes=md,
-                                    d=self.named.d[cols], structure_tol=1e-8,
-                                    decay=validate_zeta(zeta, cols.size) * md.omega, **kw)
+        decay = validate_zeta(zeta, len(cols)) * self.named.modes.omega[cols]
+        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring,
+                                    modes=self.named.modes.subset(cols), d=self.named.d[cols], structure_tol=1e-8,
+                                    decay=decay if np.any(decay) else None, **kw)
 
     def names_of(self, cols) -> list[str]:
         """Paper names of the modes ``cols``."""
