@@ -161,7 +161,7 @@ API_MODULES = [
     "instab.rotor.sensitivity",
     "instab.rotor.seed004",
     "instab.rotor.campbell",
-    "instab.rotor.campbell_plot",
+    "instab.plot.campbell",
     "instab.damping",
     "instab.io.csvfile",
     "instab.cli.models",

@@ -51,7 +51,7 @@ def main(argv=None) -> int:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from instab.rotor.campbell_plot import plot_campbell
+    from instab.plot.campbell import plot_campbell
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True, type=Path)

@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     import matplotlib.pyplot as plt
 
     from instab.rotor.campbell import campbell, write_campbell_csv, write_critical_csv
-    from instab.rotor.campbell_plot import plot_campbell
+    from instab.plot.campbell import plot_campbell
     from instab.rotor.geared import build_geared_rotor
     from instab.rotor.modelfile import load_spec
 

@@ -37,10 +37,7 @@ MATPLOTLIB_MODULES = ("instab.plot",)
 
 #: Known upward imports of main at the time of writing, each removed by a branch in flight. The coordinator
 #: deletes an entry once its branch is merged; an entry that no longer matches anything is harmless.
-KNOWN_OFFENDERS = {
-    # the Campbell-diagram figure belongs in instab.plot (branch rotor's module, moved after its merge)
-    ("instab.rotor.campbell_plot", "instab.plot"),
-}
+KNOWN_OFFENDERS: set = set()
 
 
 def _within(name: str, prefixes) -> bool:

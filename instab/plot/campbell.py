@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..plot._axes import get_axes
-from .campbell import GYRO_CASES, CampbellResult
+from ..rotor.campbell import GYRO_CASES, CampbellResult
+from ._axes import get_axes
 
 __all__ = ["plot_campbell"]
 
