@@ -20,7 +20,7 @@ import numpy as np
 
 from ..errors import ModelError
 from ..system import PeriodicSystem
-from .components import Bearing, Disk, Shaft, Spring6, body_labels
+from .components import body_labels
 from .gearbox import GearboxBlock
 from .timoshenko import element_matrices
 

@@ -10,7 +10,7 @@ import scipy.linalg as sla
 
 from instab.errors import ModelError
 from instab.gears.cyclic import symmetry_defect
-from instab.gears.helical import Bearing, Body, eritenel_parker_2009, helical_model
+from instab.gears.helical import Bearing, eritenel_parker_2009, helical_model
 from instab.gears.helical.bearings import central_bearing_springs, planet_bearing_springs
 from instab.gears.helical.classify import FAMILIES, classify_modes
 from instab.gears.helical.frames import central_frame, planet_frame
