@@ -19,8 +19,11 @@ def _public_modules():
 
 #: The entry points whose docstrings must carry an example (issue 8 item 7; the other entry points are tested
 #: the same way once their examples exist).
-REQUIRED = ("instab.modal.modes", "instab.gears.lumped.stage.stage_model", "instab.gears.lumped.multistage.train_model",
-            "instab.gears.elastic.model.ElasticPlanetary", "instab.gears.contract.GearModel")
+REQUIRED = ("instab.modal.modes", "instab.perturbation.tongues", "instab.floquet.monodromy.monodromy",
+            "instab.floquet.cyclic.cyclic_modal_floquet", "instab.chart.stability_chart",
+            "instab.refine.refine_boundaries", "instab.gears.lumped.stage.stage_model",
+            "instab.gears.lumped.multistage.train_model", "instab.gears.elastic.model.ElasticPlanetary",
+            "instab.gears.contract.GearModel")
 
 
 @pytest.mark.parametrize("name", _public_modules())
