@@ -124,7 +124,7 @@ _BUILTINS = {
 
 def helical_chart_spec(data: dict, path) -> ChartSpec:
     """Loader of ``[model] type = "helical"`` files (:func:`instab.gears.helical.modelfile.chart_fields`)."""
-    from .gears.helical.modelfile import chart_fields
+    from ..gears.helical.modelfile import chart_fields
 
     return ChartSpec(**chart_fields(data, path))
 
