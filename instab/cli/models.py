@@ -41,7 +41,7 @@ def file_commands(data: dict) -> tuple[str, ...]:
 
     kind = file_kind(data)
     if kind == "geared-rotor":
-        return ("campbell",)
+        return ("modes", "campbell")
     loadable = kind in catalog.LOADERS
     fluctuates = kind == "elastic_parametric" or int(data.get("model", {}).get("harmonics", 0)) > 0
     cmds = []
