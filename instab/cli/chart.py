@@ -118,8 +118,8 @@ def run(args: argparse.Namespace) -> int:
         print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta))
     found = chart.labels_present()
     more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
-    print(f"unstable regions found ({len(found)} tongues; mode numbers ascending in the chart's system): "
-          + (", ".join(found[:_MAX_LABELS]) + more if found else "none"))
+    print(f"unstable regions found ({len(found)} tongues, each named by the modes that carry its growing Floquet "
+          "solution): " + (", ".join(found[:_MAX_LABELS]) + more if found else "none"))
     for path in written:
         print(f"wrote {path}")
     return 0
