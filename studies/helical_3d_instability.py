@@ -40,7 +40,7 @@ from instab import check_reduction, monodromy, reduce_to_modes, stability_chart 
 from instab.gears.lumped.components import Teeth  # noqa: E402
 from instab.gears.helical import eritenel_parker_2009, helical_model  # noqa: E402
 from instab.gears.helical.classify import classify_modes  # noqa: E402
-from instab.gears.helical.tongues import CSV_COLUMNS, named_tongues  # noqa: E402
+from instab.gears.helical.tongues import named_tongues, write_tongues_csv  # noqa: E402
 from instab.gears.waveforms import RectangularWave  # noqa: E402
 from instab.plot import plot_chart  # noqa: E402
 
@@ -116,11 +116,8 @@ def analyse(case: str, teeth: Teeth, quick: bool, out: Path) -> dict:
 
 
 def _write(results, out: Path):
-    with (out / "tongues.csv").open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(CSV_COLUMNS)
-        for res in results:
-            w.writerows(t.row(res["case"]) for t in res["named"])
+    write_tongues_csv(out / "tongues.csv", {res["case"]: res["named"] for res in results},
+                      {"model": "Eritenel & Parker 2009 example, N = 4 (teeth assumed)"})
     with (out / "checks.csv").open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow(["case", "kind", "tongue", "name", "eps", "rho_minus_1", "closed_form_rho_minus_1"])

@@ -16,7 +16,7 @@ from instab.chart import read_chart_csv
 from instab.gears.cyclic import frequency_clusters
 from instab.gears.helical.classify import classify_modes, family_of
 from instab.gears.helical.meshes import helical_mesh_wave
-from instab.gears.helical.tongues import CSV_COLUMNS
+from instab.gears.helical.tongues import csv_columns
 from instab.gears.lumped.components import Teeth
 from instab.gears.phasing import rule_verdict
 from instab.gears.waveforms import RectangularWave, TrapezoidalWave
@@ -26,8 +26,10 @@ Z_RING = {"in-phase": 72, "sequential": 70}
 
 
 def _read(path):
+    """Rows of a self-describing CSV as dicts keyed by column name without its unit."""
     with path.open(encoding="utf-8") as fh:
-        return list(csv.DictReader(fh))
+        rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))
+    return [{k.split(" [")[0]: v for k, v in r.items()} for r in rows]
 
 
 @pytest.fixture(scope="module")
@@ -35,13 +37,15 @@ def study(tmp_path_factory, run_study):
     out = tmp_path_factory.mktemp("helical_instability")
     run_study("helical_3d_instability.py", out, "--quick")
     assert (out / "charts.png").stat().st_size > 0
-    return {"tongues": _read(out / "tongues.csv"), "checks": _read(out / "checks.csv"),
+    return {"out": out, "tongues": _read(out / "tongues.csv"), "checks": _read(out / "checks.csv"),
             "charts": {c: read_chart_csv(out / f"chart_{c}.csv") for c in Z_RING}}
 
 
 def test_tongue_table_schema_families_and_phase_indices(study):
     rows = study["tongues"]
-    assert tuple(rows[0]) == CSV_COLUMNS
+    with (study["out"] / "tongues.csv").open(encoding="utf-8") as fh:
+        titles = next(csv.reader(line for line in fh if not line.startswith("#")))
+    assert titles == csv_columns()
     assert {r["case"] for r in rows} == set(Z_RING)
     for r in rows:
         for s in "lk":

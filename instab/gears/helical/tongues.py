@@ -10,20 +10,26 @@ rotation, translation, tilt and axial motion, but the rule depends only on the p
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ...io.csvfile import EPS_CONVENTION, write_csv
+from ...perturbation import TongueTable, tongue_csv_columns
 from ...perturbation import tongues as compute_tongues
 from ..phasing import rule_verdict
 from .classify import HelicalClassification, motion_shares
 
-__all__ = ["CSV_COLUMNS", "NamedTongue", "named_tongues"]
+__all__ = ["EXTRA_COLUMNS", "NamedTongue", "csv_columns", "named_tongues", "write_tongues_csv"]
 
-#: The common tongue-table columns (as the elastic-ring studies write them) and the 3-D additions.
-CSV_COLUMNS = ("case", "harmonic", "mode_l", "mode_k", "category_l", "category_k", "d_l", "d_k", "center",
-               "half_width_per_eps", "rule_exists", "relative_coupling", "motion_l", "motion_k",
-               "axial_tilting_share_l", "axial_tilting_share_k", "omega_l", "omega_k")
+#: What the 3-D tongue table adds to the common tongue columns (:func:`instab.perturbation.tongue_csv_columns`):
+#: the dominant kind of motion of each mode and its axial-plus-tilting share of the mass-weighted motion.
+EXTRA_COLUMNS = ("motion_l", "motion_k", "axial_tilting_share_l [1]", "axial_tilting_share_k [1]")
+
+
+def csv_columns() -> list[str]:
+    """Columns of the 3-D ``tongues.csv``: the common schema (frequencies in rad/s), then :data:`EXTRA_COLUMNS`."""
+    return tongue_csv_columns("rad/s") + list(EXTRA_COLUMNS)
 
 
 @dataclass(frozen=True)
@@ -51,12 +57,26 @@ class NamedTongue:
         """Both modes move mostly axially or in tilt (> 50 % of their mass-weighted motion)."""
         return min(self.axial_tilting_l, self.axial_tilting_k) > 0.5
 
-    def row(self, case: str) -> tuple:
+    @property
+    def record(self):
+        """The tongue as a common :class:`instab.perturbation.Tongue` record: family as category, phase indices and
+        the rule verdict filled in, modes named ``w<index>``."""
         t = self.tongue
-        return (case, t.harmonic, f"w{t.l}", f"w{t.k}", self.family_l, self.family_k, self.d_l, self.d_k,
-                repr(t.center), repr(t.half_width_per_eps), int(self.rule_exists), repr(t.relative_coupling),
-                self.motion_l, self.motion_k, f"{self.axial_tilting_l:.4f}", f"{self.axial_tilting_k:.4f}",
-                repr(t.omega_l), repr(t.omega_k))
+        return replace(t, mode_l=f"w{t.l}", mode_k=f"w{t.k}", category_l=self.family_l, category_k=self.family_k,
+                       d_l=self.d_l, d_k=self.d_k, rule_exists=self.rule_exists)
+
+
+def write_tongues_csv(path, cases: dict, meta: dict | None = None) -> None:
+    """Write the named tongues of several cases (``case name -> NamedTongue sequence``) as one self-describing
+    CSV (:func:`instab.io.csvfile.write_csv`) with the columns of :func:`csv_columns`."""
+    rows = []
+    for case, named in cases.items():
+        common = TongueTable(tuple(t.record for t in named)).rows(case)
+        rows += [r + (t.motion_l, t.motion_k, f"{t.axial_tilting_l:.4f}", f"{t.axial_tilting_k:.4f}")
+                 for t, r in zip(named, common)]
+    cols = {title: [r[i] for r in rows] for i, title in enumerate(csv_columns())}
+    write_csv(path, cols, {"frequency_scale_rad_s": 1.0, "frequency_unit": "rad/s", "eps_convention": EPS_CONVENTION,
+                           **(meta or {})}, "tongues")
 
 
 def _motion_names(system, U):
