@@ -9,11 +9,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from instab.errors import ModelError
-from instab.gears.helical import eritenel_parker_2009, helical_model
 from instab import tongues
 from instab.chart import read_chart_csv
+from instab.errors import ModelError
 from instab.gears.cyclic import frequency_clusters
+from instab.gears.helical import eritenel_parker_2009, helical_model
 from instab.gears.helical.classify import classify_modes, family_of
 from instab.gears.helical.meshes import helical_mesh_wave
 from instab.gears.helical.tongues import csv_columns

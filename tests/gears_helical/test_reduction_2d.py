@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from instab.gears.lumped.components import Member, Mesh, Planets, Stage, Support
 from instab.gears.helical import eritenel_parker_2009, helical_model
+from instab.gears.lumped.components import Member, Mesh, Planets, Stage, Support
 from instab.gears.lumped.stage import stage_model
 from instab.modal import mac_matrix
 

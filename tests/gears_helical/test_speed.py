@@ -1,6 +1,7 @@
 """Speed terms of the 3-D model: kinematics, tilt gyroscopic limits, d <-> N - d under reversal of rotation."""
 
 import csv
+
 import numpy as np
 import pytest
 

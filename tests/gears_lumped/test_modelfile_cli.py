@@ -7,14 +7,14 @@ import numpy as np
 import pytest
 import scipy.io as sio
 
+from instab.catalog.lumped import chart_spec
 from instab.cli.main import main
 from instab.errors import ModelError
 from instab.gears.lumped.components import Teeth
 from instab.gears.lumped.examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
-from instab.gears.lumped.stage import stage_model
-from instab.catalog.lumped import chart_spec
 from instab.gears.lumped.modelfile import dumps, load_model, load_system, model_from_dict
 from instab.gears.lumped.multistage import train_model
+from instab.gears.lumped.stage import stage_model
 
 DATA = Path(__file__).resolve().parents[2] / "instab" / "data" / "lumped"
 

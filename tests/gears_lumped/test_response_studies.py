@@ -11,8 +11,8 @@ import pytest
 from instab.errors import ModelError
 from instab.gears.lumped.components import Teeth
 from instab.gears.lumped.examples import lin_parker_stage
-from instab.gears.lumped.stage import stage_model
 from instab.gears.lumped.response import forced_response, time_varying_stiffness
+from instab.gears.lumped.stage import stage_model
 from instab.gears.waveforms import FourierWave, RectangularWave, TrapezoidalWave
 
 STUDIES = Path(__file__).resolve().parents[2] / "studies"

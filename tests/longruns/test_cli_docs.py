@@ -27,7 +27,7 @@ def _shown_lines():
     out = []
     for doc in DOCS:
         text = doc.read_text(encoding="utf-8")
-        for block in re.findall(r"```[a-z]*\n(.*?)```", text, flags=re.S):
+        for block in re.findall(r"```[a-z]*\n(.*?)```", text, flags=re.DOTALL):
             for line in block.splitlines():
                 line = line.split("  #")[0].strip().removeprefix("$ ")
                 if line.startswith("instab ") or line == "instab":

@@ -81,12 +81,12 @@ def test_resumed_chart_is_bit_identical_to_uninterrupted(tmp_path):
     assert proc.returncode == 130
     done, total = SweepStore(part / "sweep.zarr").progress()
     resumed = subprocess.run([sys.executable, "-m", "instab.cli.main", "chart", *LONG, "--out", str(part),
-                              "--resume"], capture_output=True, text=True, env=ENV, timeout=300)
+                              "--resume"], capture_output=True, text=True, env=ENV, timeout=300, check=False)
     assert resumed.returncode == 0, resumed.stderr
     pilot = int(re.search(r"pilot chunk: (\d+) points", resumed.stderr).group(1))
     assert f"for {total - done - pilot} more points" in resumed.stderr  # only the rest was computed
     full = subprocess.run([sys.executable, "-m", "instab.cli.main", "chart", *LONG, "--out", str(ref)],
-                          capture_output=True, text=True, env=ENV, timeout=300)
+                          capture_output=True, text=True, env=ENV, timeout=300, check=False)
     assert full.returncode == 0, full.stderr
     for name in ("chart.csv", "tongues.csv"):
         assert (part / name).read_bytes() == (ref / name).read_bytes(), name
@@ -140,7 +140,7 @@ def test_unusable_out_is_refused_before_computing(tmp_path, make, rule):
         pytest.skip("running as a user who can write anywhere (root)")
     t0 = time.monotonic()
     res = subprocess.run([sys.executable, "-m", "instab.cli.main", "chart", "--out", str(out)],
-                         capture_output=True, text=True, env=ENV, timeout=120)
+                         capture_output=True, text=True, env=ENV, timeout=120, check=False)
     assert res.returncode == 2 and rule in res.stderr and "Traceback" not in res.stderr
     assert "--out" in res.stderr
     assert time.monotonic() - t0 < 30  # the default model (a minutes-long chart) was not even built

@@ -21,8 +21,8 @@ import instab
 from instab.errors import ModelError
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 DATA = Path(instab.__file__).resolve().parent / "data"
 #: Shipped model files (reference tables such as ``rotor/seed004_table2.toml`` have no [model] and no reader).

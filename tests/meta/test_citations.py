@@ -12,7 +12,7 @@ CITE = re.compile(r"derivations(?:\.md)?\)? §(\d+(?:\.\d+)?)")
 
 
 def _sections():
-    return set(re.findall(r"^#+ §(\d+(?:\.\d+)?) ", DERIVATIONS.read_text(encoding="utf-8"), re.M))
+    return set(re.findall(r"^#+ §(\d+(?:\.\d+)?) ", DERIVATIONS.read_text(encoding="utf-8"), re.MULTILINE))
 
 
 def test_no_citation_of_unshipped_notes():

@@ -11,8 +11,8 @@ from standin import classified_modes, lumped_standin
 
 from instab import monodromy
 from instab.floquet import CyclicSymmetryMethod
-from instab.gears.parametric.closed_form import closed_form_tongues
 from instab.floquet.cyclic import cyclic_modal_floquet
+from instab.gears.parametric.closed_form import closed_form_tongues
 from instab.gears.parametric.harmonics import wang_parker_2021_table7, with_mesh_harmonics
 
 

@@ -17,8 +17,8 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
-from instab.rotor.components import Shaft
 from instab.rotor.assembly import assemble
+from instab.rotor.components import Shaft
 
 
 def _transfer(sec, length, w):

@@ -2,18 +2,22 @@
 
 import numpy as np
 import pytest
+from rotor_oracles import (
+    dof_frequencies,
+    exact_beam_frequencies,
+    pinned_timoshenko_closed_form,
+    plane_frequencies,
+    shaft_model,
+)
 
 from instab.errors import ModelError
 from instab.modal import modes
-from instab.system import PeriodicSystem
 from instab.rotor.assembly import assemble
 from instab.rotor.components import Bearing, Disk, Shaft
 from instab.rotor.timoshenko import Section, element_matrices
+from instab.system import PeriodicSystem
 
-from rotor_oracles import (dof_frequencies, exact_beam_frequencies,
-                           pinned_timoshenko_closed_form, plane_frequencies, shaft_model)
-
-STEEL = dict(density=7800.0, youngs_modulus=211e9, shear_modulus=81.2e9)
+STEEL = {"density": 7800.0, "youngs_modulus": 211e9, "shear_modulus": 81.2e9}
 THICK = Section(outer_diameter=0.2, inner_diameter=0.1, **STEEL)   # L/D = 5: shear and rotary inertia matter
 LENGTH = 1.0
 

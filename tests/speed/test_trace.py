@@ -11,7 +11,14 @@ import pytest
 from scipy.optimize import brentq
 from scipy.special import mathieu_a, mathieu_b
 
-from instab import PiecewiseSystem, mathieu_system, modes, monodromy, random_gyroscopic_system, stability_chart
+from instab import (
+    PiecewiseSystem,
+    mathieu_system,
+    modes,
+    monodromy,
+    random_gyroscopic_system,
+    stability_chart,
+)
 from instab.trace import _seeds, trace_chart
 
 RTOL = 1e-6
@@ -26,7 +33,7 @@ def mathieu_boundaries(eps: float, w0: float = 1.0, orders=(1, 2, 3)) -> np.ndar
     out = []
     for r in orders:
         for curve in (mathieu_a, mathieu_b):
-            a = brentq(lambda a, c=curve: a - c(r, a * eps), (r - 0.45) ** 2, (r + 0.45) ** 2, xtol=1e-15)
+            a = brentq(lambda a, c=curve, r=r: a - c(r, a * eps), (r - 0.45) ** 2, (r + 0.45) ** 2, xtol=1e-15)
             out.append(2 * w0 / np.sqrt(a))
     return np.sort(out)
 
