@@ -146,7 +146,6 @@ API_MODULES = [
     "instab.gears.elastic.components",
     "instab.gears.elastic.convergence",
     "instab.gears.elastic.paper",
-    "instab.gears.parametric.identify",
     "instab.gears.parametric",
     "instab.gears.parametric.cases",
     "instab.gears.parametric.harmonics",

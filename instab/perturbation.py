@@ -203,16 +203,18 @@ class TongueTable:
                    int(t.exists), _flag(t.rule_exists))
 
     def to_csv(self, path, case: str = "", frequency_unit: float = 1.0, unit: str = "rad/s",
-               append: bool = False, meta: dict | None = None) -> None:
+               append: bool = False, meta: dict | None = None, extra: dict | None = None) -> None:
         """Write the table as a self-describing CSV (:func:`instab.io.csvfile.write_csv`: UTF-8, a ``#`` header
         block with the frequency scale, the eps convention and ``meta``, then :func:`tongue_csv_columns`); with
-        ``append`` and an existing file, the rows are added under its header (e.g. a second case)."""
+        ``append`` and an existing file, the rows are added under its header (e.g. a second case). ``extra``
+        (column title -> one value per tongue) adds a model's own columns after the common ones."""
+        extra = extra or {}
+        rows = [r + tuple(col[i] for col in extra.values()) for i, r in enumerate(self.rows(case, frequency_unit))]
         if append and os.path.exists(path):
             with open(path, "a", newline="", encoding="utf-8") as f:
-                csv.writer(f).writerows(self.rows(case, frequency_unit))
+                csv.writer(f).writerows(rows)
             return
-        rows = list(self.rows(case, frequency_unit))
-        titles = tongue_csv_columns(unit)
+        titles = tongue_csv_columns(unit) + list(extra)
         cols = {title: [r[i] for r in rows] for i, title in enumerate(titles)}
         head = {"frequency_scale_rad_s": float(frequency_unit), "frequency_unit": unit,
                 "eps_convention": EPS_CONVENTION, **(meta or {})}

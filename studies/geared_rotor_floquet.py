@@ -7,8 +7,9 @@ Model: instab/data/rotor/seed004_helical.toml with its assumed tooth numbers (Z_
 rectangular mesh-stiffness wave of contact ratio 1.6, two harmonics. The chart is computed on the modal reduction
 to the lowest 16 elastic modes (:mod:`instab.reduction`) over mesh frequency 100-700 Hz (input speed
 = 60 f_m / 46 rpm) and eps 0-0.3. Writes ``DIR/floquet_chart.png``, ``DIR/chart.csv`` and ``DIR/tongues.csv``
-(harmonic,l,k,type_l,type_k,d_l,d_k,mesh_hz,input_rpm,half_width_hz_per_eps,suppressed,rule_exists; modes
-1-based). ``--quick``: a 40 x 5 grid instead of 150 x 10.
+(the common tongue schema of :meth:`instab.perturbation.TongueTable.to_csv`, frequencies in Hz, the mode type as
+category, modes ``w<i>`` 1-based as in ``instab modes``, then ``input_speed [rpm]``). ``--quick``: a 40 x 5 grid
+instead of 150 x 10.
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")  # many small eigenproblems: threads only compete (see instab.cli.main)
 
 import argparse
-import csv
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +27,7 @@ import numpy as np
 from instab.chart import stability_chart
 from instab.reduction import reduce_to_modes
 from instab.rotor.geared import build_geared_rotor
-from instab.rotor.parametric import mesh_tongues
+from instab.rotor.parametric import input_rpm, mesh_tongues
 from instab.rotor.seed004 import variant_spec
 
 N_MODES = 16
@@ -49,27 +49,25 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     rotor = build_geared_rotor(variant_spec("helical", 4), n_harmonics=2)
     table = mesh_tongues(rotor, N_MODES)
-    with (args.out / "tongues.csv").open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["harmonic", "l", "k", "type_l", "type_k", "d_l", "d_k", "mesh_hz", "input_rpm",
-                    "half_width_hz_per_eps", "suppressed", "rule_exists"])
-        for t in table:
-            w.writerow([t.harmonic, t.l + 1, t.k + 1, t.type_l, t.type_k, t.d_l, t.d_k, f"{t.mesh_hz:.4f}",
-                        f"{t.input_rpm:.3f}", f"{t.half_width_hz_per_eps:.6g}", t.suppressed, t.rule_exists])
+    hz = 2 * np.pi  # rad/s per Hz
+    rpm = input_rpm(rotor, [t.center for t in table])
+    table.to_csv(args.out / "tongues.csv", frequency_unit=hz, unit="Hz", meta={"model": rotor.spec.name},
+                 extra={"input_speed [rpm]": [f"{x:.3f}" for x in rpm]})
     disagree = sum(t.suppressed == t.rule_exists for t in table)
     print(f"{rotor.spec.name}: {len(table)} sum-type tongues among the lowest {N_MODES} modes; closed form and "
           f"phase-index rule disagree on {disagree}")
     print("tongues that exist, in the chart window (mesh frequency, input speed, width per unit eps):")
-    for t in table:
-        if not t.suppressed and F_MESH_HZ[0] <= t.mesh_hz <= F_MESH_HZ[1]:
-            print(f"  L={t.harmonic} modes {t.l + 1:>2}+{t.k + 1:<2} {t.type_l}/{t.type_k} d=({t.d_l},{t.d_k}) "
-                  f"{t.mesh_hz:8.2f} Hz  {t.input_rpm:7.1f} rpm  +-{t.half_width_hz_per_eps:8.3f} Hz/eps")
+    for t, n in zip(table, rpm):
+        if not t.suppressed and F_MESH_HZ[0] <= t.center / hz <= F_MESH_HZ[1]:
+            print(f"  {t.label:<14} {t.category_l}/{t.category_k} d=({t.d_l},{t.d_k}) "
+                  f"{t.center / hz:8.2f} Hz  {n:7.1f} rpm  +-{t.half_width_per_eps / hz:8.3f} Hz/eps")
 
     red = reduce_to_modes(rotor.model.system(), n_modes=N_MODES)
     nw, ne = (40, 5) if args.quick else (150, 10)
     wm = 2 * np.pi * np.linspace(*F_MESH_HZ, nw)
     eps = np.linspace(0.0, 0.3, ne + 1)[1:]
-    chart = stability_chart(red.system, wm, eps, progress=False)
+    # the reduced system keeps the lowest modes exactly: the chart names them as tongues.csv does
+    chart = stability_chart(red.system, wm, eps, progress=False, names=[f"w{i + 1}" for i in range(red.n_dof)])
     chart.to_csv(args.out / "chart.csv")
     fig, ax = plt.subplots(figsize=(9, 5), layout="constrained")
     plot_chart(chart, ax=ax, omega_scale=1 / (2 * np.pi), omega_unit="Hz")

@@ -4,7 +4,8 @@ model files): the chart spec ``instab chart`` runs.
 The spec's system is the mean system projected on its modes up to a band (:func:`instab.reduction.reduce_to_modes`)
 with the Table 7 excitation; its method is the cyclic-symmetry monodromy (:class:`instab.floquet.CyclicSymmetryMethod`,
 exact for the reduced system); the window holds the L = 1 and L = 2 tongues of the paper's modes, in dimensionless
-display units. Its tongue table, mode table and overlay name the modes as the paper does (:mod:`instab.gears.parametric.identify`).
+display units. Its chart labels, tongue tables (printed and ``tongues.csv``), mode table and overlay name the modes
+as the paper does (:func:`instab.gears.elastic.loci.named_modes`, with category and phase index d).
 """
 
 from __future__ import annotations
@@ -55,12 +56,11 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         head = (f"{'mode':>5} {'omega [dimless]':>16} {'category':<14} {'d':>2}   (paper numbering: curves "
                 "followed from zero speed)")
         rows = [head]
-        for i in np.argsort(nm.zero_speed_index):
+        for i in np.argsort(nm.mode_index):
             if nm.modes.omega[i] <= band_dimless * u:
                 rows.append(f"{nm.names[i]:>5} {nm.modes.omega[i] / u:>16.6f} {nm.category[i]:<14} {nm.d[i]:>2}")
         return "\n".join(rows)
 
-    paper_omega = c.named.modes.omega[c.named.select(PAPER_MODES)]
     band = c.band(band_dimless * u)
 
     def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
@@ -71,21 +71,14 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
                            band_dimless * u, max(eps), (max(omega_m) - min(omega_m)) / (2 * max(len(omega_m) - 1, 1)))
         if not reach.converged:
             warnings.warn(reach.summary(u, UNIT), AccuracyWarning, stacklevel=2)
-        return stability_chart(c.system if harmonics is None else c.excited(fourier), omega_m, eps,
-                               method=c.floquet_method(band, zeta=zeta), names=c.names_of(band), executor=executor,
-                               **run)
+        chart = stability_chart(c.system if harmonics is None else c.excited(fourier), omega_m, eps,
+                                method=c.floquet_method(band, zeta=zeta), names=c.names_of(band), executor=executor,
+                                **run)
+        return replace(chart, tongues=c.named_table(chart.tongues, band))
 
     def overlay(chart):
-        # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
-        # paper's five modes under the paper's names (matched by frequency)
-        w = chart.tongues.modes.omega
-        name = {}
-        for nm, wp in zip(PAPER_MODES, paper_omega):
-            i = int(np.argmin(np.abs(w - wp)))
-            if abs(w[i] - wp) <= 1e-6 * wp:
-                name[i] = nm
-        return [replace(t, mode_l=name[t.l], mode_k=name[t.k])
-                for t in chart.tongues if t.exists and t.l in name and t.k in name]
+        # the chart's own tongues (paper names) of the paper's five modes
+        return [t for t in chart.tongues if t.exists and t.name_l in PAPER_MODES and t.name_k in PAPER_MODES]
 
     # grid = (n_omega, n_eps) of the main job for this model
     return ChartSpec(method=method, tongue_table=tongue_table, mode_table=mode_table, overlay=overlay, grid=(240, 40),

@@ -36,18 +36,35 @@ from .cyclic import (
     symmetry_defect,
 )
 
-__all__ = ["Classification", "ModeInfo", "classify", "label_symmetry"]
+__all__ = ["Classification", "ModeInfo", "ModeRecord", "ModeRows", "classify", "label_symmetry", "mass_shares"]
 
 _CENTRAL = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?(?:sun|carrier|ring)\.(?P<c>x|y|u)$")
 _PLANET = re.compile(r"^(?:(?P<stage>[\w-]+)\.)?planet\d+\.")
 
 
+def mass_shares(system, U: np.ndarray) -> np.ndarray:
+    """Share of each coordinate in the mass-weighted motion ``|Re(conj(u) (M u))|`` of every column of U (each
+    column sums to 1)."""
+    W = np.abs(np.real(U.conj() * (system.M @ U)))
+    return W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+
+
 @dataclass(frozen=True)
-class ModeInfo:
-    """Classification of one mode (``index`` into the Modes object)."""
+class ModeRecord:
+    """What every classified mode has: its ``index`` into the Modes object and its frequency (rad/s)."""
 
     index: int
     omega: float
+
+    @property
+    def freq_hz(self) -> float:
+        return self.omega / (2 * np.pi)
+
+
+@dataclass(frozen=True)
+class ModeInfo(ModeRecord):
+    """Classification of one mode (``index`` into the Modes object)."""
+
     category: str  # "rigid", "rotational", "translational", "planet", "overall" or "mixed"
     phase_index: int | None
     stage: str | None  # for planet modes of a train: the stage whose planets move
@@ -56,14 +73,10 @@ class ModeInfo:
     rotation_share: float
     defect: float
 
-    @property
-    def freq_hz(self) -> float:
-        return self.omega / (2 * np.pi)
-
 
 @dataclass(frozen=True, eq=False)
-class Classification:
-    """Per-mode classification (mode axis in the order of ``modes``) and a readable table."""
+class ModeRows:
+    """Classified modes: one record per mode (order of ``modes``), iterable, with ``len``."""
 
     rows: tuple
     modes: Modes
@@ -74,6 +87,18 @@ class Classification:
     def __len__(self):
         return len(self.rows)
 
+    @staticmethod
+    def _distinct(values, rtol: float):
+        """First value and size of each cluster of (numerically) equal ``values``."""
+        values = np.asarray(values, dtype=float)
+        groups = frequency_clusters(values, rtol)
+        return np.array([values[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
+
+
+@dataclass(frozen=True, eq=False)
+class Classification(ModeRows):
+    """Per-mode classification (mode axis in the order of ``modes``) and a readable table."""
+
     def categories(self) -> tuple:
         return tuple(r.category for r in self.rows)
 
@@ -83,9 +108,8 @@ class Classification:
 
     def distinct(self, category: str, stage: str | None = None, rtol: float = CLUSTER_RTOL):
         """(frequencies rad/s, multiplicities) of the distinct frequencies of one category."""
-        om = np.array([r.omega for r in self.rows if r.category == category and (stage is None or r.stage == stage)])
-        groups = frequency_clusters(om, rtol)
-        return np.array([om[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
+        return self._distinct([r.omega for r in self.rows if r.category == category
+                               and (stage is None or r.stage == stage)], rtol)
 
     def table(self) -> str:
         head = f"{'#':>4} {'f [Hz]':>12} {'omega [rad/s]':>14} {'category':<14} {'d':>3} {'stage':<8} {'mult':>4} " \
@@ -100,8 +124,7 @@ class Classification:
 
 def _shares(system, U: np.ndarray):
     """Weight shares: central translations, central rotations, planets per stage (dict stage -> share)."""
-    W = np.abs(np.real(U.conj() * (system.M @ U)))
-    W = W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+    W = mass_shares(system, U)
     tr = np.zeros(len(system.labels), bool)
     rot = np.zeros_like(tr)
     planet: dict = {}

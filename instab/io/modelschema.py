@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from ..errors import ModelError
 
-__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "check_table", "stem"]
+__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "built", "check_table", "stem"]
 
 #: Unit suffix of a key -> the unit it states (the model-file dialect).
 SI_SUFFIXES = {
@@ -158,6 +158,15 @@ def _problem(spec: Key, v) -> str | None:
         if spec.items in ("number", "integer") and not _in_range(spec, x):
             return f"entry {x!r} is out of range"
     return None
+
+
+def built(source: str, where: str, build, *args, **kw):
+    """``build(*args, **kw)`` (a component constructor); its ModelError (which names the key and the rule) gets
+    the file and table in front."""
+    try:
+        return build(*args, **kw)
+    except ModelError as exc:
+        raise ModelError(f"model file {source} [{where}]: {exc}") from None
 
 
 def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:

@@ -29,7 +29,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from ..errors import ModelError
-from ..io.modelschema import Key, check_table
+from ..io.modelschema import Key, built, check_table
 from .assembly import CONNECTION_OWNERS
 from .geared import ARRANGEMENTS, GearedRotorSpec, GearMember, ShaftSpec
 
@@ -39,8 +39,8 @@ DATA_DIR = Path(__file__).resolve().parent.parent / "data" / "rotor"
 #: Built-in model files (name -> file in instab/data/rotor).
 BUILTIN = {"seed004_helical": "seed004_helical.toml", "seed004_spur": "seed004_spur.toml"}
 
-_POS = dict(low=0.0, low_open=True)
-_NONNEG = dict(low=0.0)
+_POS = {"low": 0.0, "low_open": True}
+_NONNEG = {"low": 0.0}
 
 
 def _k(kind, unit="", required=False, **rule):
@@ -89,14 +89,6 @@ def _check(source: str, where: str, kind: str, table, subtables=()) -> dict:
     schema.pop("table", None)
     schema.update({name: Key("table", required=True) for name in subtables})
     return check_table(source, where, table, schema)
-
-
-def _built(source: str, where: str, build, *args, **kw):
-    """Build a component; its range errors get the file and table prepended (the key is in its message)."""
-    try:
-        return build(*args, **kw)
-    except ModelError as exc:
-        raise ModelError(f"model file {source} [{where}]: {exc}") from None
 
 
 def _member(source: str, where: str, t: dict) -> GearMember:
@@ -168,7 +160,7 @@ def spec_from_dict(data: dict, where: str = "model") -> GearedRotorSpec:
     if angles is not None and len(angles) != gb["planets"]:
         raise ModelError(f"model file {src} [gearbox] planet_angles_deg = {angles!r}: one angle per planet "
                          f"(planets = {gb['planets']})")
-    return _built(src, "connection", GearedRotorSpec,
+    return built(src, "connection", GearedRotorSpec,
                   name=model.get("name", where), arrangement=model["arrangement"], n_planets=gb["planets"],
                   helix_angle_deg=gb["helix_angle_deg"], pressure_angle_deg=gb["pressure_angle_deg"],
                   sun_mesh_stiffness=gb["sun_mesh_stiffness_n_per_m"],

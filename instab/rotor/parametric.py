@@ -13,7 +13,7 @@ torsional and axial ones d = 0, so the rule tells which shaft modes a given toot
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import replace
 
 import numpy as np
 
@@ -21,11 +21,11 @@ from ..errors import ModelError
 from ..gears.cyclic import CLUSTER_RTOL, phase_indices, resolve_degenerate
 from ..gears.phasing import rule_verdict
 from ..modal import modes
-from ..perturbation import tongues
+from ..perturbation import TongueTable, tongues
 from .classify import classify_modes
 from .geared import GearedRotor
 
-__all__ = ["MeshTongue", "mesh_tongues", "rotor_symmetry_operator"]
+__all__ = ["input_rpm", "mesh_tongues", "rotor_symmetry_operator"]
 
 
 def rotor_symmetry_operator(rotor: GearedRotor) -> np.ndarray:
@@ -47,32 +47,20 @@ def rotor_symmetry_operator(rotor: GearedRotor) -> np.ndarray:
     return R
 
 
-@dataclass(frozen=True)
-class MeshTongue:
-    """A first-order tongue of harmonic L between modes l and k (0-based, ascending at rest)."""
-
-    l: int
-    k: int
-    harmonic: int
-    type_l: str
-    type_k: str
-    d_l: int
-    d_k: int
-    mesh_hz: float
-    input_rpm: float
-    half_width_hz_per_eps: float
-    relative_coupling: float
-    suppressed: bool
-    rule_exists: bool
+def input_rpm(rotor: GearedRotor, omega_m) -> np.ndarray:
+    """Input speed (rpm) at which the mesh frequency is ``omega_m`` (rad/s): ``60 w_m / (2 pi mesh_order)``."""
+    return 60.0 * np.asarray(omega_m, dtype=float) / (2 * np.pi * rotor.mesh_order)
 
 
-def mesh_tongues(rotor: GearedRotor, n_modes: int = 20) -> list[MeshTongue]:
+def mesh_tongues(rotor: GearedRotor, n_modes: int = 20) -> TongueTable:
     """Sum-type tongues of every harmonic among the first ``n_modes`` modes at rest (extended to the end of a
     degenerate cluster), with phase indices and the rule's verdict (module docstring).
 
-    The rule is a necessary condition: where it says "suppressed" the coupling vanishes; where it says "exists"
-    the coupling may still vanish for another reason (a spur mesh has no axial component, so it cannot excite
-    axial modes).
+    The records are the common :class:`instab.perturbation.Tongue`: modes named ``w<i>`` with ``i`` the 1-based
+    ascending index at rest (as in ``instab modes``), the mode type (:func:`~.classify.classify_modes`) as
+    category. The rule is a necessary condition: where it says "suppressed" the coupling vanishes; where it says
+    "exists" the coupling may still vanish for another reason (a spur mesh has no axial component, so it cannot
+    excite axial modes).
     """
     m = rotor.model
     if not m.harmonics:
@@ -91,12 +79,12 @@ def mesh_tongues(rotor: GearedRotor, n_modes: int = 20) -> list[MeshTongue]:
     md = resolve_degenerate(system, md, R, N)
     d, _ = phase_indices(md.shapes, R, N)
     types = [i.type for i in classify_modes(m, md)]
+    names = tuple(f"w{i + 1}" for i in range(n))
     rotation = 1 if rotor.gearbox.speed_ratios["carrier"] - rotor.gearbox.speed_ratios["ring"] > 0 else -1
     out = []
     for t in tongues(system, modes=md, include_difference=False).tongues:
         verdict = rule_verdict(int(d[t.l]), int(d[t.k]), t.harmonic, N, rotor.spec.ring_teeth, rotation)
-        mesh_hz = t.center / (2 * np.pi)
-        out.append(MeshTongue(t.l, t.k, t.harmonic, types[t.l], types[t.k], int(d[t.l]), int(d[t.k]), mesh_hz,
-                              60.0 * mesh_hz / rotor.mesh_order, t.half_width_per_eps / (2 * np.pi),
-                              t.relative_coupling, t.suppressed, verdict.exists))
-    return out
+        out.append(replace(t, mode_l=names[t.l], mode_k=names[t.k], category_l=types[t.l], category_k=types[t.k],
+                           d_l=int(d[t.l]), d_k=int(d[t.k]), rule_exists=bool(verdict.exists),
+                           rule_reason=verdict.reason))
+    return TongueTable(tuple(out), md, names)

@@ -101,17 +101,19 @@ def test_no_floquet_tongue_where_the_rule_suppresses(wp_case, case):
 def test_reversed_rotation_same_chart_d_to_N_minus_d(wp_case):
     """Paper §3.3 on the elastic model, Case II: every speed negated (Eq. 26 applies) and the mesh waveform run
     backwards: the five modes keep their frequencies with d -> N - d, the tongue table and the Floquet spectral
-    radius are unchanged."""
+    radius are unchanged. A name denotes one curve at every speed, so at the mirrored speed each mode of a pair
+    degenerate at rest (w29/w30, w31/w32) has its partner's frequency (docs/theory/parametric_elastic.md §3)."""
     fwd, rev = wp_case("II"), wp_case("II", reverse=True)
     assert fwd.rotation == 1 and rev.rotation == -1
-    cf, cr = fwd.named.select(PAPER_MODES), rev.named.select(PAPER_MODES)
+    mirror = dict(zip(PAPER_MODES, ("w30", "w29", "w32", "w31", "w33")))
+    cf, cr = fwd.named.select(PAPER_MODES), rev.named.select([mirror[n] for n in PAPER_MODES])
     np.testing.assert_allclose(rev.named.modes.omega[cr], fwd.named.modes.omega[cf], rtol=1e-10)
     np.testing.assert_array_equal(rev.named.d[cr], (5 - fwd.named.d[cf]) % 5)
     a, b = fwd.tongues(PAPER_MODES, harmonics=(1, 2)), rev.tongues(PAPER_MODES, harmonics=(1, 2))
     for x in a:
-        y = b.find(x.mode_l, x.mode_k, x.harmonic)
+        y = b.find(mirror[x.mode_l], mirror[x.mode_k], x.harmonic)
         assert y.rule_exists == x.rule_exists
         assert y.half_width_per_eps == pytest.approx(x.half_width_per_eps, rel=1e-8, abs=1e-12 * x.center)
     w = np.linspace(4.8, 5.5, 15) * fwd.model.omega_scale
-    ef, er = engine(fwd, fwd.named.select(PAPER_MODES)), engine(rev, rev.named.select(PAPER_MODES))
+    ef, er = engine(fwd, cf), engine(rev, cr)
     np.testing.assert_allclose(er(w, fwd.eps0).spectral_radius, ef(w, fwd.eps0).spectral_radius, rtol=1e-9)

@@ -8,7 +8,7 @@ from instab.errors import ModelError
 from instab.floquet.monodromy import monodromy
 from instab.reduction import reduce_to_modes
 from instab.rotor.geared import build_geared_rotor
-from instab.rotor.parametric import mesh_tongues, rotor_symmetry_operator
+from instab.rotor.parametric import input_rpm, mesh_tongues, rotor_symmetry_operator
 from instab.rotor.seed004 import variant_spec
 
 N_MODES = 16
@@ -40,25 +40,25 @@ def test_phase_index_rule_holds_across_shafts_and_gearbox(fluctuating):
             assert t.suppressed, t
         if not t.suppressed:
             assert (t.d_l + t.d_k - t.harmonic * 126) % 4 == 0
-    live = {(t.harmonic, t.type_l, t.type_k) for t in ts if not t.suppressed}
+    live = {(t.harmonic, t.category_l, t.category_k) for t in ts if not t.suppressed}
     torsional = "TA" if variant == "helical" else "T"
     assert live == {(1, "L", "L"), (2, "L", "L"), (2, torsional, torsional)}
     if variant == "helical":  # the rule is also sufficient here: every allowed tongue has a coupling
         assert all(not t.suppressed for t in ts if t.rule_exists)
     else:  # the spur mesh has no axial component: axial modes are never excited, whatever the rule allows
-        assert all(t.suppressed for t in ts if "A" in (t.type_l, t.type_k))
+        assert all(t.suppressed for t in ts if "A" in (t.category_l, t.category_k))
 
 
 def test_floquet_growth_on_the_first_torsional_tongue_matches_the_closed_form(fluctuating):
     _, rotor, ts = fluctuating
-    t = next(t for t in ts if t.l == t.k and t.harmonic == 2 and t.type_l in ("T", "TA"))
+    t = next(t for t in ts if t.l == t.k and t.harmonic == 2 and t.category_l in ("T", "TA"))
     red = reduce_to_modes(rotor.model.system(), n_modes=N_MODES)
-    wm = 2 * np.pi * t.mesh_hz
+    wm = t.center
     for eps in (0.02, 0.05):
         growth = float(monodromy(red.system, wm, eps).growth_rate)
-        closed = eps * t.harmonic * (2 * np.pi * t.half_width_hz_per_eps) / 2  # s = eps sqrt(w_l w_k) |chi|
+        closed = eps * t.harmonic * t.half_width_per_eps / 2  # s = eps sqrt(w_l w_k) |chi|
         assert abs(growth / closed - 1) < 0.05 * eps  # first order: the error is O(eps^2)
-    assert t.input_rpm == pytest.approx(60 * t.mesh_hz / 46)
+    assert input_rpm(rotor, t.center) == pytest.approx(60 * t.center / (2 * np.pi) / 46)
 
 
 def test_time_varying_mesh_needs_teeth_that_assemble():
@@ -80,6 +80,7 @@ def test_floquet_study_quick_writes_chart_and_tongues(tmp_path):
     spec.loader.exec_module(mod)
     assert mod.main(["--out", str(tmp_path), "--quick"]) == 0
     assert (tmp_path / "floquet_chart.png").stat().st_size > 0
-    with open(tmp_path / "tongues.csv") as f:
-        rows = list(csv.DictReader(f))
-    assert rows and all((r["suppressed"] == "True") != (r["rule_exists"] == "True") for r in rows)
+    with open(tmp_path / "tongues.csv", encoding="utf-8") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    assert rows and all(r["exists"] == r["rule_exists"] for r in rows)
+    assert "input_speed [rpm]" in rows[0] and "center [Hz]" in rows[0]

@@ -1,11 +1,13 @@
-"""Natural-frequency loci versus speed with the paper's mode numbering (Wang & Parker 2021 Fig. 3).
+"""The paper's mode numbering (Wang & Parker 2021 Figs. 3, 7) and natural-frequency loci versus speed.
 
 Curves are followed by symmetry class: within one phase index d the frequencies of a one-parameter Hermitian
 family do not cross (they veer), so the k-th frequency of class d at one speed continues the k-th of class d at
 the next. Each curve keeps the number (``mode_index``, 1-based) of its position in the ascending spectrum just
-below zero speed (``speed = -delta``), which is the paper's convention: indices follow each curve from its
-zero-speed ordering, and of a pair degenerate at zero speed the lower index goes to the member that is lower at
-negative speed (docs/theory/derivations.md §9).
+below zero speed (ring speed ``-delta``, carrier fixed), which is the paper's convention: indices follow each
+curve from its zero-speed ordering, and of a pair degenerate at zero speed the lower index goes to the member
+that is lower at negative ring speed (docs/theory/derivations.md §9). A curve's number is fixed by the model,
+whatever speed it is looked at: curves of different d may cross at speed (e.g. w38 and w39 of the Table 3
+model between ring speeds -0.02 and -0.03), their names do not change there.
 """
 
 from __future__ import annotations
@@ -14,9 +16,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...modal import Modes
+from ..cyclic import phase_indices
 from .classify import classify, pure_modes
 
-__all__ = ["Loci", "curve_modes", "speed_loci"]
+__all__ = ["REFERENCE_DELTA", "Loci", "NamedModes", "curve_modes", "named_modes", "paper_keys", "speed_loci"]
+
+#: Dimensionless ring speed below zero at which the zero-speed order of degenerate partners is read.
+REFERENCE_DELTA = 1e-4
 
 
 @dataclass(frozen=True, eq=False)
@@ -55,7 +62,46 @@ class Loci:
         return int(np.argmin(np.abs(self.speed - speed)))
 
 
+@dataclass(frozen=True, eq=False)
+class NamedModes:
+    """Modes at one speed with the paper's names; mode axis last, in ascending frequency at that speed.
+
+    Attributes
+    ----------
+    modes : Modes
+        The modes (shapes A-normalized, degenerate clusters pure in d) at the speed.
+    d : (r,) int
+        Phase index (Eq. 39), ``R u = e^{j 2 pi d / N} u``.
+    d_defect : (r,) float
+        ``|R u - e^{j2 pi d/N} u| / |u|`` (round-off for a cyclic model).
+    category : (r,) str
+        ``rotational``, ``translational``, ``planet`` or ``ring`` (:func:`~.classify.classify`).
+    mode_index : (r,) int
+        1-based number of the curve each mode lies on (:func:`paper_keys`).
+    """
+
+    modes: Modes
+    d: np.ndarray
+    d_defect: np.ndarray
+    category: tuple
+    mode_index: np.ndarray
+
+    @property
+    def names(self) -> tuple:
+        """``"w<mode_index>"`` of every mode."""
+        return tuple(f"w{i}" for i in self.mode_index)
+
+    def select(self, names) -> np.ndarray:
+        """Column indices (into ``modes``) of the named modes, in the order given."""
+        lookup = {n: i for i, n in enumerate(self.names)}
+        missing = [n for n in names if n not in lookup]
+        if missing:
+            raise KeyError(f"modes {missing} not present; available {self.names[0]}..{self.names[-1]}")
+        return np.array([lookup[n] for n in names], dtype=int)
+
+
 def _by_class(model, carrier_speed, ring_speed):
+    """Dimensionless frequencies, classes, mode columns per phase index (ascending) and modes at the speeds (rad/s)."""
     md = pure_modes(model, carrier_speed, ring_speed)
     cls = classify(model, md)
     w = model.omega_dimless(md.omega)
@@ -65,32 +111,54 @@ def _by_class(model, carrier_speed, ring_speed):
     return w, cls, groups, md
 
 
-def _paper_keys(model, carrier_speed, ring_speed, n_curves):
-    """(d, rank within d) of the lowest ``n_curves`` modes at the given speeds, in ascending order."""
-    w0, _, groups0, _ = _by_class(model, carrier_speed, ring_speed)
+def paper_keys(model, n_curves: int | None = None, delta: float = REFERENCE_DELTA) -> list:
+    """``(d, rank within d)`` of the paper's modes 1, 2, ... (the lowest ``n_curves``, default all).
+
+    Read in ascending order at ring speed ``-delta`` (dimensionless), carrier at rest: the zero-speed order, with
+    degenerate partners ordered as they split at negative ring speed.
+    """
+    w0, _, groups0, _ = _by_class(model, 0.0, model.speed_rad_s(-delta))
     rank = {i: (d, k) for d, idx in groups0.items() for k, i in enumerate(idx)}
     return [rank[i] for i in np.argsort(w0, kind="stable")[:n_curves]]
 
 
-def curve_modes(model, mode_index, carrier_speed_dimless: float = 0.0, ring_speed_dimless: float = 0.0,
-                delta: float = 1e-4, swept: str = "ring"):
+def named_modes(model, carrier_speed: float, ring_speed: float, keys=None) -> NamedModes:
+    """Modes of ``model.system(carrier_speed, ring_speed)`` (rad/s) named with the paper's numbering.
+
+    Parameters
+    ----------
+    model : instab.gears.elastic.ElasticPlanetary
+    carrier_speed, ring_speed : float
+        Absolute speeds, rad/s.
+    keys : list, optional
+        :func:`paper_keys` of ``model`` for all its modes (computed when omitted; pass them to name many speeds).
+    """
+    keys = paper_keys(model) if keys is None else keys
+    number = {key: i + 1 for i, key in enumerate(keys)}
+    _, cls, groups, md = _by_class(model, carrier_speed, ring_speed)
+    index = np.zeros(md.n_modes, dtype=int)
+    for d, idx in groups.items():
+        for k, i in enumerate(idx):
+            index[i] = number[(d, k)]
+    _, d_defect = phase_indices(md.shapes, model.symmetry_operator(), model.n_planets)
+    return NamedModes(md, cls.phase_index, d_defect, tuple(str(c) for c in cls.category), index)
+
+
+def curve_modes(model, mode_index, carrier_speed_dimless: float = 0.0, ring_speed_dimless: float = 0.0):
     """Modes (and their classes) of the curves with the given 1-based paper indices at the given speeds.
 
-    The numbering is that of :func:`speed_loci` sweeping ``swept`` (the other speed held). Returns
-    ``(Modes, ModeClasses)`` restricted to the requested curves, in the requested order.
+    Returns ``(Modes, ModeClasses)`` restricted to the requested curves, in the requested order.
     """
     mode_index = np.atleast_1d(mode_index)
-    start = (carrier_speed_dimless, -delta) if swept == "ring" else (-delta, ring_speed_dimless)
-    keys = _paper_keys(model, model.speed_rad_s(start[0]), model.speed_rad_s(start[1]), int(mode_index.max()))
+    keys = paper_keys(model, int(mode_index.max()))
     _, _, groups, md = _by_class(model, model.speed_rad_s(carrier_speed_dimless), model.speed_rad_s(ring_speed_dimless))
     idx = [groups[keys[i - 1][0]][keys[i - 1][1]] for i in mode_index]
     sub = classify(model, md.subset(idx))
     return md.subset(idx), sub
 
 
-def speed_loci(model, speeds_dimless, n_curves: int = 30, member: str = "ring", other_speed: float = 0.0,
-               delta: float = 1e-4) -> Loci:
-    """Follow the lowest ``n_curves`` curves of ``model`` over the dimensionless speeds of ``member``.
+def speed_loci(model, speeds_dimless, n_curves: int = 30, member: str = "ring", other_speed: float = 0.0) -> Loci:
+    """Follow the paper's modes 1 .. ``n_curves`` of ``model`` over the dimensionless speeds of ``member``.
 
     ``other_speed`` (dimensionless) is the fixed speed of the other member (carrier or ring).
     """
@@ -102,7 +170,7 @@ def speed_loci(model, speeds_dimless, n_curves: int = 30, member: str = "ring", 
         s_r, s_c = (s, other_speed) if member == "ring" else (other_speed, s)
         return model.speed_rad_s(s_c), model.speed_rad_s(s_r)
 
-    keys = _paper_keys(model, *rad(-delta), n_curves)
+    keys = paper_keys(model, n_curves)
     omega = np.full((speeds.size, len(keys)), np.nan)
     cat = np.empty((speeds.size, len(keys)), dtype=object)
     defect = np.full((speeds.size, len(keys)), np.nan)

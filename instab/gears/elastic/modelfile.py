@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import ModelError
-from ...io.modelschema import Key, check_table
+from ...io.modelschema import Key, built, check_table
 from .. import geometry
 from .components import CentralBody, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation
 from .model import ElasticPlanetary
@@ -115,14 +115,6 @@ SCHEMA = {
 _REQUIRED_TABLES = ("sun", "carrier", "ring_body", "planets", "ring", "meshes")
 
 
-def _wrap(source: str, where: str, fn, *args, **kw):
-    """Call a component constructor; its ModelError gets the file and table in front."""
-    try:
-        return fn(*args, **kw)
-    except ModelError as exc:
-        raise ModelError(f"model file {source} [{where}]: {exc}") from None
-
-
 def _inertia_r2(tab: dict, source: str, where: str) -> float:
     """``I / r^2`` (kg) from inertia_over_radius2_kg, or from inertia_kg_m2 and radius_m."""
     head = f"model file {source} [{where}]"
@@ -140,7 +132,7 @@ def _inertia_r2(tab: dict, source: str, where: str) -> float:
 
 
 def _central(tab: dict, source: str, where: str) -> CentralBody:
-    return _wrap(source, where, CentralBody, mass=float(tab["mass_kg"]), inertia_r2=_inertia_r2(tab, source, where),
+    return built(source, where, CentralBody, mass=float(tab["mass_kg"]), inertia_r2=_inertia_r2(tab, source, where),
                  k_translational=float(tab["translational_stiffness_n_per_m"]),
                  k_rotational=float(tab["rotational_stiffness_n_per_m"]),
                  radius=float(tab["radius_m"]) if "radius_m" in tab else None)
@@ -165,7 +157,7 @@ def _ring_body(tab: dict, ring: RingSection, source: str) -> CentralBody:
         raise ModelError(f"{head} {totals[0]} = {tab[totals[0]]!r}, {totals[1]} = {tab[totals[1]]!r}: smaller than "
                          f"the elastic ring's own mass {ring.mass:.4g} kg / inertia {ring.polar_inertia:.4g} kg m^2 "
                          "(from [ring]); the totals must exceed them")
-    return _wrap(source, "ring_body", CentralBody, mass=mass, inertia_r2=inertia / rb**2,
+    return built(source, "ring_body", CentralBody, mass=mass, inertia_r2=inertia / rb**2,
                  k_translational=float(tab["translational_stiffness_n_per_m"]),
                  k_rotational=float(tab["rotational_stiffness_n_per_m"]), radius=rb)
 
@@ -229,17 +221,17 @@ def read_model_dict(d: dict, source: str = "<dict>") -> ElasticPlanetary:
     p = d["planets"]
     angles = tuple(float(a) for a in p["angles_deg"]) if "angles_deg" in p else None
     if angles is not None:
-        _wrap(source, "planets", geometry.planet_angles, p["count"], angles)
-    planets = _wrap(source, "planets", PlanetSet, n=p["count"], mass=float(p["mass_kg"]),
+        built(source, "planets", geometry.planet_angles, p["count"], angles)
+    planets = built(source, "planets", PlanetSet, n=p["count"], mass=float(p["mass_kg"]),
                     inertia_r2=_inertia_r2(p, source, "planets"), k_radial=float(p["radial_stiffness_n_per_m"]),
                     k_tangential=float(p["tangential_stiffness_n_per_m"]), angles_deg=angles)
     m = d["meshes"]
     a_s, a_r = _pressure_angles(m, source)
-    meshes = _wrap(source, "meshes", MeshSet, k_sp=float(m["sun_planet_n_per_m"]), k_rp=float(m["ring_planet_n_per_m"]),
+    meshes = built(source, "meshes", MeshSet, k_sp=float(m["sun_planet_n_per_m"]), k_rp=float(m["ring_planet_n_per_m"]),
                    alpha_s=a_s, alpha_r=a_r, tooth_offset=float(m["tooth_offset_m"]))
     f = d.get("foundation", {})
     R = ring.radius
-    foundation = _wrap(source, "foundation", Foundation, k_u=float(f.get("r_times_ku_n_per_m", 0.0)) / R,
+    foundation = built(source, "foundation", Foundation, k_u=float(f.get("r_times_ku_n_per_m", 0.0)) / R,
                        k_v=float(f.get("r_times_kv_n_per_m", 0.0)) / R,
                        attachment_offset=float(f.get("attachment_offset_m", 0.0)))
     offset = float(m["tooth_offset_m"])
@@ -247,7 +239,7 @@ def read_model_dict(d: dict, source: str = "<dict>") -> ElasticPlanetary:
         raise ModelError(f"model file {source} [meshes] tooth_offset_m = {offset!r}: must be below the ring's "
                          f"[ring] radius_m = {ring.radius!r} (the contact lies inside the ring's neutral axis)")
     trunc = Truncation(**d.get("truncation", {}))
-    options = _wrap(source, "options", ModelOptions, **d.get("options", {}))
+    options = built(source, "options", ModelOptions, **d.get("options", {}))
     if options.ring_body_tie == "eq7" and (foundation.k_u or foundation.k_v):
         raise ModelError(f"model file {source} [options] ring_body_tie = 'eq7' is the FE/CM comparison without "
                          f"foundation (Wang & Parker 2021 Sec. 2.2): [foundation] r_times_ku_n_per_m and "

@@ -22,6 +22,7 @@ import numpy as np
 
 from ...modal import Modes
 from ...modal import modes as compute_modes
+from ..classify import ModeRecord, ModeRows, mass_shares
 from ..cyclic import CLUSTER_RTOL, category_of, frequency_clusters, phase_indices, resolve_degenerate
 
 __all__ = ["FAMILIES", "MOTIONS", "HelicalClassification", "HelicalModeInfo", "classify_modes", "family_of",
@@ -43,39 +44,22 @@ def family_of(d: int, n_planets: int) -> str:
 
 
 @dataclass(frozen=True)
-class HelicalModeInfo:
+class HelicalModeInfo(ModeRecord):
     """One mode: frequency, family, phase index, multiplicity within its family, pattern defect."""
 
-    index: int
-    omega: float
     family: str
     phase_index: int
     multiplicity: int
     defect: float
 
-    @property
-    def freq_hz(self) -> float:
-        return self.omega / (2 * np.pi)
-
 
 @dataclass(frozen=True, eq=False)
-class HelicalClassification:
+class HelicalClassification(ModeRows):
     """Per-mode families (order of ``modes``, whose degenerate clusters are pure-d)."""
-
-    rows: tuple
-    modes: Modes
-
-    def __iter__(self):
-        return iter(self.rows)
-
-    def __len__(self):
-        return len(self.rows)
 
     def distinct(self, family: str, rtol: float = CLUSTER_RTOL):
         """(frequencies Hz, multiplicities) of the distinct frequencies of one family, ascending."""
-        f = np.array([r.freq_hz for r in self.rows if r.family == family])
-        groups = frequency_clusters(f, rtol)
-        return np.array([f[g[0]] for g in groups]), np.array([len(g) for g in groups], dtype=int)
+        return self._distinct([r.freq_hz for r in self.rows if r.family == family], rtol)
 
     def table(self) -> str:
         out = [f"{'#':>4} {'f [Hz]':>12} {'family':<22} {'d':>3} {'mult':>4} {'defect':>8}"]
@@ -86,16 +70,14 @@ class HelicalClassification:
 
 def motion_shares(system, U: np.ndarray) -> dict:
     """Share of each kind of motion (:data:`MOTIONS`) in the mass-weighted modal motion, per column of U."""
-    W = np.abs(np.real(U.conj() * (system.M @ U)))
-    W = W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+    W = mass_shares(system, U)
     coord = np.array([lab.rsplit(".", 1)[-1] for lab in system.labels])
     return {kind: W[np.isin(coord, cs)].sum(axis=0) for kind, cs in MOTIONS.items()}
 
 
 def _pattern_defect(system, U: np.ndarray, families) -> np.ndarray:
     """Share of the mass-weighted motion in central coordinates that the family forbids."""
-    W = np.abs(np.real(U.conj() * (system.M @ U)))
-    W = W / np.maximum(W.sum(axis=0, keepdims=True), np.finfo(float).tiny)
+    W = mass_shares(system, U)
     axial = np.zeros(len(system.labels), bool)
     inplane = np.zeros_like(axial)
     for i, lab in enumerate(system.labels):

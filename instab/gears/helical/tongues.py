@@ -14,7 +14,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ...io.csvfile import EPS_CONVENTION, write_csv
 from ...perturbation import TongueTable, tongue_csv_columns
 from ...perturbation import tongues as compute_tongues
 from ..phasing import rule_verdict
@@ -68,15 +67,12 @@ class NamedTongue:
 
 def write_tongues_csv(path, cases: dict, meta: dict | None = None) -> None:
     """Write the named tongues of several cases (``case name -> NamedTongue sequence``) as one self-describing
-    CSV (:func:`instab.io.csvfile.write_csv`) with the columns of :func:`csv_columns`."""
-    rows = []
-    for case, named in cases.items():
-        common = TongueTable(tuple(t.record for t in named)).rows(case)
-        rows += [r + (t.motion_l, t.motion_k, f"{t.axial_tilting_l:.4f}", f"{t.axial_tilting_k:.4f}")
-                 for t, r in zip(named, common)]
-    cols = {title: [r[i] for r in rows] for i, title in enumerate(csv_columns())}
-    write_csv(path, cols, {"frequency_scale_rad_s": 1.0, "frequency_unit": "rad/s", "eps_convention": EPS_CONVENTION,
-                           **(meta or {})}, "tongues")
+    CSV (:meth:`instab.perturbation.TongueTable.to_csv`) with the columns of :func:`csv_columns`."""
+    for i, (case, named) in enumerate(cases.items()):
+        extra = dict(zip(EXTRA_COLUMNS, ([t.motion_l for t in named], [t.motion_k for t in named],
+                                         [f"{t.axial_tilting_l:.4f}" for t in named],
+                                         [f"{t.axial_tilting_k:.4f}" for t in named])))
+        TongueTable(tuple(t.record for t in named)).to_csv(path, case, append=i > 0, meta=meta, extra=extra)
 
 
 def _motion_names(system, U):

@@ -2,14 +2,15 @@
 
 :func:`parametric_case` ties an elastic-ring model (:mod:`instab.gears.elastic`), the planet-1 mesh Fourier
 coefficients and the tooth numbers at one operating speed: the mean system with the mesh harmonics per unit
-eps (Eqs. 22-30), the modes named as in the paper (:mod:`.identify`) and the Eq. (36) tongue table
+eps (Eqs. 22-30), the modes named as in the paper (:func:`instab.gears.elastic.loci.named_modes`) and the Eq. (36)
+tongue table
 (:mod:`.closed_form`). The relative rotation direction picks Eq. (25) (Omega_c > Omega_r) or Eq. (26).
 :func:`wang_parker_case` is Table 6 Case I or II with Table 7 coefficients (Sec. 3.3, Figs. 7-9).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -17,11 +18,12 @@ from ...damping import validate_zeta
 from ...errors import ModelError
 from ...floquet import CyclicSymmetryMethod, Magnus
 from ...perturbation import TongueTable
+from ..elastic.loci import NamedModes, named_modes
 from ..elastic.modelfile import check_below_critical_speed, load_builtin, parametric_inputs, read_model_dict
 from ..kinematics import rotation_sign
+from ..phasing import rule_verdict
 from .closed_form import closed_form_tongues
 from .harmonics import MeshFourier, wang_parker_2021_table7, with_mesh_harmonics
-from .identify import NamedModes, named_modes
 
 __all__ = ["DEFAULT_BAND", "PAPER_MODES", "ParametricCase", "load_case", "parametric_case", "rotation_of",
            "wang_parker_case"]
@@ -129,15 +131,34 @@ class ParametricCase:
         """Paper names of the modes ``cols``."""
         return [self.named.names[i] for i in cols]
 
+    def named_table(self, table: TongueTable, cols) -> TongueTable:
+        """``table`` (tongues whose ``l``, ``k`` index the modes ``cols``, e.g. a chart's) with the paper's names,
+        the categories and phase indices of its modes and, for sum tongues, the phase-index rule verdict
+        (Eqs. 42-46), as :meth:`tongues` gives them: one naming for charts, tables and CSVs."""
+        cols = np.asarray(cols)
+        names = self.names_of(cols)
+        d = [int(self.named.d[i]) for i in cols]
+        cat = [self.named.category[i] for i in cols]
+
+        def named(t):
+            v = (rule_verdict(d[t.l], d[t.k], t.harmonic, self.n_planets, self.z_ring, self.rotation)
+                 if t.kind == "sum" else None)
+            return replace(t, mode_l=names[t.l], mode_k=names[t.k], category_l=cat[t.l], category_k=cat[t.k],
+                           d_l=d[t.l], d_k=d[t.k], rule_exists=None if v is None else bool(v.exists),
+                           rule_reason="" if v is None else v.reason)
+
+        return TongueTable(tuple(named(t) for t in table), table.modes, tuple(names))
+
 
 def parametric_case(model, fourier: MeshFourier, z_sun: int, z_ring: int, carrier_speed: float, ring_speed: float,
-                    name: str = "", steps: int = 6) -> ParametricCase:
-    """Build a :class:`ParametricCase` (mesh phases from the relative rotation direction)."""
+                    name: str = "", keys=None) -> ParametricCase:
+    """Build a :class:`ParametricCase` (mesh phases from the relative rotation direction); ``keys`` are the
+    model's :func:`~instab.gears.elastic.loci.paper_keys` when already known (speed sweeps)."""
     rot = rotation_of(carrier_speed, ring_speed)
     Bs, Br = model.mesh_rows()
     system = with_mesh_harmonics(model.system(carrier_speed, ring_speed), Bs, Br, fourier, z_sun, z_ring, rot)
     return ParametricCase(name, model, fourier, int(z_sun), int(z_ring), float(carrier_speed), float(ring_speed), system,
-                          named_modes(model, carrier_speed, ring_speed, steps=steps))
+                          named_modes(model, carrier_speed, ring_speed, keys=keys))
 
 
 def wang_parker_case(case: str = "I", ring_speed_dimless: float = -0.05, carrier_speed_dimless: float = 0.0,

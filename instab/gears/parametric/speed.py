@@ -1,8 +1,8 @@
 """Physically tied speed sweeps: the mesh frequency follows the speed while the gyroscopic terms change with it.
 
 At each operating speed (carrier ``carrier_speed``, ring ``ring_speed``) the mean system is rebuilt (gyroscopic and
-centripetal terms, docs/theory/derivations.md §1-2), its modes named as in the paper (:mod:`.identify`) and the Eq. (36) tongues
-recomputed; the operating mesh frequency is ``w_m = Z_r |ring_speed - carrier_speed|`` (docs/theory/derivations.md §1.1). A speed is
+centripetal terms, docs/theory/derivations.md §1-2), its modes named as in the paper
+(:func:`instab.gears.elastic.loci.named_modes`) and the Eq. (36) tongues recomputed; the operating mesh frequency is ``w_m = Z_r |ring_speed - carrier_speed|`` (docs/theory/derivations.md §1.1). A speed is
 unstable when ``w_m`` falls inside an existing tongue at the amplitude eps (default eps_0).
 
 Damping (optional, modal viscous ratio zeta, decay rates ``mu_k = zeta w_k``) shrinks each tongue: the amplitude
@@ -19,6 +19,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ...damping import damped_bounds
+from ..elastic.loci import paper_keys
 from .cases import parametric_case
 
 __all__ = ["SpeedSweep", "damped_bounds", "speed_sweep", "with_damping"]
@@ -65,7 +66,7 @@ class SpeedSweep:
 
 
 def speed_sweep(case, carrier_speed, ring_speed, eps: float | None = None, zeta: float = 0.0, names=None,
-                harmonics=None, steps: int = 6) -> SpeedSweep:
+                harmonics=None) -> SpeedSweep:
     """Sweep the operating speed of ``case``'s gear (same model, excitation and tooth numbers).
 
     Parameters
@@ -83,9 +84,10 @@ def speed_sweep(case, carrier_speed, ring_speed, eps: float | None = None, zeta:
     eps = case.eps0 if eps is None else float(eps)
     wc, wr = np.broadcast_arrays(np.asarray(carrier_speed, float), np.asarray(ring_speed, float))
     tables, inside, wm = [], [], []
+    keys = paper_keys(case.model)
     for c_, r_ in zip(wc.ravel(), wr.ravel()):
         here = parametric_case(case.model, case.fourier, case.z_sun, case.z_ring, float(c_), float(r_),
-                               name=case.name, steps=steps)
+                               name=case.name, keys=keys)
         w_op = here.mesh_frequency
         tab = here.tongues(names, harmonics=harmonics, include_vanishing=False)
         tables.append(tab)
