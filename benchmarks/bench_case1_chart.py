@@ -32,12 +32,17 @@ from pathlib import Path
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")  # before numpy loads its BLAS
 
-import numpy as np  # noqa: E402
+import numpy as np
 
-from instab import Magnus, Reference, monodromy, stability_chart  # noqa: E402
-from instab import catalog  # noqa: E402
-from instab.sweep import process_pool  # noqa: E402
-from instab.trace import trace_chart  # noqa: E402
+from instab import (
+    Magnus,
+    Reference,
+    catalog,
+    monodromy,
+    stability_chart,
+)
+from instab.sweep import process_pool
+from instab.trace import trace_chart
 
 #: The commit issue 10 started from (its engine is the "before" of ``speedup``).
 BASE_COMMIT = "48bff71"

@@ -38,6 +38,7 @@ Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy
 
 from __future__ import annotations
 
+import itertools
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -473,7 +474,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         # window edges on every level, the coarse grid on seed levels: cells that change verdict
         grid = evaluate(w_grid if i in seed_levels else w_grid[[0, -1]], e, "coarse")
         found = _dedupe(bounds, rtol)
-        for s0, s1 in zip(grid[:-1], grid[1:]):
+        for s0, s1 in itertools.pairwise(grid):
             if s0.unstable != s1.unstable and not any(s0.omega <= bd.omega <= s1.omega for bd in found):
                 a, b = (s0, s1) if s0.unstable else (s1, s0)
                 bounds.append(make(1 if b.omega > a.omega else -1, a=a, b=b))

@@ -24,11 +24,11 @@ from pathlib import Path
 
 import numpy as np
 
+from instab.modal import modes
 from instab.rotor.campbell import GYRO_CASES, campbell, write_campbell_csv, write_critical_csv
 from instab.rotor.classify import classify_modes
 from instab.rotor.geared import build_geared_rotor
 from instab.rotor.seed004 import variant_spec
-from instab.modal import modes
 
 
 def lateral_pairs(result, energy):

@@ -30,19 +30,19 @@ from pathlib import Path
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):  # small batched products: one thread
     os.environ.setdefault(_v, "1")
 
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from instab import check_reduction, monodromy, reduce_to_modes, stability_chart  # noqa: E402
-from instab.gears.lumped.components import Teeth  # noqa: E402
-from instab.gears.helical import eritenel_parker_2009, helical_model  # noqa: E402
-from instab.gears.helical.classify import classify_modes  # noqa: E402
-from instab.gears.helical.tongues import named_tongues, write_tongues_csv  # noqa: E402
-from instab.gears.waveforms import RectangularWave  # noqa: E402
-from instab.plot import plot_chart  # noqa: E402
+from instab import check_reduction, monodromy, reduce_to_modes, stability_chart
+from instab.gears.helical import eritenel_parker_2009, helical_model
+from instab.gears.helical.classify import classify_modes
+from instab.gears.helical.tongues import named_tongues, write_tongues_csv
+from instab.gears.lumped.components import Teeth
+from instab.gears.waveforms import RectangularWave
+from instab.plot import plot_chart
 
 N = 4
 CASES = (("in-phase", Teeth(28, 72, 22)), ("sequential", Teeth(30, 70, 20)))
@@ -150,7 +150,7 @@ def main(argv=None) -> int:
             print(f"  {len(sup)} isolated suppressed tongues in the window: max |rho| - 1 = "
                   f"{max(c[5] for c in sup):.1e} at eps = {2 * EPS_NOMINAL:g}")
         if "axial" in res:
-            c = [c for c in res["checks"] if c[1] == "axial-tilting"][0]
+            c = next(c for c in res["checks"] if c[1] == "axial-tilting")
             print(f"  axial/tilting tongue {res['axial'].name}: rho - 1 = {c[5]:.4e} (Floquet) vs {c[6]:.4e} "
                   f"(closed form) at eps = {EPS_NOMINAL:g}; reduction defect {res['reduction_defect']:.1e} 1/s")
         else:

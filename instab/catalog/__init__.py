@@ -13,11 +13,11 @@ to a loader ``f(data: dict, path: pathlib.Path) -> ChartSpec`` (imported only wh
 from __future__ import annotations
 
 import importlib
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ModelError
+from ..io.modelschema import read_model_file
 from ..system import mathieu_system, random_gyroscopic_system
 
 __all__ = ["DEFAULT", "LOADERS", "ChartSpec", "get", "load", "names"]
@@ -157,13 +157,7 @@ def load(path_or_name) -> ChartSpec:
     path = Path(text)
     if path.suffix != ".toml":
         raise ValueError(f"model {text!r} is neither a built-in model ({', '.join(names())}) nor a .toml file")
-    if not path.is_file():
-        raise FileNotFoundError(f"model file {text!r} does not exist")
-    with open(path, "rb") as f:
-        try:
-            data = tomllib.load(f)
-        except tomllib.TOMLDecodeError as exc:
-            raise ModelError(f"model file {text!r} is not valid TOML: {exc}") from None
+    data = read_model_file(path)
     kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
     if kind is None and {"ring", "ring_body", "planets"} <= set(data):
         raise ModelError(f"model file {text!r} is an elastic-ring model without a mesh-stiffness excitation (no "

@@ -40,8 +40,8 @@ def register(subparsers) -> None:
 def run(args: argparse.Namespace) -> int:
     import matplotlib.pyplot as plt
 
-    from instab.rotor.campbell import campbell, write_campbell_csv, write_critical_csv
     from instab.plot.campbell import plot_campbell
+    from instab.rotor.campbell import campbell, write_campbell_csv, write_critical_csv
     from instab.rotor.geared import build_geared_rotor
     from instab.rotor.modelfile import load_spec
 

@@ -1,7 +1,15 @@
 """Floquet analysis: monodromy matrices, multipliers and their self-checks."""
 
 from .cyclic import CyclicSymmetryMethod, cyclic_modal_floquet, cyclic_modes, phase_index_blocks
-from .methods import Magnus, ModalMethod, MonodromyMethod, MpmathMagnus, PiecewiseExact, Reference, StateScaling
+from .methods import (
+           Magnus,
+           ModalMethod,
+           MonodromyMethod,
+           MpmathMagnus,
+           PiecewiseExact,
+           Reference,
+           StateScaling,
+)
 from .monodromy import monodromy, scaled_monodromy
 from .result import UNSTABLE_TOL, FloquetResult, multiplier_distance
 

@@ -15,11 +15,13 @@ table, the key, the value, the expected unit and the rule.
 from __future__ import annotations
 
 import math
+import tomllib
 from dataclasses import dataclass
+from pathlib import Path
 
 from ..errors import ModelError
 
-__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "built", "check_table", "stem"]
+__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "built", "check_table", "read_model_file", "stem"]
 
 #: Unit suffix of a key -> the unit it states (the model-file dialect).
 SI_SUFFIXES = {
@@ -158,6 +160,18 @@ def _problem(spec: Key, v) -> str | None:
         if spec.items in ("number", "integer") and not _in_range(spec, x):
             return f"entry {x!r} is out of range"
     return None
+
+
+def read_model_file(path) -> dict:
+    """The parsed TOML of a model file; FileNotFoundError when it is missing, ModelError when it is not TOML."""
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"model file {str(path)!r} does not exist")
+    with open(p, "rb") as f:
+        try:
+            return tomllib.load(f)
+        except tomllib.TOMLDecodeError as exc:
+            raise ModelError(f"model file {str(path)!r} is not valid TOML: {exc}") from None
 
 
 def built(source: str, where: str, build, *args, **kw):

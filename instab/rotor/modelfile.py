@@ -24,12 +24,11 @@ which values are the seed's and which are assumed.
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import replace
 from pathlib import Path
 
 from ..errors import ModelError
-from ..io.modelschema import Key, built, check_table
+from ..io.modelschema import Key, built, check_table, read_model_file
 from .assembly import CONNECTION_OWNERS
 from .geared import ARRANGEMENTS, GearedRotorSpec, GearMember, ShaftSpec
 
@@ -178,14 +177,8 @@ def load_spec(path_or_name) -> GearedRotorSpec:
     """A geared-rotor model file (path) or a built-in name (:data:`BUILTIN`)."""
     text = str(path_or_name)
     if text in BUILTIN:
-        raw, where = (DATA_DIR / BUILTIN[text]).read_text(), text
-    else:
-        p = Path(text)
-        if not p.is_file():
-            raise FileNotFoundError(f"model {text!r}: not a file and not a built-in name ({', '.join(BUILTIN)})")
-        raw, where = p.read_text(), p.name
-    try:
-        data = tomllib.loads(raw)
-    except tomllib.TOMLDecodeError as exc:
-        raise ModelError(f"{where}: not valid TOML ({exc})") from None
+        return spec_from_dict(read_model_file(DATA_DIR / BUILTIN[text]), text)
+    if not Path(text).is_file():
+        raise FileNotFoundError(f"model {text!r}: not a file and not a built-in name ({', '.join(BUILTIN)})")
+    data, where = read_model_file(text), Path(text).name
     return spec_from_dict(data, where)

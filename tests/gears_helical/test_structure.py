@@ -201,8 +201,8 @@ def test_family_counts_with_ring_kept(N):
 
 
 def test_planet_modes_are_n_independent():
-    f = [classify_modes(*(lambda m: (m.system(), m.symmetry_operator(), N))(helical_model(_asymmetric(N))))
-         .distinct(P)[0] for N in (4, 6)]
+    models = {N: helical_model(_asymmetric(N)) for N in (4, 6)}
+    f = [classify_modes(m.system(), m.symmetry_operator(), N).distinct(P)[0] for N, m in models.items()]
     np.testing.assert_allclose(f[0], f[1], rtol=1e-10)
 
 

@@ -198,8 +198,8 @@ def test_planet_count_trends(rows):
     low5 = [f for f, e in ta(5) if e < 90][:5]
     assert all(b >= a for a, b in zip(low3, low5))
     assert low5[0] > 1.1 * low3[0]
-    heavy3 = [f for f, e in ta(3) if e >= 90][0]
-    heavy5 = [f for f, e in ta(5) if e >= 90][0]
+    heavy3 = next(f for f, e in ta(3) if e >= 90)
+    heavy5 = next(f for f, e in ta(5) if e >= 90)
     assert heavy5 < heavy3
     f3 = np.array([r.frequency_hz for r in rows["helical", 3][1:5]])
     f5 = np.array([r.frequency_hz for r in rows["helical", 5][1:5]])

@@ -29,13 +29,12 @@ Wang & Parker 2021 Eq. 23) and ``[operating]`` (``ring_speed_dimless``, ``carrie
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 
 import numpy as np
 
 from ...errors import ModelError
-from ...io.modelschema import Key, built, check_table
+from ...io.modelschema import Key, built, check_table, read_model_file
 from .. import geometry
 from .components import CentralBody, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation
 from .model import ElasticPlanetary
@@ -338,15 +337,7 @@ def check_below_critical_speed(model: ElasticPlanetary, system, omega_c: float, 
 
 def load_model(path) -> ElasticPlanetary:
     """Read a model file (path)."""
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"model file {path} does not exist")
-    with path.open("rb") as fh:
-        try:
-            data = tomllib.load(fh)
-        except tomllib.TOMLDecodeError as exc:
-            raise ModelError(f"model file {path} is not valid TOML: {exc}") from None
-    return read_model_dict(data, str(path))
+    return read_model_dict(read_model_file(path), str(path))
 
 
 def builtin_names() -> list[str]:

@@ -13,8 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import ModelError
-from ..lumped.components import Teeth
 from ..geometry import check_assembly
+from ..lumped.components import Teeth
 from ..phasing import default_sun_ring_phase
 
 __all__ = ["COORDS", "Bearing", "Body", "HelicalGearSet", "HelicalMesh"]

@@ -53,7 +53,17 @@ from ...errors import ModelError
 from ...modal import modes as compute_modes
 from ...reduction import reduce_to_modes
 from ..lumped.components import Teeth
-from ..lumped.modelfile import _check_table, _keys, _read, _speed, _teeth_dict, _waveform, _waveform_dict, _wrap, dumps
+from ..lumped.modelfile import (
+    _check_table,
+    _keys,
+    _read,
+    _speed,
+    _teeth_dict,
+    _waveform,
+    _waveform_dict,
+    _wrap,
+    dumps,
+)
 from ..waveforms import RectangularWave
 from .classify import classify_modes
 from .components import Bearing, Body, HelicalGearSet, HelicalMesh
@@ -202,8 +212,8 @@ def tongue_summary(model: HelicalModel, classification, window, eps: float) -> s
     """Existing first-order tongues centred in ``window`` (rad/s) with bounds at eps, families, d, motion."""
     named = named_tongues(model.system(), classification, model.n_planets, model.gear.teeth.ring, model.rotation,
                           window=window)
-    lines = [f"closed-form tongues in [{window[0]:.6g}, {window[1]:.6g}] rad/s that the phasing rule allows "
-             f"(bounds at eps={eps:g}); {sum(not t.rule_exists for t in named)} more are suppressed by the rule"]
+    lines = [(f"closed-form tongues in [{window[0]:.6g}, {window[1]:.6g}] rad/s that the phasing rule allows "
+              f"(bounds at eps={eps:g}); {sum(not t.rule_exists for t in named)} more are suppressed by the rule")]
     for t in named:
         if t.rule_exists and t.tongue.exists:
             a, b = t.tongue.bounds(eps)

@@ -18,7 +18,12 @@ import numpy as np
 
 from ...errors import ModelError
 from ..cyclic import label_symmetry_operator
-from ..geometry import carrier_planet_deflections, planet_angles, ring_planet_deflection, sun_planet_deflection
+from ..geometry import (
+    carrier_planet_deflections,
+    planet_angles,
+    ring_planet_deflection,
+    sun_planet_deflection,
+)
 from ..kinematics import rotation_sign
 from ..phasing import mesh_phases
 from .assembly import Builder, LumpedModel

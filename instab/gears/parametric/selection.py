@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..phasing import scan_tooth_numbers
 from ...perturbation import TongueTable
+from ..phasing import scan_tooth_numbers
 
 __all__ = ["DesignScore", "scan_designs", "unstable_bandwidth", "window_tongues"]
 
