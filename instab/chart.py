@@ -22,6 +22,8 @@ vectors are used directly, and the tongue table is that of its retained modes.
 
 from __future__ import annotations
 
+import importlib.util
+import time
 import warnings
 from dataclasses import dataclass, field
 
@@ -321,8 +323,6 @@ class StabilityChart:
         NetCDF-4 through h5netcdf when h5netcdf and its HDF5 backend (h5py) import; otherwise NetCDF-3
         through scipy's writer (``engine="scipy"``), which holds the same variables.
         """
-        import importlib.util
-
         engine = "h5netcdf" if all(importlib.util.find_spec(m) for m in ("h5netcdf", "h5py")) else "scipy"
         self.to_xarray(attrs).to_netcdf(path, engine=engine)
 
@@ -402,7 +402,6 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     --------
     The Mathieu oscillator's principal tongue (first order ``omega_m = 2 -+ eps``; at eps = 0.1 it spans
     1.899 ... 2.099, :func:`instab.refine_boundaries`):
-
     >>> import numpy as np
     >>> import instab
     >>> ch = instab.stability_chart(instab.mathieu_system(1.0), np.linspace(1.8, 2.2, 5), [0.0, 0.1],
@@ -412,8 +411,6 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     >>> ch.labels_present()
     ['2ω0, L=1']
     """
-    import time
-
     w_axis, e_axis = _axis("omega_m", omega_m), _axis("eps", eps)
     require_excitation(system)
     modal = truncated(method)

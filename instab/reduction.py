@@ -21,8 +21,11 @@ from itertools import pairwise
 
 import numpy as np
 
-from .modal import Modes
+from .floquet import monodromy
+from .modal import Modes, _residuals
 from .modal import modes as compute_modes
+from .perturbation import tongues as compute_tongues
+from .refine import refine_boundaries
 
 __all__ = ["BAND_TOL", "MATCH_RTOL", "BandConvergence", "BandReach", "ModalReduction", "ReducedSpectrum", "ReductionCheck",
            "band_reach", "check_reduction", "converge_band", "matching_tongue", "reduce_to_modes", "reduced_spectrum"]
@@ -197,8 +200,6 @@ def reduced_spectrum(system, reduction: ModalReduction, full_modes: Modes | None
     rtol : float
         Relative accuracy at which a reduced mode counts as a mode of the full model.
     """
-    from .modal import _residuals
-
     full = compute_modes(system) if full_modes is None else full_modes
     red = compute_modes(reduction.system)
     el = red.elastic
@@ -288,10 +289,6 @@ def check_reduction(system, reduction: ModalReduction, omega_m, eps, wider: floa
     -------
     ReductionCheck
     """
-    from .floquet import monodromy
-    from .perturbation import tongues as compute_tongues
-    from .refine import refine_boundaries
-
     if not wider > 1:
         raise ValueError(f"wider must be > 1 (a factor on the cutoff); got {wider!r}")
     md = compute_modes(system)

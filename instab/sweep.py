@@ -40,16 +40,19 @@ arguments, points, chunking), so a store of another sweep is refused rather than
 
 from __future__ import annotations
 
+import ctypes
+import glob
 import hashlib
 import multiprocessing.context as mpc
 import os
 import pickle
 import signal
 import time
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
 
 import numpy as np
+import scipy
 from tqdm.auto import tqdm
 
 from .errors import SweepInterrupted
@@ -73,8 +76,10 @@ def step_groups(system, omega_m, eps, method=None) -> np.ndarray:
     """
     omega_m = np.asarray(omega_m, dtype=float).ravel()
     method = default_method(system) if method is None else method
-    if not isinstance(method, Magnus):
+    if not isinstance(method, Magnus) or method.steps is not None:  # one step count for every point
         return np.zeros(omega_m.size, dtype=int)
+    # the step counts need the spectral bound of the scaled system: one StateScaling per sweep (each chunk's
+    # monodromy builds its own, in its worker)
     steps = method.n_steps(StateScaling(system), omega_m, system.n_harmonics, np.asarray(eps, float).ravel())
     steps = np.broadcast_to(np.asarray(steps), omega_m.shape)
     return np.unique(steps, return_inverse=True)[1].reshape(-1)
@@ -230,8 +235,6 @@ def _cancel(futures: dict, executor) -> None:
 
 def _as_completed(futures):
     """``concurrent.futures.as_completed`` that also accepts dask's futures (they are not cf.Futures)."""
-    from concurrent.futures import Future, as_completed
-
     if all(isinstance(f, Future) for f in futures):
         return as_completed(futures)
     from distributed import as_completed as dask_as_completed  # dask's executor returns its own futures
@@ -248,11 +251,6 @@ def _openblas_controls() -> list:
 
     Empty when numpy/scipy use another BLAS (then :func:`blas_threads` does nothing).
     """
-    import ctypes
-    import glob
-
-    import scipy
-
     out = []
     for mod in (np, scipy):
         libdir = os.path.join(os.path.dirname(os.path.dirname(mod.__file__)), f"{mod.__name__}.libs")

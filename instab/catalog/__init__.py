@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ModelError
+from ..gears.helical.modelfile import chart_fields
 from ..io.modelschema import read_model_file
 from ..system import mathieu_system, random_gyroscopic_system
 
@@ -124,8 +125,6 @@ _BUILTINS = {
 
 def helical_chart_spec(data: dict, path) -> ChartSpec:
     """Loader of ``[model] type = "helical"`` files (:func:`instab.gears.helical.modelfile.chart_fields`)."""
-    from ..gears.helical.modelfile import chart_fields
-
     return ChartSpec(**chart_fields(data, path))
 
 

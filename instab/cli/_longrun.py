@@ -6,6 +6,8 @@ import importlib.util
 import sys
 from pathlib import Path
 
+from instab.io.store import SweepStore
+
 #: Estimated run time (s) above which an interactive run asks before it goes on (``--yes`` skips the question).
 CONFIRM_ABOVE_SECONDS = 600.0
 
@@ -36,8 +38,6 @@ def open_store(out: Path, resume: bool, attrs: dict):
         print("zarr not installed: partial results are not kept if the run is interrupted "
               "(pip install 'instab[io]')", file=sys.stderr)
         return None
-    from instab.io.store import SweepStore
-
     path = out / STORE_NAME
     if resume and not path.exists():
         print(f"--resume: no {path} yet, starting from the beginning", file=sys.stderr)

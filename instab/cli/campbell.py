@@ -7,6 +7,11 @@ from pathlib import Path
 
 import numpy as np
 
+from instab.plot.campbell import plot_campbell
+from instab.rotor.campbell import campbell, write_campbell_csv, write_critical_csv
+from instab.rotor.geared import build_geared_rotor
+from instab.rotor.modelfile import load_spec
+
 
 def parse_speeds(text: str) -> np.ndarray:
     """``"start:stop:count"`` (rpm, inclusive) or a comma-separated list of rpm values."""
@@ -39,11 +44,6 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     import matplotlib.pyplot as plt
-
-    from instab.plot.campbell import plot_campbell
-    from instab.rotor.campbell import campbell, write_campbell_csv, write_critical_csv
-    from instab.rotor.geared import build_geared_rotor
-    from instab.rotor.modelfile import load_spec
 
     if args.modes < 1:
         raise ValueError(f"--modes={args.modes!r}: must be at least 1")

@@ -8,7 +8,15 @@ import os
 import textwrap
 from pathlib import Path
 
+import numpy as np
+
+from instab import catalog
+from instab.chart import stability_chart
 from instab.cli import _longrun, _units
+from instab.damping import damped_bounds, with_damping
+from instab.io.atomic import atomic_path, check_output_dir
+from instab.plot import plot_chart
+from instab.sweep import process_pool
 
 _QUICK = {"n_omega": 80, "n_eps": 12}
 _GRID = (300, 60)
@@ -49,14 +57,6 @@ def _check(name: str, value, ok: bool, rule: str) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from instab import catalog
-    from instab.chart import stability_chart
-    from instab.damping import with_damping
-    from instab.io.atomic import check_output_dir
-    from instab.sweep import process_pool
-
     out = check_output_dir(args.out)
     spec = catalog.load(args.model or catalog.DEFAULT)
     system = spec.system
@@ -134,8 +134,6 @@ def _file_meta(spec) -> dict:
 def _damped_survivors(tongues, spec, zeta: float) -> str:
     """Which first-order tongues (of the table or the overlay) survive modal damping zeta at the spec's reference
     amplitude, by the damped bounds of Nayfeh & Mook Sec. 5.4 (:func:`instab.damping.damped_bounds`)."""
-    from instab.damping import damped_bounds
-
     eps0 = spec.nominal_eps or spec.eps_max
     alive, closed = [], []
     for named in tongues:
@@ -158,9 +156,6 @@ def _write(chart, spec, out: Path) -> list[Path]:
 
     matplotlib.use("Agg")  # a command-line run draws to files only
     import matplotlib.pyplot as plt
-
-    from instab.io.atomic import atomic_path
-    from instab.plot import plot_chart
 
     paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv"]
     fig, ax = plt.subplots(figsize=(10, 6), layout="constrained")

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
+
+from instab.gears.elastic.convergence import truncation_convergence
+from instab.gears.elastic.modelfile import load_builtin, load_model
 
 
 def register(subparsers) -> None:
@@ -24,13 +29,8 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    import os
-
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
         os.environ.setdefault(var, "1")
-    from instab.gears.elastic.convergence import truncation_convergence
-    from instab.gears.elastic.modelfile import load_builtin, load_model
-
     given = [x for x in (args.model_arg, args.model, args.file) if x is not None]
     if len(given) > 1:
         raise ValueError(f"MODEL: give the model once (MODEL, --model or --file); got {given}")

@@ -9,6 +9,15 @@ rows), ``R`` (symmetry operator) and the speeds.
 
 from __future__ import annotations
 
+import tomllib
+from pathlib import Path
+
+from instab.gears.elastic.modelfile import read_model_dict
+from instab.gears.export import export_matrices, write_matrices
+from instab.gears.helical.modelfile import model_from_dict
+from instab.gears.lumped.modelfile import load_model
+from instab.gears.parametric.cases import load_case
+
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("matrices", help="export a model's matrices (npz / MATLAB mat)",
@@ -19,11 +28,7 @@ def register(subparsers) -> None:
 
 
 def _elastic(data: dict, path, output):
-    from instab.gears.elastic.modelfile import read_model_dict
-
     if data.get("model", {}).get("type") == "elastic_parametric":
-        from instab.gears.parametric.cases import load_case
-
         case = load_case(data, path)
         out = case.model.export_matrices(output, case.carrier_speed, case.ring_speed, case.system.harmonics)
         return case.model.name, case.system, f"ring speed {case.ring_speed:g} rad/s, carrier {case.carrier_speed:g} rad/s", out
@@ -32,27 +37,18 @@ def _elastic(data: dict, path, output):
 
 
 def run(args) -> int:
-    import tomllib
-    from pathlib import Path
-
     path = Path(args.model)
     if not path.is_file():
         raise FileNotFoundError(f"model file {args.model!r} does not exist")
     data = tomllib.loads(path.read_text())
     kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
     if kind == "helical":
-        from instab.gears.export import write_matrices
-        from instab.gears.helical.modelfile import model_from_dict
-
         model = model_from_dict(data, str(path))
         out, s = write_matrices(model.matrices_dict(), args.output), model.system()
         name, where = model.name, f"carrier speed {model.carrier_speed:g} rad/s, ring {model.ring_speed:g} rad/s"
     elif kind not in ("lumped", "lumped-train"):
         name, s, where, out = _elastic(data, path, args.output)
     else:
-        from instab.gears.export import export_matrices
-        from instab.gears.lumped.modelfile import load_model
-
         model = load_model(path)
         out, s = export_matrices(model, args.output), model.system()
         name, where = model.name, f"carrier speed {model.carrier_speed:g} rad/s"

@@ -5,6 +5,8 @@ from __future__ import annotations
 import tomllib
 from pathlib import Path
 
+from instab import catalog
+
 #: Directory of the shipped model files.
 DATA = Path(__file__).resolve().parents[1] / "data"
 
@@ -37,8 +39,6 @@ def file_commands(data: dict) -> tuple[str, ...]:
     loader (:data:`instab.catalog.LOADERS`), which those commands share; by ``phasing`` when it also has
     ``[teeth]`` and mesh harmonics.
     """
-    from instab import catalog
-
     kind = file_kind(data)
     if kind == "geared-rotor":
         return ("modes", "campbell")
@@ -70,8 +70,6 @@ def shipped_files() -> list[tuple[Path, str, tuple[str, ...]]]:
 
 
 def run(args) -> int:
-    from instab import catalog
-
     print("built-in models (give the name as MODEL):")
     for name in catalog.names():
         cmds = ", ".join(BUILTIN_COMMANDS.get(name, ("chart", "modes")))

@@ -7,6 +7,13 @@ import tomllib
 from pathlib import Path
 from types import SimpleNamespace
 
+from instab import catalog, modes
+from instab.cli.models import file_kind
+from instab.gears.elastic.modelfile import read_model_dict
+from instab.rotor.classify import classify_modes
+from instab.rotor.geared import build_geared_rotor
+from instab.rotor.modelfile import BUILTIN, load_spec
+
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("modes", help="natural frequencies and modes of a model's mean system",
@@ -19,8 +26,6 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from instab import catalog, modes
-
     if args.n_modes is not None and args.n_modes < 1:
         raise ValueError(f"--n-modes={args.n_modes!r}: must be at least 1")
     if _is_geared_rotor(args.model):
@@ -40,40 +45,27 @@ def _elastic_at_rest(model):
     """A ChartSpec-like view of an elastic-ring model file without ``[model] type`` (Tables 1, 3): at rest."""
     if model is None or not str(model).endswith(".toml") or not Path(model).is_file():
         return None
-    from instab.cli.models import file_kind
-
     data = tomllib.loads(Path(model).read_text(encoding="utf-8"))
     if file_kind(data) != "elastic":
         return None
-    from instab.gears.elastic.modelfile import read_model_dict
-
     m = read_model_dict(data, str(model))
     return SimpleNamespace(name=str(model), system=m.system(), mode_table=None)
 
 
 def _is_geared_rotor(model) -> bool:
     """A geared-rotor model file (``[model] type = "geared-rotor"``) or built-in name (:mod:`instab.rotor.modelfile`)."""
-    from instab.rotor.modelfile import BUILTIN
-
     if model is None:
         return False
     if str(model) in BUILTIN:
         return True
     if not str(model).endswith(".toml") or not Path(model).is_file():
         return False
-    from instab.cli.models import file_kind
-
     return file_kind(tomllib.loads(Path(model).read_text(encoding="utf-8"))) == "geared-rotor"
 
 
 def _rotor_modes(model, n_modes: int | None) -> int:
     """Modes of a geared rotor at rest with their type (L, T, A, TA, G) and gearbox modal-energy share
     (:func:`instab.rotor.classify.classify_modes`)."""
-    from instab import modes
-    from instab.rotor.classify import classify_modes
-    from instab.rotor.geared import build_geared_rotor
-    from instab.rotor.modelfile import load_spec
-
     rotor = build_geared_rotor(load_spec(model))
     system = rotor.model.system(0.0)
     md = modes(system)

@@ -14,7 +14,16 @@ tongues with centres in the window (dimensionless frequency) with their widths a
 
 from __future__ import annotations
 
+import tomllib
+from pathlib import Path
+
 from instab.cli import _units
+from instab.gears.cyclic import category_of
+from instab.gears.helical.classify import classify_modes
+from instab.gears.helical.modelfile import load_model, tongue_summary
+from instab.gears.parametric.cases import load_case, wang_parker_case
+from instab.gears.parametric.selection import scan_designs, window_tongues
+from instab.gears.phasing import mesh_phases, pair_table, scan_tooth_numbers
 
 
 def _pair(text: str):
@@ -55,25 +64,15 @@ def register(subparsers) -> None:
 
 
 def _category(d: int, n: int) -> str:
-    from instab.gears.cyclic import category_of
-
     return {"rotational": "rot", "translational": "trans", "planet": "planet"}[category_of(d, n)]
 
 
 def _load_case(name: str):
-    from pathlib import Path
-
     if name.endswith(".toml"):
-        import tomllib
-
-        from instab.gears.parametric.cases import load_case
-
         path = Path(name)
         if not path.is_file():
             raise FileNotFoundError(f"model file {name!r} does not exist")
         return load_case(tomllib.loads(path.read_text()), path)
-    from instab.gears.parametric.cases import wang_parker_case
-
     cases = {"wang_parker_2021_case_I": "I", "wang_parker_2021_case_II": "II"}
     if name not in cases:
         raise ValueError(f"MODEL {name!r}: give an elastic_parametric .toml file or one of {sorted(cases)}")
@@ -81,8 +80,6 @@ def _load_case(name: str):
 
 
 def _model_tongues(args, case) -> None:
-    from instab.gears.parametric.selection import scan_designs, window_tongues
-
     u = case.model.omega_scale
     per = _units.factor(args.unit, u, "dimless") / u  # dimensionless per unit of --window
     lo, hi = (x * per for x in args.window) if args.window else (2.2, 5.6)
@@ -105,8 +102,6 @@ def _model_tongues(args, case) -> None:
 
 
 def run(args) -> int:
-    from instab.gears.phasing import mesh_phases, pair_table, scan_tooth_numbers
-
     case = helical = None
     if args.model is not None and _helical_file(args.model):
         helical = _load_helical(args.model)
@@ -156,9 +151,6 @@ def run(args) -> int:
 
 
 def _helical_file(name: str) -> bool:
-    import tomllib
-    from pathlib import Path
-
     path = Path(name)
     if path.suffix != ".toml" or not path.is_file():
         return False
@@ -167,8 +159,6 @@ def _helical_file(name: str) -> bool:
 
 
 def _load_helical(name: str):
-    from instab.gears.helical.modelfile import load_model
-
     model = load_model(name)
     if model.gear.teeth is None or not model.system().n_harmonics:
         raise ValueError(f"MODEL {name!r}: a helical model needs [teeth] and [model] harmonics >= 1 for its tongues")
@@ -177,9 +167,6 @@ def _load_helical(name: str):
 
 def _helical_tongues(args, model) -> None:
     """The 3-D model's closed-form tongues in a window (rad/s; default: the modes' range) with the rule verdict."""
-    from instab.gears.helical.classify import classify_modes
-    from instab.gears.helical.modelfile import tongue_summary
-
     system = model.system()
     cls = classify_modes(system, model.symmetry_operator(), model.n_planets)
     w = cls.modes.omega

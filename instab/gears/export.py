@@ -10,14 +10,15 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+from scipy.io import savemat
+
+from .lumped.assembly import LumpedModel
 
 __all__ = ["export_matrices", "matrices_dict", "write_matrices"]
 
 
 def matrices_dict(model_or_system) -> dict:
     """The arrays written by :func:`export_matrices` (a LumpedModel or any PeriodicSystem)."""
-    from .lumped.assembly import LumpedModel
-
     system = model_or_system.system() if isinstance(model_or_system, LumpedModel) else model_or_system
     n = system.n_dof
     KL = np.array(system.harmonics, dtype=complex).reshape(len(system.harmonics), n, n)
@@ -42,8 +43,6 @@ def write_matrices(data: dict, path) -> Path:
     if path.suffix == ".npz":
         np.savez(path, **data)
     elif path.suffix == ".mat":
-        from scipy.io import savemat
-
         data["labels"] = np.array(list(data["labels"]), dtype=object)
         savemat(path, data, do_compression=True)
     else:

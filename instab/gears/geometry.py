@@ -15,10 +15,21 @@ from ..errors import ModelError
 __all__ = [
     "carrier_planet_deflections",
     "check_assembly",
+    "check_pressure_angle",
     "planet_angles",
     "ring_planet_deflection",
     "sun_planet_deflection",
 ]
+
+
+def check_pressure_angle(owner: str, value) -> float:
+    """A pressure angle in radians, checked to lie in (0, pi/2); model files give it in degrees (``_deg`` keys)
+    and their readers convert."""
+    a = float(value)
+    if not 0.0 < a < np.pi / 2:
+        hint = f" (in degrees? {a:g} deg = {np.deg2rad(a):.6g} rad)" if 1.0 <= a < 90.0 else ""
+        raise ModelError(f"{owner}.pressure_angle must lie in (0, pi/2) radians; got {value!r}{hint}")
+    return a
 
 
 def planet_angles(n_planets: int, angles_deg=None) -> np.ndarray:

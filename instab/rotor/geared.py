@@ -209,9 +209,9 @@ def _gear_set(spec: GearedRotorSpec, fluctuating: bool = False) -> HelicalGearSe
         sun_radius=spec.sun_pitch_radius * math.cos(a_t), planet_radius=spec.planet_pitch_radius * math.cos(a_t),
         helix_angle_deg=helix_base, hand=spec.hand,
         sun_mesh=HelicalMesh(stiffness=spec.sun_mesh_stiffness, tilting_stiffness=0.0,
-                             pressure_angle_deg=spec.pressure_angle_deg, waveform=wave),
+                             pressure_angle=a_t, waveform=wave),
         ring_mesh=HelicalMesh(stiffness=spec.ring_mesh_stiffness, tilting_stiffness=0.0,
-                              pressure_angle_deg=spec.pressure_angle_deg, waveform=wave),
+                              pressure_angle=a_t, waveform=wave),
         angles_deg=spec.planet_angles_deg, teeth=teeth, name=f"{spec.name} gearbox")
 
 

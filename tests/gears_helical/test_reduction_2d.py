@@ -23,7 +23,7 @@ IN_PLANE = ("beta", "x", "y")
 
 def _gear(N):
     g = eritenel_parker_2009(N, helix_angle_deg=0.0)
-    return replace(g, ring_mesh=replace(g.ring_mesh, pressure_angle_deg=24.0))  # unequal angles: a sharper test
+    return replace(g, ring_mesh=replace(g.ring_mesh, pressure_angle=np.deg2rad(24.0)))  # unequal angles: a sharper test
 
 
 def _stage(g):
@@ -38,8 +38,8 @@ def _stage(g):
                  ring=Member(1.0, 1.0, rr, fixed=("x", "y", "u")),
                  planets=Planets(g.n_planets, g.planet.mass, g.planet.polar_inertia, g.planet_radius,
                                  sum(b.radial for b in g.planet.bearings)),
-                 sun_mesh=Mesh(g.sun_mesh.stiffness, g.sun_mesh.pressure_angle_deg),
-                 ring_mesh=Mesh(g.ring_mesh.stiffness, g.ring_mesh.pressure_angle_deg))
+                 sun_mesh=Mesh(g.sun_mesh.stiffness, g.sun_mesh.pressure_angle),
+                 ring_mesh=Mesh(g.ring_mesh.stiffness, g.ring_mesh.pressure_angle))
 
 
 def _map(g, labels3, labels2):

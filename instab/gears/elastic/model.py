@@ -30,6 +30,7 @@ import numpy as np
 from ...errors import ModelError
 from ...system import PeriodicSystem
 from .. import geometry
+from ..export import matrices_dict, write_matrices
 from .components import CentralBody, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation
 from .ring import FourierRing, RingSection, coefficient_index
 
@@ -74,7 +75,6 @@ class ElasticPlanetary:
     Examples
     --------
     Wang & Parker 2021 Table 3 (six planets) with the ring spinning at ``-0.05 sqrt(k_zeta/m_p)``:
-
     >>> from instab import modes
     >>> from instab.gears.elastic.modelfile import load_builtin
     >>> model = load_builtin("wang_parker_2021_table3")
@@ -370,8 +370,6 @@ class ElasticPlanetary:
         plus ``R`` (symmetry operator, equally spaced planets only), ``B_s``, ``B_r`` (mesh rows) and the speeds
         ``omega_c_rad_s``, ``omega_r_rad_s``. Returns the path.
         """
-        from ..export import matrices_dict, write_matrices
-
         data = matrices_dict(self.system(carrier_speed, ring_speed, harmonics))
         data["B_s"], data["B_r"] = self.mesh_rows()
         data["omega_c_rad_s"], data["omega_r_rad_s"] = np.array(carrier_speed), np.array(ring_speed)

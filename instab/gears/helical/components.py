@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import ModelError
-from ..geometry import check_assembly
+from ..geometry import check_assembly, check_pressure_angle
 from ..lumped.components import Teeth
 from ..phasing import default_sun_ring_phase
 
@@ -109,8 +109,8 @@ class HelicalMesh:
         Mean translational stiffness k along the tooth normal, N/m.
     tilting_stiffness : float
         Mean tilting stiffness kappa, N m/rad.
-    pressure_angle_deg : float
-        Transverse operating pressure angle, degrees in (0, 90).
+    pressure_angle : float
+        Transverse operating pressure angle, radians in (0, pi/2) (model files: ``pressure_angle_deg``).
     centre : float
         Axial position c_j of the centre of stiffness, m.
     waveform : RectangularWave, TrapezoidalWave or FourierWave, optional
@@ -122,7 +122,7 @@ class HelicalMesh:
 
     stiffness: float
     tilting_stiffness: float
-    pressure_angle_deg: float
+    pressure_angle: float
     centre: float = 0.0
     waveform: object = None
     tilt_fluctuates: bool = False
@@ -131,16 +131,8 @@ class HelicalMesh:
         object.__setattr__(self, "stiffness", _finite("mesh", "stiffness", self.stiffness, "N/m", 0.0))
         object.__setattr__(self, "tilting_stiffness",
                            _finite("mesh", "tilting_stiffness", self.tilting_stiffness, "N m/rad", 0.0))
-        a = float(self.pressure_angle_deg)
-        if not 0.0 < a < 90.0:
-            raise ModelError(f"mesh.pressure_angle_deg must lie in (0, 90) degrees; got {self.pressure_angle_deg!r}")
-        object.__setattr__(self, "pressure_angle_deg", a)
+        object.__setattr__(self, "pressure_angle", check_pressure_angle("mesh", self.pressure_angle))
         object.__setattr__(self, "centre", _finite("mesh", "centre", self.centre, "m"))
-
-    @property
-    def pressure_angle(self) -> float:
-        """Radians."""
-        return float(np.deg2rad(self.pressure_angle_deg))
 
 
 @dataclass(frozen=True)

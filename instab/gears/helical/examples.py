@@ -14,6 +14,8 @@ Readings of the conference text (docs/gears/helical3d.md gives the reasons):
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..lumped.components import Teeth
 from .components import Bearing, Body, HelicalGearSet, HelicalMesh
 
@@ -69,9 +71,9 @@ def eritenel_parker_2009(n_planets: int = 4, planet_bearings=(0.02, 0.02), ring:
         planet_radius=INFERRED_RADII[1],
         helix_angle_deg=helix_angle_deg,
         hand=hand,
-        sun_mesh=HelicalMesh(stiffness=1.76e9, tilting_stiffness=35.9e3, pressure_angle_deg=21.3,
+        sun_mesh=HelicalMesh(stiffness=1.76e9, tilting_stiffness=35.9e3, pressure_angle=np.deg2rad(21.3),
                              waveform=sun_waveform),
-        ring_mesh=HelicalMesh(stiffness=3.54e9, tilting_stiffness=36e3, pressure_angle_deg=21.3,
+        ring_mesh=HelicalMesh(stiffness=3.54e9, tilting_stiffness=36e3, pressure_angle=np.deg2rad(21.3),
                               waveform=ring_waveform),
         teeth=teeth,
         name=f"Eritenel & Parker 2009 example, {n_planets} planets",

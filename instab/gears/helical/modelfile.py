@@ -1,7 +1,6 @@
 """TOML model files for the 3-D helical planetary model (SI units, unit-suffixed keys), ``[model] type = "helical"``.
 
 Schema (every key checked as in :mod:`instab.gears.lumped.modelfile`; errors name the file, table, key and rule)::
-
     [model]
     type = "helical"
     name = "..."                     # optional
@@ -47,16 +46,17 @@ Schema (every key checked as in :mod:`instab.gears.lumped.modelfile`; errors nam
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from ...errors import ModelError
+from ...io.modelschema import read_model_file
 from ...modal import modes as compute_modes
 from ...reduction import reduce_to_modes
 from ..lumped.components import Teeth
 from ..lumped.modelfile import (
     _check_table,
     _keys,
-    _read,
     _speed,
     _teeth_dict,
     _waveform,
@@ -106,8 +106,8 @@ def _check(where, kind, table):
 def _mesh(where, t) -> HelicalMesh:
     _check(where, "mesh", t)
     return _wrap(where, HelicalMesh, t["stiffness_n_per_m"], t["tilting_stiffness_n_m_per_rad"],
-                 t["pressure_angle_deg"], t.get("centre_m", 0.0), _waveform(where, t), t.get("tilt_fluctuates", False),
-                 table=t)
+                 math.radians(t["pressure_angle_deg"]), t.get("centre_m", 0.0), _waveform(where, t),
+                 t.get("tilt_fluctuates", False), table=t, context=_keys(t, "pressure_angle_deg"))
 
 
 def _bodies(source, data) -> dict:
@@ -171,7 +171,7 @@ def model_from_dict(data: dict, source: str = "<dict>") -> HelicalModel:
 
 def load_model(path) -> HelicalModel:
     """Load a helical model file."""
-    return model_from_dict(_read(path), str(path))
+    return model_from_dict(read_model_file(path), str(path))
 
 
 def chart_fields(data: dict, path) -> dict:
@@ -244,7 +244,7 @@ def gear_to_dict(gear: HelicalGearSet) -> dict:
     for name in ("sun_mesh", "ring_mesh"):
         m = getattr(gear, name)
         out[name] = {"stiffness_n_per_m": m.stiffness, "tilting_stiffness_n_m_per_rad": m.tilting_stiffness,
-                     "pressure_angle_deg": m.pressure_angle_deg, "centre_m": m.centre, **_waveform_dict(m.waveform),
+                     "pressure_angle_deg": math.degrees(m.pressure_angle), "centre_m": m.centre, **_waveform_dict(m.waveform),
                      "tilt_fluctuates": m.tilt_fluctuates}
     if gear.teeth is not None:
         out["teeth"] = _teeth_dict(gear.teeth, gear.sun_ring_phase)

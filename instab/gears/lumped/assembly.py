@@ -19,6 +19,7 @@ import numpy as np
 from ...errors import ModelError
 from ...system import PeriodicSystem, PiecewiseSystem
 from ..kinematics import rotation_sign
+from ..waveforms import RectangularWave, mesh_harmonic_matrices
 
 __all__ = ["Builder", "LumpedModel", "MeshRecord"]
 
@@ -166,8 +167,6 @@ class LumpedModel:
         method applies. On each interval ``dK = sum_n kbar w_n b_n b_n^T`` per unit eps; its Fourier series is
         the ``K_L`` of :meth:`system` (tested).
         """
-        from ..waveforms import RectangularWave
-
         recs = [r for r in self.meshes if r.stage == stage]
         if not recs:
             raise ModelError(f"no meshes of stage {stage!r}; stages: {sorted({r.stage for r in self.meshes})}")
@@ -301,8 +300,6 @@ class Builder:
             KO[iy, iy] += m
         H = max((c.size for _, _, c, _ in self.fluct), default=0)
         KL = np.zeros((H, n, n), complex)
-        from ..waveforms import mesh_harmonic_matrices
-
         for kbar, bs, coeffs, phases in self.fluct:
             h = coeffs.size
             KL[:h] += mesh_harmonic_matrices([self._vec(b) for b in bs], kbar, coeffs, phases, h)

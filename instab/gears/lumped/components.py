@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...errors import ModelError
+from ..geometry import check_assembly, check_pressure_angle
 
 __all__ = ["FIDELITIES", "Member", "Mesh", "Planets", "Stage", "Support", "Teeth"]
 
@@ -152,27 +153,19 @@ class Mesh:
     ----------
     stiffness : float
         Mean mesh stiffness k-bar along the line of action, N/m.
-    pressure_angle_deg : float
-        Operating pressure angle, degrees, in (0, 90).
+    pressure_angle : float
+        Operating pressure angle, radians, in (0, pi/2) (model files: ``pressure_angle_deg``).
     waveform : RectangularWave, TrapezoidalWave or FourierWave, optional
         Shape of the stiffness fluctuation (:mod:`instab.gears.waveforms`); ``None``: constant stiffness.
     """
 
     stiffness: float
-    pressure_angle_deg: float
+    pressure_angle: float
     waveform: object = None
 
     def __post_init__(self):
         object.__setattr__(self, "stiffness", _nonneg("mesh", "stiffness", self.stiffness))
-        a = float(self.pressure_angle_deg)
-        if not 0.0 < a < 90.0:
-            raise ModelError(f"mesh.pressure_angle_deg must lie in (0, 90) degrees; got {self.pressure_angle_deg!r}")
-        object.__setattr__(self, "pressure_angle_deg", a)
-
-    @property
-    def pressure_angle(self) -> float:
-        """Radians."""
-        return float(np.deg2rad(self.pressure_angle_deg))
+        object.__setattr__(self, "pressure_angle", check_pressure_angle("mesh", self.pressure_angle))
 
 
 @dataclass(frozen=True)
@@ -227,8 +220,6 @@ class Stage:
         if self.fidelity not in FIDELITIES:
             raise ModelError(f"stage.fidelity must be one of {FIDELITIES}; got {self.fidelity!r}")
         if self.teeth is not None:
-            from ..geometry import check_assembly
-
             check_assembly(self.planets.count, self.teeth.sun, self.teeth.ring, self.planets.angles_deg)
 
     @property

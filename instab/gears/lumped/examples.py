@@ -44,8 +44,8 @@ def lin_parker_stage(n_planets: int = 4, fidelity: str = "translational", teeth:
         ring=Member(mass=2.35, inertia=3.00 * 0.1155**2, radius=0.1155, support=Support(1e8, 1e8, 1e9),
                     fixed=("x", "y", "u") if ring_fixed else ()),
         planets=Planets(count=n_planets, mass=0.66, inertia=0.61 * 0.0385**2, radius=0.0385, bearing_radial=1e8),
-        sun_mesh=Mesh(stiffness=5e8, pressure_angle_deg=24.6, waveform=RectangularWave(contact_ratios[0])),
-        ring_mesh=Mesh(stiffness=5e8, pressure_angle_deg=24.6, waveform=RectangularWave(contact_ratios[1])),
+        sun_mesh=Mesh(stiffness=5e8, pressure_angle=np.deg2rad(24.6), waveform=RectangularWave(contact_ratios[0])),
+        ring_mesh=Mesh(stiffness=5e8, pressure_angle=np.deg2rad(24.6), waveform=RectangularWave(contact_ratios[1])),
         teeth=teeth, fidelity=fidelity, name=name or f"Lin & Parker-like stage, N={n_planets}")
 
 

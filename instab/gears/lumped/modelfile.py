@@ -2,7 +2,6 @@
 
 Schema (every key is checked; an unknown key, a key without or with a wrong unit suffix, a wrong type or an
 out-of-range value raises :class:`~instab.errors.ModelError` naming the file, the table, the key and the rule)::
-
     [model]
     type = "lumped"              # or "lumped-train"
     name = "..."                 # optional
@@ -57,6 +56,7 @@ from ..kinematics import rpm_to_rad_s
 from ..waveforms import FourierWave, RectangularWave, TrapezoidalWave
 from .assembly import LumpedModel
 from .components import Member, Mesh, Planets, Stage, Support, Teeth
+from .examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
 from .multistage import Connection, Coupling, Train, train_model
 from .stage import stage_model
 
@@ -165,7 +165,8 @@ def _planets(where, t) -> Planets:
 
 def _mesh(where, t) -> Mesh:
     _check_table(where, "mesh", t)
-    return _wrap(where, Mesh, t["stiffness_n_per_m"], t["pressure_angle_deg"], _waveform(where, t), table=t)
+    return _wrap(where, Mesh, t["stiffness_n_per_m"], math.radians(t["pressure_angle_deg"]), _waveform(where, t),
+                 table=t, context=_keys(t, "pressure_angle_deg"))
 
 
 def _waveform(where, t):
@@ -316,7 +317,7 @@ def _member_dict(m: Member) -> dict:
 
 
 def _mesh_dict(m: Mesh) -> dict:
-    return {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": m.pressure_angle_deg,
+    return {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": math.degrees(m.pressure_angle),
             **_waveform_dict(m.waveform)}
 
 
@@ -406,9 +407,6 @@ def dumps(data: dict) -> str:
 
 def regenerate_examples(directory=None) -> None:
     """Write the shipped example model files (``instab/data/lumped/*.toml``) from :mod:`instab.gears.lumped.examples`."""
-    from .components import Teeth
-    from .examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
-
     out = str(Path(__file__).resolve().parents[2] / "data" / "lumped") + "/" if directory is None else f"{directory}/"
 
     def write(fn, head, model, body, extra=None):

@@ -11,7 +11,7 @@ window) - smaller is better. Each listed tongue carries the rule's explanation (
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -23,8 +23,6 @@ __all__ = ["DesignScore", "scan_designs", "unstable_bandwidth", "window_tongues"
 
 def window_tongues(case, z_sun: int, z_ring: int, window, names=None, harmonics=None) -> TongueTable:
     """Existing Eq. (36) tongues of ``case``'s modes re-phased for (Z_s, Z_r), centres in ``window`` (rad/s)."""
-    from dataclasses import replace
-
     other = replace(case, z_sun=int(z_sun), z_ring=int(z_ring))
     return other.tongues(names, harmonics=harmonics, window=window, include_vanishing=False)
 
