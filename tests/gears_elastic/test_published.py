@@ -88,3 +88,23 @@ def test_fig7_mode_types_five_planets():
     assert loci.phase_index[31] == 3 and loci.phase_index[28] == 1
     w0 = loci.omega[1]
     assert abs(w0[29] - w0[28]) < 1e-6 * w0[28] and abs(w0[31] - w0[30]) < 1e-6 * w0[30]  # degenerate at rest
+
+
+def test_numbering_follows_each_curve_through_a_crossing():
+    """One numbering for every output (docs/theory/parametric_elastic.md §3): the d = 4 and d = 2 curves w38, w39
+    of the Table 3 model (a pair degenerate at rest) cross between ring speeds -0.02 and -0.03, and each keeps its
+    name and phase index on both sides; ``named_modes`` and ``speed_loci`` give the same frequencies."""
+    from instab.gears.elastic.loci import named_modes, paper_keys
+
+    model = load_builtin("wang_parker_2021_table3").with_(truncation=30)
+    keys = paper_keys(model)
+    loci = speed_loci(model, [-0.02, -0.03], n_curves=40)
+    gap = []
+    for row, s in enumerate((-0.02, -0.03)):
+        nm = named_modes(model, 0.0, float(model.speed_rad_s(s)), keys=keys)
+        i38, i39 = nm.select(["w38", "w39"])
+        assert (int(nm.d[i38]), int(nm.d[i39])) == (4, 2)
+        w = model.omega_dimless(nm.modes.omega[nm.select([f"w{i}" for i in range(1, 41)])])
+        np.testing.assert_allclose(w, loci.omega[row], rtol=1e-10)
+        gap.append(w[37] - w[38])
+    assert gap[0] < 0 < gap[1]  # the crossing: w38 below w39 at -0.02, above at -0.03

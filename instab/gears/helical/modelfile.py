@@ -244,7 +244,7 @@ def gear_to_dict(gear: HelicalGearSet) -> dict:
     for name in ("sun_mesh", "ring_mesh"):
         m = getattr(gear, name)
         out[name] = {"stiffness_n_per_m": m.stiffness, "tilting_stiffness_n_m_per_rad": m.tilting_stiffness,
-                     "pressure_angle_deg": math.degrees(m.pressure_angle), "centre_m": m.centre, **_waveform_dict(m.waveform),
+                     "pressure_angle_deg": round(math.degrees(m.pressure_angle), 10), "centre_m": m.centre, **_waveform_dict(m.waveform),
                      "tilt_fluctuates": m.tilt_fluctuates}
     if gear.teeth is not None:
         out["teeth"] = _teeth_dict(gear.teeth, gear.sun_ring_phase)

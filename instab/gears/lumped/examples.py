@@ -79,7 +79,7 @@ def zhang_2016_train(n1: int = 3, n2: int = 4, k_ru: float = 1.5e10, k_rx: float
                      carrier=Member(mc, mc * rc**2, rc, Support(1.2e9, 1.2e9, k_cu)),
                      ring=Member(mr, mr * rr**2, rr, Support(1.3e9, 1.3e9, 0.0)),
                      planets=Planets(n, mp, Ip, rp, bearing_radial=1e9),
-                     sun_mesh=Mesh(k_mesh, a), ring_mesh=Mesh(k_mesh, a))
+                     sun_mesh=Mesh(k_mesh, np.deg2rad(a)), ring_mesh=Mesh(k_mesh, np.deg2rad(a)))
 
     s1 = stage(16, 38, 92, n1, 4.5e9, 0.0, 0.022)
     s2 = stage(24, 19, 62, n2, 5e9, 1e9, 0.030)
@@ -117,7 +117,8 @@ def xiao_2016_train(fidelity: str = "planet-rotation", ramp: float = 0.1) -> Tra
             sun=Member(ms, Is, rs, sun_sup), carrier=Member(mc, mc * rc**2 / 2, rc, car_sup),
             ring=Member(mr, mr * rr**2, rr, Support(0.0, 0.0, kr), fixed=("x", "y")),
             planets=Planets(n, mp, Ip, rp, bearing_radial=0.0),
-            sun_mesh=Mesh(km, 20.0, TrapezoidalWave(1.5, ramp)), ring_mesh=Mesh(km, 20.0, TrapezoidalWave(1.63, ramp)),
+            sun_mesh=Mesh(km, np.deg2rad(20.0), TrapezoidalWave(1.5, ramp)),
+            ring_mesh=Mesh(km, np.deg2rad(20.0), TrapezoidalWave(1.63, ramp)),
             teeth=Teeth(zs, zr, zp) if teeth_ok else None, fidelity=fidelity))
     return Train(stages=tuple(stages),
                  connections=(Connection("stage1.carrier", "stage2.sun"), Connection("stage2.carrier", "stage3.sun")),

@@ -317,7 +317,7 @@ def _member_dict(m: Member) -> dict:
 
 
 def _mesh_dict(m: Mesh) -> dict:
-    return {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": math.degrees(m.pressure_angle),
+    return {"stiffness_n_per_m": m.stiffness, "pressure_angle_deg": round(math.degrees(m.pressure_angle), 10),
             **_waveform_dict(m.waveform)}
 
 
