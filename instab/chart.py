@@ -402,6 +402,7 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     --------
     The Mathieu oscillator's principal tongue (first order ``omega_m = 2 -+ eps``; at eps = 0.1 it spans
     1.899 ... 2.099, :func:`instab.refine_boundaries`):
+
     >>> import numpy as np
     >>> import instab
     >>> ch = instab.stability_chart(instab.mathieu_system(1.0), np.linspace(1.8, 2.2, 5), [0.0, 0.1],

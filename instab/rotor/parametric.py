@@ -56,11 +56,11 @@ def mesh_tongues(rotor: GearedRotor, n_modes: int = 20) -> TongueTable:
     """Sum-type tongues of every harmonic among the first ``n_modes`` modes at rest (extended to the end of a
     degenerate cluster), with phase indices and the rule's verdict (module docstring).
 
-    The records are the common :class:`instab.perturbation.Tongue`: modes named ``w<i>`` with ``i`` the 1-based
-    ascending index at rest (as in ``instab modes``), the mode type (:func:`~.classify.classify_modes`) as
-    category. The rule is a necessary condition: where it says "suppressed" the coupling vanishes; where it says
-    "exists" the coupling may still vanish for another reason (a spur mesh has no axial component, so it cannot
-    excite axial modes).
+    The records are the common :class:`instab.perturbation.Tongue`: modes named ``w<i>`` with ``i`` the
+    1-based ascending index at rest (as in ``instab modes``), the mode type
+    (:func:`instab.rotor.classify.classify_modes`) as category. The rule is a necessary condition: where it says
+    "suppressed" the coupling vanishes; where it says "exists" the coupling may still vanish for another reason
+    (a spur mesh has no axial component, so it cannot excite axial modes).
     """
     m = rotor.model
     if not m.harmonics:

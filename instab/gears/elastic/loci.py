@@ -75,7 +75,8 @@ class NamedModes:
     d_defect : (r,) float
         ``|R u - e^{j2 pi d/N} u| / |u|`` (round-off for a cyclic model).
     category : (r,) str
-        ``rotational``, ``translational``, ``planet`` or ``ring`` (:func:`~.classify.classify`).
+        ``rotational``, ``translational``, ``planet`` or ``ring``
+        (:func:`instab.gears.elastic.classify.classify`).
     mode_index : (r,) int
         1-based number of the curve each mode lies on (:func:`paper_keys`).
     """

@@ -75,6 +75,7 @@ class ElasticPlanetary:
     Examples
     --------
     Wang & Parker 2021 Table 3 (six planets) with the ring spinning at ``-0.05 sqrt(k_zeta/m_p)``:
+
     >>> from instab import modes
     >>> from instab.gears.elastic.modelfile import load_builtin
     >>> model = load_builtin("wang_parker_2021_table3")

@@ -1,6 +1,7 @@
 """TOML model files for the 3-D helical planetary model (SI units, unit-suffixed keys), ``[model] type = "helical"``.
 
 Schema (every key checked as in :mod:`instab.gears.lumped.modelfile`; errors name the file, table, key and rule)::
+
     [model]
     type = "helical"
     name = "..."                     # optional

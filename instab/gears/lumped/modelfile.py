@@ -2,6 +2,7 @@
 
 Schema (every key is checked; an unknown key, a key without or with a wrong unit suffix, a wrong type or an
 out-of-range value raises :class:`~instab.errors.ModelError` naming the file, the table, the key and the rule)::
+
     [model]
     type = "lumped"              # or "lumped-train"
     name = "..."                 # optional
