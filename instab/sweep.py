@@ -57,7 +57,7 @@ from .floquet import Magnus
 from .floquet.methods import StateScaling, default_method
 
 __all__ = ["BLAS_THREAD_VARIABLES", "DEFAULT_CHUNK_SIZE", "SweepPool", "blas_threads", "fingerprint", "process_pool",
-           "run_points", "step_groups"]
+           "run_points", "run_tasks", "step_groups"]
 
 #: Environment variables that cap the BLAS/OpenMP thread pools of a worker process.
 BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
@@ -150,17 +150,69 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
     for g in range(int(group.max()) + 1):
         idx = np.flatnonzero(group == g)
         tasks += [idx[start:start + chunk_size] for start in range(0, idx.size, chunk_size)]
+    key = fingerprint(kernel, system, method, args, (w, e, *pts), chunk_size) if store is not None else None
+    out, info = _execute(kernel, lambda idx: (system, w[idx], e[idx], method, *(a[idx] for a in pts), *args),
+                         tasks, shape, executor, progress, desc, threads, store, key, pilot)
+    info["method"] = method.name
+    return out, info
+
+
+def run_tasks(kernel, arrays, tasks, task_args=None, args: tuple = (), executor: Executor | None = None,
+              progress: bool = True, desc: str = "items", threads: int | None = 1, store=None, pilot=None):
+    """Evaluate ``kernel`` on every item of 1-D per-item arrays, in the given chunks, through an executor.
+
+    The item-wise counterpart of :func:`run_points` for sweeps whose items are not (omega_m, eps) points of one
+    system (e.g. design candidates, each its own model): same executors, store, interrupt and pilot behaviour.
+
+    Parameters
+    ----------
+    kernel : callable
+        Top-level function ``kernel(*chunk_arrays, *task_args[i], *args) -> dict[str, ndarray]``; every returned
+        array has the chunk's items as its first axis.
+    arrays : sequence of array_like
+        Per-item arrays of one length ``n``.
+    tasks : sequence of int arrays
+        The chunks: item indices of each kernel call, together covering ``0..n-1`` once.
+    task_args : sequence of tuple, optional
+        Extra positional arguments of each chunk (e.g. a table shared by that chunk's items only).
+    args : tuple
+        Extra positional arguments of every chunk.
+    executor, progress, desc, threads, store, pilot
+        As in :func:`run_points` (progress counts items).
+
+    Returns
+    -------
+    results : dict[str, ndarray]
+        Each array has the items as its first axis.
+    info : dict
+        ``n_points`` (items), ``n_chunks``, ``n_resumed``.
+    """
+    cols = [np.asarray(a).ravel() for a in arrays]
+    n = cols[0].size if cols else 0
+    if n == 0 or any(c.size != n for c in cols):
+        raise ValueError(f"run_tasks needs per-item arrays of one non-zero length; got {[c.size for c in cols]}")
+    tasks = [np.asarray(t, dtype=np.int64).ravel() for t in tasks]
+    covered = np.sort(np.concatenate(tasks)) if tasks else np.zeros(0, np.int64)
+    if not np.array_equal(covered, np.arange(n)):
+        raise ValueError(f"run_tasks: the chunks must cover the {n} items once each")
+    task_args = [()] * len(tasks) if task_args is None else [tuple(a) for a in task_args]
+    if len(task_args) != len(tasks):
+        raise ValueError(f"run_tasks: {len(task_args)} task_args for {len(tasks)} chunks")
+    key = fingerprint(kernel, None, None, (tuple(task_args), args), (*cols, *tasks), 0) if store is not None else None
+    where = {int(t[0]): i for i, t in enumerate(tasks) if t.size}
+    return _execute(kernel, lambda idx: (*(c[idx] for c in cols), *task_args[where[int(idx[0])]], *args),
+                    tasks, (n,), executor, progress, desc, threads, store, key, pilot)
+
+
+def _execute(kernel, arguments, tasks, shape, executor, progress, desc, threads, store, key, pilot):
+    """Run ``kernel(*arguments(idx))`` for every chunk ``idx`` of ``tasks``; reassemble in ``shape`` (flat order)."""
+    n_total = int(np.prod(shape))
     parts: list = [None] * len(tasks)
     if store is not None:
-        key = fingerprint(kernel, system, method, args, (w, e, *pts), chunk_size)
         for i in store.attach(key, tasks, shape):
             parts[i] = store.read(i)
     resumed = sum(tasks[i].size for i, p in enumerate(parts) if p is not None)
     todo = [i for i, p in enumerate(parts) if p is None]
-
-    def call(i):
-        idx = tasks[i]
-        return kernel(system, w[idx], e[idx], method, *(a[idx] for a in pts), *args)
 
     def finish(i, part):
         if store is not None:
@@ -169,36 +221,34 @@ def run_points(kernel, system, omega_m, eps, method=None, executor: Executor | N
         bar.update(tasks[i].size)
 
     futures: dict = {}
-    with tqdm(total=w.size, initial=resumed, disable=not progress, desc=desc, unit="pt") as bar:
+    with tqdm(total=n_total, initial=resumed, disable=not progress, desc=desc, unit="pt") as bar:
         try:
             if pilot is not None and todo:
                 i, todo = todo[0], todo[1:]
                 t0 = time.perf_counter()
                 with blas_threads(threads):
-                    finish(i, call(i))
+                    finish(i, kernel(*arguments(tasks[i])))
                 pilot(time.perf_counter() - t0, int(tasks[i].size), int(sum(tasks[j].size for j in todo)))
             if executor is None:
                 with blas_threads(threads):
                     for i in todo:
-                        finish(i, call(i))
+                        finish(i, kernel(*arguments(tasks[i])))
             else:
-                futures = {executor.submit(kernel, system, w[tasks[i]], e[tasks[i]], method,
-                                           *(a[tasks[i]] for a in pts), *args): i for i in todo}
+                futures = {executor.submit(kernel, *arguments(tasks[i])): i for i in todo}
                 for fut in _as_completed(futures):
                     finish(futures[fut], fut.result())
         except KeyboardInterrupt:
             _cancel(futures, executor)
             done = sum(t.size for t, p in zip(tasks, parts) if p is not None)
-            raise SweepInterrupted(done, int(w.size), None if store is None else store.path) from None
+            raise SweepInterrupted(done, n_total, None if store is None else store.path) from None
     out = {}
-    for key in parts[0]:
-        first = np.asarray(parts[0][key])
-        arr = np.empty((w.size,) + first.shape[1:], dtype=first.dtype)
+    for name in parts[0]:
+        first = np.asarray(parts[0][name])
+        arr = np.empty((n_total,) + first.shape[1:], dtype=first.dtype)
         for idx, part in zip(tasks, parts):
-            arr[idx] = part[key]
-        out[key] = arr.reshape(shape + first.shape[1:])
-    info = {"n_points": int(w.size), "n_chunks": len(tasks), "n_resumed": int(resumed), "method": method.name}
-    return out, info
+            arr[idx] = part[name]
+        out[name] = arr.reshape(tuple(shape) + first.shape[1:])
+    return out, {"n_points": n_total, "n_chunks": len(tasks), "n_resumed": int(resumed)}
 
 
 def fingerprint(kernel, system, method, args, arrays, chunk_size: int) -> str:

@@ -160,7 +160,7 @@ def _problem(spec: Key, v) -> str | None:
     return None
 
 
-def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
+def check_table(source: str, where: str, table, schema: dict[str, Key], what: str = "model file") -> dict:
     """Validate one model-file table against ``schema``; return it unchanged.
 
     Parameters
@@ -172,6 +172,8 @@ def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
     table : object
         The parsed table.
     schema : dict[str, Key]
+    what : str
+        What the file is, for the message (``"model file"``, ``"sweep spec"``).
 
     Raises
     ------
@@ -179,7 +181,7 @@ def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
         Naming the file, table, key, value, expected unit and rule; an unknown key in another unit or
         spelling names the key to use instead.
     """
-    head = f"model file {source} [{where}]"
+    head = f"{what} {source} [{where}]"
     if not isinstance(table, dict):
         raise ModelError(f"{head}: expected a table, got {type(table).__name__} {table!r}")
     for key, value in table.items():

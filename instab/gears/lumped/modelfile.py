@@ -61,7 +61,7 @@ from .components import Member, Mesh, Planets, Stage, Support, Teeth
 from .multistage import Connection, Coupling, Train, train_model
 from .stage import stage_model
 
-__all__ = ["chart_table", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
+__all__ = ["chart_table", "dumps", "load_model", "load_stage", "load_system", "model_from_dict", "regenerate_examples",
            "stage_to_dict", "train_to_dict"]
 
 _UNITS = ("_n_m_per_rad",
@@ -303,6 +303,21 @@ def _read(path) -> dict:
 def load_model(path) -> LumpedModel:
     """Load a lumped model file into a :class:`~instab.gears.lumped.assembly.LumpedModel`."""
     return model_from_dict(_read(path), str(path))
+
+
+def load_stage(path) -> tuple[Stage, int]:
+    """The :class:`Stage` and harmonic count of a single-stage lumped file (``[model] type = "lumped"``).
+
+    The file is checked as :func:`load_model` checks it; a train file is refused (it has no single stage).
+    """
+    data = _read(path)
+    model_from_dict(data, str(path))
+    model = data["model"]
+    if model.get("type") != "lumped":
+        raise ModelError(f"model file {str(path)!r} [model] type = {model.get('type')!r}: a single stage "
+                         "(type 'lumped') is needed here")
+    return _stage(str(path), data, model.get("fidelity", "translational"), model.get("name", "")), \
+        int(model.get("harmonics", 0))
 
 
 def load_system(path):

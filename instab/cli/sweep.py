@@ -1,0 +1,155 @@
+"""``instab sweep SPEC.toml``: a design sweep (tooth numbers, planets, operating speed) ranked by unstable bandwidth."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+from pathlib import Path
+
+from instab.cli import _longrun
+
+_SHOW = 10
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("sweep", help="design sweep of tooth numbers, planet counts and operating speed",
+                              description="Scan a design space given in a TOML spec (docs/sweep.md): the closed-form "
+                                          "unstable bandwidth of every candidate over its operating speed range, "
+                                          "Floquet confirmation of the best ones; ranking.csv, ranking.png, "
+                                          "confirm.csv.")
+    p.add_argument("spec", help="sweep spec file (.toml), or the name of a shipped spec (instab/data/sweeps/)")
+    p.add_argument("--out", default="instab-sweep", help="output directory (default: %(default)s)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                   help="worker processes, or dask workers with --dask (default: %(default)s; 1 = serial)")
+    p.add_argument("--dask", nargs="?", const="local", metavar="ADDRESS",
+                   help="run on a dask.distributed cluster: a scheduler address, or no value for a LocalCluster of "
+                        "--workers workers")
+    p.add_argument("--chunk-size", type=int, default=None, help="candidates per task (does not change the results)")
+    p.add_argument("--no-confirm", action="store_true", help="skip the Floquet confirmation")
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    _longrun.add_options(p)
+    p.set_defaults(func=run)
+
+
+def _spec_path(name: str) -> Path:
+    from instab.design.spec import DATA_DIR
+
+    path = Path(name)
+    if path.is_file() or path.suffix == ".toml":
+        return path
+    shipped = DATA_DIR / "sweeps" / f"{name}.toml"
+    if shipped.is_file():
+        return shipped
+    known = ", ".join(sorted(p.stem for p in (DATA_DIR / "sweeps").glob("*.toml")))
+    raise ValueError(f"spec={name!r}: no such file and no shipped spec of that name (shipped: {known})")
+
+
+class _Executor:
+    """The executor the options ask for, as a context manager (None: serial)."""
+
+    def __init__(self, args):
+        self.args, self.close = args, []  # functions that end what was started, first to last
+
+    def __enter__(self):
+        a = self.args
+        if a.dask is not None:
+            from distributed import Client, LocalCluster
+
+            if a.dask == "local":
+                cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, dashboard_address=None)
+                self.close.append(cluster.close)
+                client = Client(cluster)
+            else:
+                client = Client(a.dask)
+            self.close.insert(0, client.close)
+            return client.get_executor()
+        if a.workers > 1:
+            from instab.sweep import process_pool
+
+            pool = process_pool(a.workers)
+            self.close.append(pool.shutdown)
+            return pool
+        return None
+
+    def __exit__(self, *exc):
+        for close in self.close:
+            close()
+        return False
+
+
+def run(args: argparse.Namespace) -> int:
+    from instab.design import confirm, load_spec, run_design_sweep
+    from instab.design.run import DEFAULT_CHUNK
+    from instab.io.atomic import check_output_dir
+
+    out = check_output_dir(args.out)
+    if args.workers < 1:
+        raise ValueError(f"--workers={args.workers!r}: must be at least 1")
+    if args.chunk_size is not None and args.chunk_size < 1:
+        raise ValueError(f"--chunk-size={args.chunk_size!r}: must be at least 1")
+    spec = load_spec(_spec_path(args.spec))
+    n = spec.candidates()["z_sun"].size
+    print(f"{spec.name}: {spec.description}")
+    print(f"{n} candidates (N in {list(spec.planets)}, Z_s in {list(spec.sun_teeth)}, Z_r in {list(spec.ring_teeth)}, "
+          f"ratio {spec.ratio:g} +- {100 * spec.ratio_tolerance:g} %), base model {spec.model_name}")
+    out.mkdir(parents=True, exist_ok=True)
+    store = _longrun.open_store(out, args.resume, {"command": "instab sweep", "spec": spec.source})
+    t0 = time.perf_counter()
+    try:
+        with _Executor(args) as executor:
+            sweep = run_design_sweep(spec, executor=executor, store=store, progress=not args.no_progress,
+                                     chunk_size=args.chunk_size or DEFAULT_CHUNK,
+                                     pilot=_longrun.pilot_hook(args.workers, args.yes))
+            checks = None if args.no_confirm else confirm(sweep, executor=executor, progress=not args.no_progress)
+    except _longrun.RunDeclined as exc:
+        print(f"instab sweep: {exc}")
+        return 1
+    print(f"evaluated in {time.perf_counter() - t0:.1f} s ({sweep.info['n_resumed']} candidates read back from the "
+          f"store); closed-form tables for {len(sweep.tables)} (N, Z_s mod N) classes at {spec.speed_nodes} carrier "
+          f"speeds; rule and coupling disagree at {sum(t.rule_mismatches for t in sweep.tables.values())} entries")
+    print(_ranking_lines(sweep))
+    written = _write(sweep, checks, out)
+    if checks is not None:
+        print(checks.summary())
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+def _ranking_lines(sweep) -> str:
+    c, r = sweep.candidates, sweep.results
+    lo, hi = sweep.mesh_range()
+    lines = [f"best {min(_SHOW, sweep.n_candidates)} by unstable bandwidth of omega_m in the operating range "
+             f"(eps={sweep.spec.eps:g}, zeta={sweep.spec.zeta:g}):",
+             f"{'rank':>4} {'N':>2} {'Z_s':>4} {'Z_r':>4} {'ratio':>7} {'omega_m range [rad/s]':>22} "
+             f"{'unstable [rad/s]':>16} {'open':>4} {'rule-supp.':>10} {'damped':>6}  widest tongue"]
+    for rank, i in enumerate(sweep.order[:_SHOW], start=1):
+        lines.append(f"{rank:>4} {c['n_planets'][i]:>2} {c['z_sun'][i]:>4} {c['z_ring'][i]:>4} {c['ratio'][i]:>7.4f} "
+                     f"{lo[i]:>10.5g} - {hi[i]:<9.5g} {r['bandwidth'][i]:>16.5g} {r['n_unstable'][i]:>4} "
+                     f"{r['n_rule_suppressed'][i]:>10} {r['n_damped'][i]:>6}  {sweep.widest_label(i)}")
+    return "\n".join(lines)
+
+
+def _write(sweep, checks, out: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")  # a command-line run draws to files only
+    import matplotlib.pyplot as plt
+
+    from instab.io.atomic import atomic_path
+    from instab.plot.design import plot_design_candidates, plot_design_ranking
+
+    paths = [out / "ranking.csv", out / "ranking.png"]
+    sweep.to_csv(paths[0])
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(13, 6), layout="constrained")
+    plot_design_candidates(sweep, ax=ax1)
+    plot_design_ranking(sweep, ax=ax2)
+    fig.suptitle(f"{sweep.spec.name}: eps={sweep.spec.eps:g}, zeta={sweep.spec.zeta:g}", fontsize="small")
+    with atomic_path(paths[1]) as tmp:
+        fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+    if checks is not None:
+        paths.append(out / "confirm.csv")
+        checks.to_csv(paths[-1], sweep)
+    return paths

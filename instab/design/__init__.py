@@ -1,0 +1,17 @@
+"""Design sweeps: tooth numbers, planet count and operating speed screened by the closed form, confirmed by Floquet.
+
+Above the gear layer (it builds gear models and runs sweeps), below the CLI (``instab sweep SPEC.toml``):
+
+* :mod:`instab.design.spec` -- the TOML spec and the candidates it defines;
+* :mod:`instab.design.bands` -- closed-form tongue tables over carrier speed and each candidate's unstable bands;
+* :mod:`instab.design.run` -- the chunked, resumable, executor-agnostic evaluation and the ranking;
+* :mod:`instab.design.confirm` -- Floquet checks of the closed-form verdicts at chosen points.
+
+See docs/sweep.md.
+"""
+
+from .confirm import Confirmation, confirm
+from .run import DesignSweep, run_design_sweep
+from .spec import SweepSpec, load_spec
+
+__all__ = ["Confirmation", "DesignSweep", "SweepSpec", "confirm", "load_spec", "run_design_sweep"]
