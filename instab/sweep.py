@@ -215,9 +215,9 @@ def _execute(kernel, arguments, tasks, shape, executor, progress, desc, threads,
     todo = [i for i, p in enumerate(parts) if p is None]
 
     def finish(i, part):
+        parts[i] = part  # first: an interrupt delivered at the end of the store's write still counts this chunk
         if store is not None:
             store.write(i, part)
-        parts[i] = part
         bar.update(tasks[i].size)
 
     futures: dict = {}
