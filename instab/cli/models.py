@@ -80,4 +80,10 @@ def run(args) -> int:
     for path, kind, cmds in shipped_files():
         print(f"  {path.parent.name + '/' + path.name:<50} {kind:<19} {', '.join(cmds) or 'Python API only'}")
     print("\n'chart' needs a mesh-stiffness fluctuation (harmonics); files without one take the other commands.")
+    specs = sorted((DATA / "sweeps").glob("*.toml"))
+    if specs:
+        print("\nshipped design-sweep specs (give the name or the path to `instab sweep`):")
+        for path in specs:
+            description = tomllib.loads(path.read_text(encoding="utf-8")).get("sweep", {}).get("description", "")
+            print(f"  {path.stem:<28} {description}")
     return 0
