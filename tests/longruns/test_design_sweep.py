@@ -3,6 +3,7 @@ serial results bit for bit, an interrupted and resumed run equals an uninterrupt
 agree with tongue tables built at the exact speeds, Floquet confirms the verdicts, bad specs name their key."""
 
 import copy
+import re
 import tomllib
 
 import numpy as np
@@ -241,3 +242,47 @@ def test_confirm_candidate_outside_the_design_space_is_refused():
     sweep = run_design_sweep(spec, progress=False)
     with pytest.raises(ModelError, match=r"\[confirm\] candidates = \[5, 31, 100\]: not a candidate"):
         confirm(sweep, progress=False)
+
+
+def test_cli_sigint_then_resume_gives_the_uninterrupted_ranking(serial, tmp_path):
+    """Ctrl-C to a running `instab sweep` (subprocess, 2 workers): exit 130 without a traceback, chunks kept; a
+    `--resume` in a new process (tables rebuilt there) writes the ranking of the uninterrupted run."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    zarr = pytest.importorskip("zarr")
+    root = DATA_DIR.parents[1]
+    env = dict(os.environ, PYTHONPATH=str(root), PYTHONUNBUFFERED="1")
+    cmd = [sys.executable, "-m", "instab.cli.main", "sweep", str(SHIPPED), "--workers", "2", "--chunk-size", "128",
+           "--no-confirm", "--no-progress", "--yes", "--out", str(tmp_path)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    store = tmp_path / "sweep.zarr"
+    deadline = time.monotonic() + 120
+    while True:
+        try:
+            done = int(zarr.open_group(str(store), mode="r")["done"][:].sum())
+        except Exception:  # not created yet
+            done = 0
+        if done >= 3:
+            break
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline, "no chunk finished within 120 s"
+        time.sleep(0.05)
+    t0 = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=30)
+    assert time.monotonic() - t0 < 5 and proc.returncode == 130, err
+    assert "Traceback" not in err and "interrupted" in err
+    assert int(zarr.open_group(str(store), mode="r")["done"][:].sum()) >= 3
+    again = subprocess.run(cmd + ["--resume"], capture_output=True, text=True, env=env, timeout=300, check=False)
+    assert again.returncode == 0, again.stderr
+    kept = int(re.search(r"\((\d+) candidates read back from the store\)", again.stdout)[1])
+    assert 3 * 128 <= kept < serial.n_candidates
+    table = read_csv(tmp_path / "ranking.csv")
+    o = serial.order
+    np.testing.assert_array_equal(table["z_ring"], serial.candidates["z_ring"][o])
+    np.testing.assert_array_equal(table["unstable_bandwidth"], serial.results["bandwidth"][o])
+    np.testing.assert_array_equal(table["widest_tongue_bandwidth"], serial.results["largest"][o])
