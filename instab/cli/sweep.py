@@ -120,10 +120,10 @@ def run(args: argparse.Namespace) -> int:
 def _ranking_lines(sweep) -> str:
     c, r = sweep.candidates, sweep.results
     lo, hi = sweep.mesh_range()
-    lines = [f"best {min(_SHOW, sweep.n_candidates)} by unstable bandwidth of omega_m in the operating range "
-             f"(eps={sweep.spec.eps:g}, zeta={sweep.spec.zeta:g}):",
-             f"{'rank':>4} {'N':>2} {'Z_s':>4} {'Z_r':>4} {'ratio':>7} {'omega_m range [rad/s]':>22} "
-             f"{'unstable [rad/s]':>16} {'open':>4} {'rule-supp.':>10} {'damped':>6}  widest tongue"]
+    lines = [(f"best {min(_SHOW, sweep.n_candidates)} by unstable bandwidth of omega_m in the operating range "
+              f"(eps={sweep.spec.eps:g}, zeta={sweep.spec.zeta:g}):"),
+             (f"{'rank':>4} {'N':>2} {'Z_s':>4} {'Z_r':>4} {'ratio':>7} {'omega_m range [rad/s]':>22} "
+              f"{'unstable [rad/s]':>16} {'open':>4} {'rule-supp.':>10} {'damped':>6}  widest tongue")]
     for rank, i in enumerate(sweep.order[:_SHOW], start=1):
         lines.append(f"{rank:>4} {c['n_planets'][i]:>2} {c['z_sun'][i]:>4} {c['z_ring'][i]:>4} {c['ratio'][i]:>7.4f} "
                      f"{lo[i]:>10.5g} - {hi[i]:<9.5g} {r['bandwidth'][i]:>16.5g} {r['n_unstable'][i]:>4} "

@@ -53,7 +53,7 @@ def candidate_system(stage, n_planets: int, z_sun: int, z_ring: int, carrier_spe
     st = replace(stage, planets=planets, teeth=Teeth(int(z_sun), int(z_ring)), sun_ring_phase=stage.gamma_rs)
     model = stage_model(st, carrier_speed=float(carrier_speed), ring_speed=0.0, n_harmonics=max(harmonics))
     system = model.system()
-    keep = set(int(L) for L in harmonics)
+    keep = {int(L) for L in harmonics}
     system = system.with_harmonics([KL if L in keep else np.zeros_like(KL)
                                     for L, KL in enumerate(system.harmonics, start=1)])
     return model, system

@@ -35,7 +35,6 @@ carrier turns counter-clockwise (positive speeds), so the mesh frequency is ``Z_
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -46,7 +45,7 @@ from ..gears.kinematics import rpm_to_rad_s
 from ..gears.lumped.components import Stage
 from ..gears.lumped.examples import lin_parker_stage
 from ..gears.lumped.modelfile import load_stage
-from ..io.modelschema import Key, check_table
+from ..io.modelschema import Key, check_table, read_toml
 
 __all__ = ["BUILTIN_MODELS", "DATA_DIR", "SweepSpec", "load_spec", "spec_from_dict"]
 
@@ -249,11 +248,4 @@ def spec_from_dict(data: dict, source: str = "<dict>", spec_dir: Path | None = N
 def load_spec(path) -> SweepSpec:
     """Read and check a sweep spec file (module docstring)."""
     p = Path(path)
-    if not p.is_file():
-        raise FileNotFoundError(f"sweep spec {str(path)!r} does not exist")
-    with open(p, "rb") as f:
-        try:
-            data = tomllib.load(f)
-        except tomllib.TOMLDecodeError as exc:
-            raise ModelError(f"{_WHAT} {str(path)!r} is not valid TOML: {exc}") from None
-    return spec_from_dict(data, str(p), p.parent)
+    return spec_from_dict(read_toml(p, _WHAT), str(p), p.parent)

@@ -15,11 +15,13 @@ table, the key, the value, the expected unit and the rule.
 from __future__ import annotations
 
 import math
+import tomllib
 from dataclasses import dataclass
+from pathlib import Path
 
 from ..errors import ModelError
 
-__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "check_table", "stem"]
+__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "check_table", "read_toml", "stem"]
 
 #: Unit suffix of a key -> the unit it states (the model-file dialect).
 SI_SUFFIXES = {
@@ -234,3 +236,15 @@ def breaches(table: dict) -> list[str]:
         elif rule is None and not math.isfinite(value):
             out.append(f"{key} = {value!r} (expected a finite number)")
     return out
+
+
+def read_toml(path, what: str = "model file") -> dict:
+    """The parsed TOML file; FileNotFoundError if it does not exist, ModelError (naming it) if it is not TOML."""
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"{what} {str(path)!r} does not exist")
+    with open(p, "rb") as f:
+        try:
+            return tomllib.load(f)
+        except tomllib.TOMLDecodeError as exc:
+            raise ModelError(f"{what} {str(path)!r} is not valid TOML: {exc}") from None

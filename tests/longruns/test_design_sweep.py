@@ -3,6 +3,7 @@ serial results bit for bit, an interrupted and resumed run equals an uninterrupt
 agree with tongue tables built at the exact speeds, Floquet confirms the verdicts, bad specs name their key."""
 
 import copy
+import itertools
 import re
 import tomllib
 
@@ -143,7 +144,7 @@ def _exact_bandwidth(spec, sweep, i):
     edges = [brentq(lambda x: _margin(spec, n, zs, zr, x), xs[k], xs[k + 1], xtol=1e-10)
              for k in range(xs.size - 1) if f[k] * f[k + 1] < 0]
     pts = np.concatenate([[lo], edges, [hi]])
-    inside = np.array([_margin(spec, n, zs, zr, 0.5 * (a + b)) > 0 for a, b in zip(pts[:-1], pts[1:])])
+    inside = np.array([_margin(spec, n, zs, zr, 0.5 * (a + b)) > 0 for a, b in itertools.pairwise(pts)])
     return zr * float(np.sum(np.diff(pts)[inside]))
 
 
@@ -253,7 +254,8 @@ def test_cli_sigint_then_resume_gives_the_uninterrupted_ranking(serial, tmp_path
     import sys
     import time
 
-    zarr = pytest.importorskip("zarr")
+    from test_interrupt_resume import _done_chunks  # skips without zarr / psutil
+
     root = DATA_DIR.parents[1]
     env = dict(os.environ, PYTHONPATH=str(root), PYTHONUNBUFFERED="1")
     cmd = [sys.executable, "-m", "instab.cli.main", "sweep", str(SHIPPED), "--workers", "2", "--chunk-size", "128",
@@ -261,13 +263,7 @@ def test_cli_sigint_then_resume_gives_the_uninterrupted_ranking(serial, tmp_path
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     store = tmp_path / "sweep.zarr"
     deadline = time.monotonic() + 120
-    while True:
-        try:
-            done = int(zarr.open_group(str(store), mode="r")["done"][:].sum())
-        except Exception:  # not created yet
-            done = 0
-        if done >= 3:
-            break
+    while _done_chunks(store) < 3:
         assert proc.poll() is None, proc.communicate()
         assert time.monotonic() < deadline, "no chunk finished within 120 s"
         time.sleep(0.05)
@@ -276,7 +272,7 @@ def test_cli_sigint_then_resume_gives_the_uninterrupted_ranking(serial, tmp_path
     _, err = proc.communicate(timeout=30)
     assert time.monotonic() - t0 < 5 and proc.returncode == 130, err
     assert "Traceback" not in err and "interrupted" in err
-    assert int(zarr.open_group(str(store), mode="r")["done"][:].sum()) >= 3
+    assert _done_chunks(store) >= 3
     again = subprocess.run(cmd + ["--resume"], capture_output=True, text=True, env=env, timeout=300, check=False)
     assert again.returncode == 0, again.stderr
     kept = int(re.search(r"\((\d+) candidates read back from the store\)", again.stdout)[1])

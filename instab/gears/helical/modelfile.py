@@ -50,10 +50,20 @@ from __future__ import annotations
 from pathlib import Path
 
 from ...errors import ModelError
+from ...io.modelschema import read_toml
 from ...modal import modes as compute_modes
 from ...reduction import reduce_to_modes
 from ..lumped.components import Teeth
-from ..lumped.modelfile import _check_table, _keys, _read, _speed, _teeth_dict, _waveform, _waveform_dict, _wrap, dumps
+from ..lumped.modelfile import (
+    _check_table,
+    _keys,
+    _speed,
+    _teeth_dict,
+    _waveform,
+    _waveform_dict,
+    _wrap,
+    dumps,
+)
 from ..waveforms import RectangularWave
 from .classify import classify_modes
 from .components import Bearing, Body, HelicalGearSet, HelicalMesh
@@ -161,7 +171,7 @@ def model_from_dict(data: dict, source: str = "<dict>") -> HelicalModel:
 
 def load_model(path) -> HelicalModel:
     """Load a helical model file."""
-    return model_from_dict(_read(path), str(path))
+    return model_from_dict(read_toml(path), str(path))
 
 
 def chart_fields(data: dict, path) -> dict:

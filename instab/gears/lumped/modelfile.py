@@ -49,11 +49,10 @@ sub-tables), ``[[coupling]]`` (``a``, ``b``, ``kx_n_per_m``, ``ky_n_per_m``, ``k
 from __future__ import annotations
 
 import math
-import tomllib
 from pathlib import Path
 
 from ...errors import ModelError
-from ...io.modelschema import breaches
+from ...io.modelschema import breaches, read_toml
 from ..kinematics import rpm_to_rad_s
 from ..waveforms import FourierWave, RectangularWave, TrapezoidalWave
 from .assembly import LumpedModel
@@ -289,20 +288,9 @@ def model_from_dict(data: dict, source: str = "<dict>") -> LumpedModel:
     raise ModelError(f"{source} [model].type: must be 'lumped' or 'lumped-train'; got {kind!r}")
 
 
-def _read(path) -> dict:
-    p = Path(path)
-    if not p.is_file():
-        raise FileNotFoundError(f"model file {str(path)!r} does not exist")
-    with open(p, "rb") as f:
-        try:
-            return tomllib.load(f)
-        except tomllib.TOMLDecodeError as exc:
-            raise ModelError(f"model file {str(path)!r} is not valid TOML: {exc}") from None
-
-
 def load_model(path) -> LumpedModel:
     """Load a lumped model file into a :class:`~instab.gears.lumped.assembly.LumpedModel`."""
-    return model_from_dict(_read(path), str(path))
+    return model_from_dict(read_toml(path), str(path))
 
 
 def load_stage(path) -> tuple[Stage, int]:
@@ -310,7 +298,7 @@ def load_stage(path) -> tuple[Stage, int]:
 
     The file is checked as :func:`load_model` checks it; a train file is refused (it has no single stage).
     """
-    data = _read(path)
+    data = read_toml(path)
     model_from_dict(data, str(path))
     model = data["model"]
     if model.get("type") != "lumped":
