@@ -27,7 +27,8 @@ Format (docs/sweep.md)::
     points_per_tongue = 3             # points inside each surviving tongue's unstable interval
     candidates = [[5, 30, 100]]       # and these (N, Z_s, Z_r), if they are in the design space
 
-A model path is taken relative to the spec file, else relative to the package's shipped data directory.
+A model path is taken relative to the spec file, else relative to the package's shipped data directory; the
+model's own ``[speed]`` table is replaced by the operating range.
 Candidates keep the base model's members, meshes and sun-ring phase; only the planet count and tooth numbers
 change (a screen of mesh phasing and speed, not a redesign of the bodies). The ring is held at rest and the
 carrier turns counter-clockwise (positive speeds), so the mesh frequency is ``Z_r Omega_c``.
@@ -52,8 +53,8 @@ __all__ = ["BUILTIN_MODELS", "DATA_DIR", "SweepSpec", "load_spec", "spec_from_di
 #: The package's shipped data (model files, sweep specs).
 DATA_DIR = Path(__file__).resolve().parents[1] / "data"
 
-#: Built-in base models by name: a function of nothing returning the stage.
-BUILTIN_MODELS = {"lin_parker": lambda: lin_parker_stage(3, ring_fixed=True, name="Lin-Parker-like stage")}
+#: Built-in base models by name: a function of nothing returning (stage, number of harmonics it can build).
+BUILTIN_MODELS = {"lin_parker": lambda: (lin_parker_stage(3, ring_fixed=True, name="Lin-Parker-like stage"), 2)}
 
 _WHAT = "sweep spec"
 _POS = {"low": 0.0, "low_open": True}
@@ -160,7 +161,8 @@ def _error(source, table, key, value, rule) -> ModelError:
 
 def _base_model(source: str, model: str, spec_dir: Path | None) -> tuple:
     if model in BUILTIN_MODELS:
-        return BUILTIN_MODELS[model](), model, None
+        stage, n_harmonics = BUILTIN_MODELS[model]()
+        return stage, model, n_harmonics
     tried = [spec_dir / model] if spec_dir is not None else []
     tried.append(DATA_DIR / model)
     path = next((p for p in tried if p.is_file()), None)
@@ -194,7 +196,9 @@ def _speed_range(source, t: dict) -> tuple:
         v = t[keys[0]]
         out.append(float(rpm_to_rad_s(v)) if keys[0].endswith("_rpm") else float(v))
     if not out[0] < out[1]:
-        raise _error(source, "operating", f"{member}_speed_max", t, "the maximum speed must exceed the minimum")
+        keys = [k for k in t if k.startswith(f"{member}_speed_")]
+        raise ModelError(f"{_WHAT} {source} [operating] " + ", ".join(f"{k} = {t[k]!r}" for k in sorted(keys)) +
+                         ": the maximum speed must exceed the minimum")
     return member, (out[0], out[1])
 
 
@@ -217,9 +221,7 @@ def spec_from_dict(data: dict, source: str = "<dict>", spec_dir: Path | None = N
     tables = {name: check_table(source, name, data.get(name, {}), _SCHEMA[name], what=_WHAT) for name in _SCHEMA}
     sw, de, op, co = (tables[k] for k in ("sweep", "design", "operating", "confirm"))
     stage, model_name, n_harmonics = _base_model(source, sw["model"], spec_dir)
-    harmonics = tuple(sw.get("harmonics", range(1, (n_harmonics or 0) + 1)))
-    if n_harmonics is None:  # a built-in stage: build the harmonics the spec asks for
-        n_harmonics = max(harmonics, default=0)
+    harmonics = tuple(sw.get("harmonics", range(1, n_harmonics + 1)))
     if n_harmonics < 1:
         raise _error(source, "sweep", "model", sw["model"], "the base model has no mesh-stiffness harmonics "
                      "([model] harmonics = 0): nothing fluctuates, so there are no parametric tongues")

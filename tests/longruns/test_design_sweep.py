@@ -131,15 +131,16 @@ def _margin(spec, n, zs, zr, speed):
 def _exact_bandwidth(spec, sweep, i):
     """Unstable mesh-frequency length of candidate i from exact-speed tables: edges by root finding.
 
-    Brackets come from a 61-point grid and from the sweep's interval ends (+- 2 % of the speed range), so a
-    narrow tongue the grid steps over is still examined; the measure is summed over the pieces between the edges.
+    Brackets come from a 61-point grid and from points just inside and outside each of the sweep's interval ends
+    (+- 10 % of the interval's width), so a narrow tongue the grid steps over is still examined and each edge is
+    bracketed on its own; the measure is summed over the pieces between the edges found.
     """
     c = sweep.candidates
     n, zs, zr = (int(c[k][i]) for k in ("n_planets", "z_sun", "z_ring"))
     lo, hi = float(c["carrier_min"][i]), float(c["carrier_max"][i])
     _, s, e, _ = tongue_intervals(sweep.table_of(i), zr, lo, hi)
-    pad = 0.02 * (hi - lo)
-    xs = np.unique(np.clip(np.concatenate([np.linspace(lo, hi, 61), s - pad, e + pad, (s + e) / 2]), lo, hi))
+    pad = 0.1 * (e - s)
+    xs = np.unique(np.clip(np.concatenate([np.linspace(lo, hi, 61), s - pad, s + pad, e - pad, e + pad]), lo, hi))
     f = np.array([_margin(spec, n, zs, zr, x) for x in xs])
     edges = [brentq(lambda x: _margin(spec, n, zs, zr, x), xs[k], xs[k + 1], xtol=1e-10)
              for k in range(xs.size - 1) if f[k] * f[k + 1] < 0]
@@ -155,9 +156,9 @@ def test_ranking_agrees_with_exact_speed_evaluation(spec, serial):
     swept = [float(serial.results["bandwidth"][i]) for i in picks]
     assert swept[0] == 0.0 and exact[0] == 0.0  # the best candidate: no unstable band in its range
     for a, b in zip(swept[1:], exact[1:]):
-        # linear interpolation between 5 carrier-speed nodes: edges move by < 1e-3 rad/s here, so the
-        # lengths agree to 1 % (the pieces are 0.1-3 rad/s of carrier speed wide)
-        assert a == pytest.approx(b, rel=1e-2), (swept, exact)
+        # the bounds interpolated linearly between 5 carrier-speed nodes against exact-speed tables: the lengths
+        # agree to about 2e-7 relative for these candidates (edges within ~1e-5 rad/s of carrier speed)
+        assert a == pytest.approx(b, rel=1e-5), (swept, exact)
     assert 0 < exact[1] < exact[2]  # the exact evaluation ranks them as the sweep does
 
 
@@ -224,6 +225,7 @@ def _mutated(table, key, value):
     ("operating", "eps", -0.1, ["[operating] eps", "-0.1", "> 0"]),
     ("operating", "zeta", 1.0, ["[operating] zeta", "1.0", "< 1"]),
     ("operating", "sun_speed_min_rpm", None, ["[operating]", "sun_speed_min_rpm"]),
+    ("operating", "sun_speed_max_rpm", 1000.0, ["[operating]", "sun_speed_max_rpm = 1000.0", "must exceed"]),
     ("operating", "carrier_speed_min_rpm", 100.0, ["[operating]", "exactly one member"]),
     ("operating", "sun_speed_max_hz", 80.0, ["[operating]", "sun_speed_max_hz", "missing or wrong unit"]),
     ("confirm", "candidates", [[5, 30]], ["[confirm] candidates", "[5, 30]", "three integers"]),
