@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import sys
 import textwrap
+import time
 from pathlib import Path
 
 from instab.cli import _longrun, _units
@@ -58,7 +60,13 @@ def run(args: argparse.Namespace) -> int:
     from instab.sweep import process_pool
 
     out = check_output_dir(args.out)
-    spec = catalog.load(args.model or catalog.DEFAULT)
+    name = args.model or catalog.DEFAULT
+    if not args.no_progress:  # an elastic-ring model takes seconds to build before the sweep's bar appears
+        print(f"building model {name} ...", file=sys.stderr, flush=True)
+    t0 = time.perf_counter()
+    spec = catalog.load(name)
+    if not args.no_progress:
+        print(f"model built in {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
     system = spec.system
     per = _units.factor(args.unit, spec.freq_scale, spec.freq_unit)  # rad/s per unit of the options
     lo = spec.omega_window[0] if args.omega_min is None else args.omega_min * per
