@@ -3,7 +3,8 @@
     python studies/xiao_2016_modes.py --out DIR [--quick]
 
 Model: ``instab/data/lumped/xiao_2016_three_stage.toml`` (26 DOF, as in the paper). Prints and writes
-``DIR/xiao_2016_modes.csv`` (fidelity, index, frequency_hz, category, stage, multiplicity) and
+``DIR/xiao_2016_modes.csv`` (fidelity, index, ``frequency [Hz]``, category, stage, multiplicity;
+self-describing, :func:`instab.io.csvfile.read_csv`) and
 ``DIR/xiao_2016_modes.png`` for the 26-DOF model and its purely torsional reduction: one rigid-body mode, planet
 families per stage, "overall" (rotational / translational) modes. Table 2's planet multiplicity N_i - 1 is exact
 in the torsional model; in the 26-DOF model only the N_i - 3 modes of phase index 2..N-2 are pure planet modes
@@ -15,7 +16,6 @@ study takes well under a second).
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -28,6 +28,7 @@ from instab.gears.classify import classify
 from instab.gears.lumped.examples import xiao_2016_train
 from instab.gears.lumped.modelfile import load_model
 from instab.gears.lumped.multistage import train_model
+from instab.io.csvfile import column, write_csv
 
 MODEL = Path(__file__).resolve().parents[1] / "instab" / "data" / "lumped" / "xiao_2016_three_stage.toml"
 COLORS = {"rigid": "k", "rotational": "C0", "translational": "C1", "planet": "C2", "mixed": "C3"}
@@ -48,7 +49,7 @@ def main(argv=None) -> int:
         print(f"\n{label}: {system.n_dof} DOF")
         print(c.table())
         for r in c:
-            rows.append([label, r.index, f"{r.freq_hz:.3f}", r.category, r.stage or "", r.multiplicity])
+            rows.append([label, r.index, r.freq_hz, r.category, r.stage or "", r.multiplicity])
             ax.plot(r.index, r.freq_hz, "o", color=COLORS[r.category], mfc="none" if r.category != "planet" else None)
             if r.category == "planet":
                 ax.annotate(f"{r.stage[-1]}", (r.index, r.freq_hz), fontsize=7, xytext=(3, -8),
@@ -63,10 +64,12 @@ def main(argv=None) -> int:
     fig.tight_layout()
     fig.savefig(args.out / "xiao_2016_modes.png", dpi=120)
     plt.close(fig)
-    with (args.out / "xiao_2016_modes.csv").open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["fidelity", "index", "frequency_hz", "category", "stage", "multiplicity"])
-        w.writerows(rows)
+    names = ["fidelity", "index", column("frequency", "Hz"), "category", "stage", "multiplicity"]
+    write_csv(args.out / "xiao_2016_modes.csv", dict(zip(names, zip(*rows))),
+              {"model": f"Xiao et al. 2016 three-stage train ({MODEL.name} and its torsional fidelity)",
+               "frequency_scale_rad_s": 2 * np.pi, "frequency_unit": "Hz",
+               "method": "modes of the mean system (instab.modal.modes), classified by instab.gears.classify"},
+              "mode categories")
     print(f"\nwrote {args.out / 'xiao_2016_modes.csv'} and .png; frequencies span "
           f"{min(float(r[2]) for r in rows if float(r[2]) > 0):.1f}-{np.max([float(r[2]) for r in rows]):.1f} Hz")
     return 0

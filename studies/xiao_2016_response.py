@@ -7,7 +7,7 @@ Input speed 565 rpm, output load 72 kN m (balanced input torque), trapezoidal me
 Member speeds and mesh frequencies come from the Willis relation with fixed rings (stage-1 mesh 170.0 Hz, as in
 the paper; 42.1 and 11.0 Hz for stages 2 and 3 from Table 1's tooth numbers; the paper reports 50 Hz for stage
 2). Writes ``DIR/xiao_2016_response.csv`` (time histories of the three ring rotations ``u = r theta``, m) and
-``DIR/xiao_2016_spectra.csv`` (frequency_hz and the three amplitude spectra), and ``DIR/xiao_2016_response.png``.
+``DIR/xiao_2016_spectra.csv`` (``frequency [Hz]`` and the three amplitude spectra in m), and ``DIR/xiao_2016_response.png``.
 Printed: peak-to-peak ring vibration and the main spectral peaks. Amplitudes are not comparable with Fig. 5
 (masses and support data are assumed); the spectral content is: stage-1 rotational excitation appears only at
 harmonics L with L Z_r / N integer (65 L / 3: L = 3, 6), the mesh-phasing rule at work. ``--quick``: 0.25 s
@@ -17,7 +17,6 @@ simulated instead of 1.5 s.
 from __future__ import annotations
 
 import argparse
-import csv
 import tomllib
 from pathlib import Path
 
@@ -30,6 +29,7 @@ import numpy as np
 from instab.gears.kinematics import rpm_to_rad_s, stage_speeds
 from instab.gears.lumped.modelfile import load_model
 from instab.gears.lumped.response import forced_response
+from instab.io.csvfile import EPS_CONVENTION, column, write_csv
 
 MODEL = Path(__file__).resolve().parents[1] / "instab" / "data" / "lumped" / "xiao_2016_three_stage.toml"
 TEETH = ((25, 65), (21, 69), (24, 72))  # Table 1 (sun, ring)
@@ -60,14 +60,17 @@ def main(argv=None) -> int:
     loads = {"stage1.sun.u": 72e3 / ratio / sun_radius}  # input torque balancing the 72 kN m output load
     res = forced_response(model, wm, eps=0.1, duration=0.25 if args.quick else 1.5, loads=loads,
                           te_amplitude=10e-6, rayleigh=(5.0, 5e-5))
-    res.to_csv(args.out / "xiao_2016_response.csv", labels=RINGS)
+    res.to_csv(args.out / "xiao_2016_response.csv", labels=RINGS,
+               meta={"model": f"Xiao et al. 2016 three-stage train ({MODEL.name}), 565 rpm input, 72 kN m",
+                     "eps_convention": EPS_CONVENTION, "nominal_eps": 0.1})
     spectra = {lab: res.spectrum(lab) for lab in RINGS}
     f = spectra[RINGS[0]][0]
-    with (args.out / "xiao_2016_spectra.csv").open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["frequency_hz"] + [f"{lab}_amplitude_m" for lab in RINGS])
-        for i in range(f.size):
-            w.writerow([f"{f[i]:.4f}"] + [f"{spectra[lab][1][i]:.6e}" for lab in RINGS])
+    write_csv(args.out / "xiao_2016_spectra.csv",
+              {column("frequency", "Hz"): f, **{column(f"{lab}_amplitude", "m"): spectra[lab][1] for lab in RINGS}},
+              {"model": f"Xiao et al. 2016 three-stage train ({MODEL.name}), 565 rpm input, 72 kN m",
+               "frequency_scale_rad_s": 2 * np.pi, "frequency_unit": "Hz", "eps_convention": EPS_CONVENTION,
+               "nominal_eps": 0.1, "method": "amplitude spectra of the forced response (instab.gears.lumped.response)"},
+              "response spectra")
     fig, axes = plt.subplots(2, 1, figsize=(9, 6.5))
     for lab in RINGS:
         axes[0].plot(res.t, 1e6 * res.dof(lab), lw=0.7, label=lab)

@@ -5,7 +5,7 @@
 Two-stage closed-form train (N1 = 3, N2 = 6, ``instab.gears.lumped.examples.zhang_2016_train``). Each of the four
 coupling stiffnesses (ring-ring twist k_ru and translation k_rx, carrier-sun twist k_csu and translation k_csx)
 is swept over 1.5e6 ... 1.5e10 N/m with the others at their defaults. Writes ``DIR/zhang_2016_coupling.csv``
-(coupling, stiffness_n_per_m, family, index, frequency_hz) and ``DIR/zhang_2016_coupling.png``, and prints the
+(coupling, ``stiffness [N/m]``, family, index, ``frequency [Hz]``) and ``DIR/zhang_2016_coupling.png``, and prints the
 largest relative change of each family per coupling: twist couplings change only rotational modes and
 translational couplings only translational ones, as Tables 4-5 show (the paper's abstract and conclusions say
 the opposite; docs/gears/lumped.md explains why the tables are right). ``--quick``: 3 stiffness values.
@@ -14,7 +14,6 @@ the opposite; docs/gears/lumped.md explains why the tables are right). ``--quick
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -26,6 +25,7 @@ import numpy as np
 from instab.gears.classify import classify
 from instab.gears.lumped.examples import zhang_2016_train
 from instab.gears.lumped.multistage import train_model
+from instab.io.csvfile import column, write_csv
 
 COUPLINGS = ("k_ru", "k_csu", "k_rx", "k_csx")
 FAMILIES = ("rotational", "translational", "planet")
@@ -51,7 +51,7 @@ def main(argv=None) -> int:
             F = np.array([r[fam] for r in res])  # (n_k, n_family)
             change[(name, fam)] = float(np.max(np.abs(F / F[-1] - 1)))
             for i, k in enumerate(ks):
-                rows += [[name, f"{k:.4g}", fam, j, f"{F[i, j]:.6f}"] for j in range(F.shape[1])]
+                rows += [[name, k, fam, j, F[i, j]] for j in range(F.shape[1])]
             ax.semilogx(ks, F, color=col, lw=1, label=[fam] + [None] * (F.shape[1] - 1))
         ax.set(title=f"sweep {name}", xlabel=f"{name} [N/m]", yscale="log")
     axes[0].set_ylabel("natural frequency [Hz]")
@@ -60,10 +60,10 @@ def main(argv=None) -> int:
     fig.tight_layout()
     fig.savefig(args.out / "zhang_2016_coupling.png", dpi=120)
     plt.close(fig)
-    with (args.out / "zhang_2016_coupling.csv").open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["coupling", "stiffness_n_per_m", "family", "index", "frequency_hz"])
-        w.writerows(rows)
+    names = ["coupling", column("stiffness", "N/m"), "family", "index", column("frequency", "Hz")]
+    write_csv(args.out / "zhang_2016_coupling.csv", dict(zip(names, zip(*rows))),
+              {"model": "Zhang et al. 2016 two-stage train, N1 = 3, N2 = 6, one coupling stiffness swept", "frequency_scale_rad_s": 2 * np.pi, "frequency_unit": "Hz",
+               "method": "modes of the mean system (instab.modal.modes), classified by instab.gears.classify"}, "mode families vs coupling stiffness")
     print("largest relative frequency change over the sweep, per family:")
     print(f"{'coupling':<8} " + " ".join(f"{f:>14}" for f in FAMILIES))
     for name in COUPLINGS:

@@ -5,14 +5,13 @@
 N1 = 3 and N2 = 3 ... 10 (``--quick``: 3 ... 5). For each train: one rigid-body mode, 12 rotational values of
 multiplicity 1 (the rigid-body one included, as in Table 3), 12 translational pairs, stage-2 planet modes of
 multiplicity N2 - 3 whose frequencies do not depend on N2. Writes ``DIR/zhang_2016_families.csv``
-(n2, family, stage, frequency_hz, multiplicity) and ``DIR/zhang_2016_families.png``. The frequencies differ
+(n2, family, stage, ``frequency [Hz]``, multiplicity) and ``DIR/zhang_2016_families.png``. The frequencies differ
 from Table 3 because its Table 1 parameters are garbled in the source (see the example's docstring).
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -24,6 +23,7 @@ import numpy as np
 from instab.gears.classify import classify
 from instab.gears.lumped.examples import zhang_2016_train
 from instab.gears.lumped.multistage import train_model
+from instab.io.csvfile import column, write_csv
 
 
 def main(argv=None) -> int:
@@ -43,7 +43,7 @@ def main(argv=None) -> int:
             for stage in ((None,) if fam != "planet" else ("stage1", "stage2")):
                 w, m = c.distinct(fam, stage)
                 counts[(fam, stage)] = (w.size, m.tolist())
-                rows += [[n2, fam, stage or "", f"{wi / (2 * np.pi):.4f}", mi] for wi, mi in zip(w, m)]
+                rows += [[n2, fam, stage or "", wi / (2 * np.pi), mi] for wi, mi in zip(w, m)]
                 ax.plot(np.full(w.size, n2), w / (2 * np.pi), mk, color=col, mfc="none",
                         label=fam if n2 == n2s[0] or (fam == "planet" and n2 == 4 and stage == "stage2") else None)
         print(f"N2={n2}: rigid {counts[('rigid', None)][0]}, rotational {counts[('rotational', None)][0]} (+ rigid), "
@@ -55,10 +55,10 @@ def main(argv=None) -> int:
     fig.tight_layout()
     fig.savefig(args.out / "zhang_2016_families.png", dpi=120)
     plt.close(fig)
-    with (args.out / "zhang_2016_families.csv").open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["n2", "family", "stage", "frequency_hz", "multiplicity"])
-        w.writerows(rows)
+    names = ["n2", "family", "stage", column("frequency", "Hz"), "multiplicity"]
+    write_csv(args.out / "zhang_2016_families.csv", dict(zip(names, zip(*rows))),
+              {"model": "Zhang et al. 2016 two-stage train, N1 = 3, N2 varied", "frequency_scale_rad_s": 2 * np.pi, "frequency_unit": "Hz",
+               "method": "modes of the mean system (instab.modal.modes), classified by instab.gears.classify"}, "mode families")
     return 0
 
 

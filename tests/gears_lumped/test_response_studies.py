@@ -14,6 +14,7 @@ from instab.gears.lumped.examples import lin_parker_stage
 from instab.gears.lumped.response import forced_response, time_varying_stiffness
 from instab.gears.lumped.stage import stage_model
 from instab.gears.waveforms import FourierWave, RectangularWave, TrapezoidalWave
+from instab.io.csvfile import read_csv
 
 STUDIES = Path(__file__).resolve().parents[2] / "studies"
 
@@ -96,6 +97,11 @@ def test_study_quick(script, outputs, tmp_path, monkeypatch, capsys):
     assert exc.value.code == 0
     for name in outputs:
         assert (tmp_path / name).stat().st_size > 100
+        if name.endswith(".csv"):  # self-describing: every quantity column (not a count) names its unit
+            table = read_csv(tmp_path / name)
+            assert table.meta["model"] and table.meta["method"]
+            quantities = [k for k, v in table.columns.items() if v.dtype == float and np.any(v != np.round(v))]
+            assert quantities and all(table.units[k] for k in quantities), table.units
     out = capsys.readouterr().out
     if script == "zhang_2016_coupling_stiffness.py":
         lines = {ln.split()[0]: [float(x) for x in ln.split()[1:]] for ln in out.splitlines()[2:6]}

@@ -20,12 +20,12 @@ one-sided amplitude spectra; plotting lives in the study scripts.
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass
 
 import numpy as np
 
 from ...errors import ModelError
+from ...io.csvfile import column, write_csv
 from ...modal import modes as compute_modes
 
 __all__ = ["ResponseResult", "forced_response", "time_varying_stiffness"]
@@ -72,14 +72,13 @@ class ResponseResult:
         X = np.fft.rfft(x * win) * 2 / np.sum(win)
         return np.fft.rfftfreq(x.size, dt), np.abs(X)
 
-    def to_csv(self, path, labels=None) -> None:
+    def to_csv(self, path, labels=None, meta: dict | None = None) -> None:
+        """Time histories of the DOFs ``labels`` (default all; displacements and ``u = r theta`` in m) as a
+        self-describing CSV (:func:`instab.io.csvfile.write_csv`); ``meta`` adds header entries."""
         labels = list(labels or self.labels)
-        with open(path, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["t_s"] + [f"{lab}_m" for lab in labels])
-            cols = [self.dof(lab) for lab in labels]
-            for i, t in enumerate(self.t):
-                w.writerow([f"{t:.8g}"] + [f"{c[i]:.8e}" for c in cols])
+        write_csv(path, {column("t", "s"): self.t, **{column(lab, "m"): self.dof(lab) for lab in labels}},
+                  {"method": "forced response by time integration (instab.gears.lumped.response)", **(meta or {})},
+                  "forced response")
 
 
 class _MeshTerms:
