@@ -120,7 +120,9 @@ def run(args: argparse.Namespace) -> int:
 def _ranking_lines(sweep) -> str:
     c, r = sweep.candidates, sweep.results
     lo, hi = sweep.mesh_range()
-    lines = [(f"best {min(_SHOW, sweep.n_candidates)} by unstable bandwidth of omega_m in the operating range "
+    stable = int((r["bandwidth"] == 0).sum())
+    lines = [f"{stable} of {sweep.n_candidates} candidates have no unstable band in their operating range",
+             (f"best {min(_SHOW, sweep.n_candidates)} by unstable bandwidth of omega_m in the operating range "
               f"(eps={sweep.spec.eps:g}, zeta={sweep.spec.zeta:g}):"),
              (f"{'rank':>4} {'N':>2} {'Z_s':>4} {'Z_r':>4} {'ratio':>7} {'omega_m range [rad/s]':>22} "
               f"{'unstable [rad/s]':>16} {'open':>4} {'rule-supp.':>10} {'damped':>6}  widest tongue")]

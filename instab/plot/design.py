@@ -1,4 +1,4 @@
-"""Design-sweep figures: every candidate's unstable share of its operating range, and the best ones ranked."""
+"""Design-sweep figures: every candidate's unstable share of its operating range, by ratio, and their unstable bandwidth in ranked order."""
 
 from __future__ import annotations
 
@@ -40,20 +40,23 @@ def plot_design_candidates(sweep, ax=None):
     return out
 
 
-def plot_design_ranking(sweep, ax=None, top: int = 25):
-    """The ``top`` best candidates (horizontal bars of their unstable share), best at the top.
+def plot_design_ranking(sweep, ax=None, named: int = 5):
+    """Every candidate's unstable bandwidth (the ranking's key, rad/s of omega_m) in ranked order, with the
+    number of fully stable candidates and the best ``named`` ones written out.
 
     Returns
     -------
-    BarContainer
+    list of Line2D
     """
     ax = get_axes(ax)
-    best = sweep.order[:top]
+    width = sweep.results["bandwidth"][sweep.order]
+    lines = ax.plot(np.arange(1, width.size + 1), width, color="tab:red", lw=1.2)
     c = sweep.candidates
-    names = [f"N={c['n_planets'][i]} Zs={c['z_sun'][i]} Zr={c['z_ring'][i]}" for i in best]
-    y = np.arange(best.size)[::-1]
-    bars = ax.barh(y, 100 * _fraction(sweep)[best], color="tab:red")
-    ax.set_yticks(y, names, fontsize="x-small")
-    ax.set_xlabel("unstable share of the operating range [%]")
-    ax.set_title(f"best {best.size} of {sweep.n_candidates}", fontsize="small")
-    return bars
+    best = [f"N={c['n_planets'][i]} Zs={c['z_sun'][i]} Zr={c['z_ring'][i]} ({sweep.results['bandwidth'][i]:.4g} rad/s)"
+            for i in sweep.order[:named]]
+    stable = int(np.count_nonzero(width == 0))
+    ax.text(0.02, 0.97, f"{stable} of {width.size} candidates without an unstable band\nbest:\n" + "\n".join(best),
+            transform=ax.transAxes, va="top", fontsize="small")
+    ax.set_xlabel("rank")
+    ax.set_ylabel("unstable bandwidth of omega_m in the operating range [rad/s]")
+    return lines
