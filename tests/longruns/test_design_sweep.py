@@ -169,8 +169,8 @@ def test_floquet_confirms_the_closed_form_verdicts(spec, serial):
                                                                     checks.growth_rate, checks.agree) if not a]
     assert np.max(checks.liouville_defect) < 1e-8
     up = checks.expected_unstable
-    # first-order growth rates: same sign, and within 30 % inside the tongues (O(eps) corrections at eps = 0.1,
-    # plus the modal damping of the undamped non-gyroscopic modes that with_damping uses)
+    # first-order growth rates: same sign, and within 30 % inside the tongues (measured: Floquet 8-12 % above the
+    # first order here; O(eps) corrections at eps = 0.1, and with_damping damps the non-gyroscopic modes)
     assert np.all(checks.first_order_growth[up] > 0)
     np.testing.assert_allclose(checks.growth_rate[up], checks.first_order_growth[up], rtol=0.3)
 
