@@ -18,7 +18,7 @@ from pathlib import Path
 
 from ..errors import ModelError
 from ..gears.helical.modelfile import chart_fields
-from ..io.modelschema import read_model_file
+from ..io.modelschema import read_toml
 from ..system import mathieu_system, random_gyroscopic_system
 
 __all__ = ["DEFAULT", "LOADERS", "ChartSpec", "get", "load", "names"]
@@ -156,7 +156,7 @@ def load(path_or_name) -> ChartSpec:
     path = Path(text)
     if path.suffix != ".toml":
         raise ValueError(f"model {text!r} is neither a built-in model ({', '.join(names())}) nor a .toml file")
-    data = read_model_file(path)
+    data = read_toml(path)
     kind = data.get("model", {}).get("type") if isinstance(data.get("model"), dict) else None
     if kind is None and {"ring", "ring_body", "planets"} <= set(data):
         raise ModelError(f"model file {text!r} is an elastic-ring model without a mesh-stiffness excitation (no "

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from ..errors import ModelError
 
-__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "built", "check_table", "read_model_file", "stem"]
+__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "built", "check_table", "read_toml", "stem"]
 
 #: Unit suffix of a key -> the unit it states (the model-file dialect).
 SI_SUFFIXES = {
@@ -162,18 +162,6 @@ def _problem(spec: Key, v) -> str | None:
     return None
 
 
-def read_model_file(path) -> dict:
-    """The parsed TOML of a model file; FileNotFoundError when it is missing, ModelError when it is not TOML."""
-    p = Path(path)
-    if not p.is_file():
-        raise FileNotFoundError(f"model file {str(path)!r} does not exist")
-    with open(p, "rb") as f:
-        try:
-            return tomllib.load(f)
-        except tomllib.TOMLDecodeError as exc:
-            raise ModelError(f"model file {str(path)!r} is not valid TOML: {exc}") from None
-
-
 def built(source: str, where: str, build, *args, **kw):
     """``build(*args, **kw)`` (a component constructor); its ModelError (which names the key and the rule) gets
     the file and table in front."""
@@ -183,7 +171,7 @@ def built(source: str, where: str, build, *args, **kw):
         raise ModelError(f"model file {source} [{where}]: {exc}") from None
 
 
-def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
+def check_table(source: str, where: str, table, schema: dict[str, Key], what: str = "model file") -> dict:
     """Validate one model-file table against ``schema``; return it unchanged.
 
     Parameters
@@ -195,6 +183,8 @@ def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
     table : object
         The parsed table.
     schema : dict[str, Key]
+    what : str
+        What the file is, for the message (``"model file"``, ``"sweep spec"``).
 
     Raises
     ------
@@ -202,7 +192,7 @@ def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
         Naming the file, table, key, value, expected unit and rule; an unknown key in another unit or
         spelling names the key to use instead.
     """
-    head = f"model file {source} [{where}]"
+    head = f"{what} {source} [{where}]"
     if not isinstance(table, dict):
         raise ModelError(f"{head}: expected a table, got {type(table).__name__} {table!r}")
     for key, value in table.items():
@@ -255,3 +245,15 @@ def breaches(table: dict) -> list[str]:
         elif rule is None and not math.isfinite(value):
             out.append(f"{key} = {value!r} (expected a finite number)")
     return out
+
+
+def read_toml(path, what: str = "model file") -> dict:
+    """The parsed TOML file; FileNotFoundError if it does not exist, ModelError (naming it) if it is not TOML."""
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"{what} {str(path)!r} does not exist")
+    with open(p, "rb") as f:
+        try:
+            return tomllib.load(f)
+        except tomllib.TOMLDecodeError as exc:
+            raise ModelError(f"{what} {str(path)!r} is not valid TOML: {exc}") from None

@@ -28,7 +28,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from ..errors import ModelError
-from ..io.modelschema import Key, built, check_table, read_model_file
+from ..io.modelschema import Key, built, check_table, read_toml
 from .assembly import CONNECTION_OWNERS
 from .geared import ARRANGEMENTS, GearedRotorSpec, GearMember, ShaftSpec
 
@@ -177,8 +177,8 @@ def load_spec(path_or_name) -> GearedRotorSpec:
     """A geared-rotor model file (path) or a built-in name (:data:`BUILTIN`)."""
     text = str(path_or_name)
     if text in BUILTIN:
-        return spec_from_dict(read_model_file(DATA_DIR / BUILTIN[text]), text)
+        return spec_from_dict(read_toml(DATA_DIR / BUILTIN[text]), text)
     if not Path(text).is_file():
         raise FileNotFoundError(f"model {text!r}: not a file and not a built-in name ({', '.join(BUILTIN)})")
-    data, where = read_model_file(text), Path(text).name
+    data, where = read_toml(text), Path(text).name
     return spec_from_dict(data, where)

@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import ModelError
-from ...io.modelschema import Key, built, check_table, read_model_file
+from ...io.modelschema import Key, built, check_table, read_toml
 from .. import geometry
 from .components import CentralBody, Foundation, MeshSet, ModelOptions, PlanetSet, Truncation
 from .model import ElasticPlanetary
@@ -337,7 +337,7 @@ def check_below_critical_speed(model: ElasticPlanetary, system, omega_c: float, 
 
 def load_model(path) -> ElasticPlanetary:
     """Read a model file (path)."""
-    return read_model_dict(read_model_file(path), str(path))
+    return read_model_dict(read_toml(path), str(path))
 
 
 def builtin_names() -> list[str]:

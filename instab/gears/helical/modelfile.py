@@ -51,7 +51,7 @@ import math
 from pathlib import Path
 
 from ...errors import ModelError
-from ...io.modelschema import read_model_file
+from ...io.modelschema import read_toml
 from ...modal import modes as compute_modes
 from ...reduction import reduce_to_modes
 from ..lumped.components import Teeth
@@ -172,7 +172,7 @@ def model_from_dict(data: dict, source: str = "<dict>") -> HelicalModel:
 
 def load_model(path) -> HelicalModel:
     """Load a helical model file."""
-    return model_from_dict(read_model_file(path), str(path))
+    return model_from_dict(read_toml(path), str(path))
 
 
 def chart_fields(data: dict, path) -> dict:

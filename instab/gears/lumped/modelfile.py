@@ -52,7 +52,7 @@ import math
 from pathlib import Path
 
 from ...errors import ModelError
-from ...io.modelschema import breaches, read_model_file
+from ...io.modelschema import breaches, read_toml
 from ..kinematics import rpm_to_rad_s
 from ..waveforms import FourierWave, RectangularWave, TrapezoidalWave
 from .assembly import LumpedModel
@@ -61,7 +61,7 @@ from .examples import lin_parker_stage, xiao_2016_train, zhang_2016_train
 from .multistage import Connection, Coupling, Train, train_model
 from .stage import stage_model
 
-__all__ = ["chart_table", "dumps", "load_model", "load_system", "model_from_dict", "regenerate_examples",
+__all__ = ["chart_table", "dumps", "load_model", "load_stage", "load_system", "model_from_dict", "regenerate_examples",
            "stage_to_dict", "train_to_dict"]
 
 _UNITS = ("_n_m_per_rad",
@@ -292,7 +292,22 @@ def model_from_dict(data: dict, source: str = "<dict>") -> LumpedModel:
 
 def load_model(path) -> LumpedModel:
     """Load a lumped model file into a :class:`~instab.gears.lumped.assembly.LumpedModel`."""
-    return model_from_dict(read_model_file(path), str(path))
+    return model_from_dict(read_toml(path), str(path))
+
+
+def load_stage(path) -> tuple[Stage, int]:
+    """The :class:`Stage` and harmonic count of a single-stage lumped file (``[model] type = "lumped"``).
+
+    The file is checked as :func:`load_model` checks it; a train file is refused (it has no single stage).
+    """
+    data = read_toml(path)
+    model_from_dict(data, str(path))
+    model = data["model"]
+    if model.get("type") != "lumped":
+        raise ModelError(f"model file {str(path)!r} [model] type = {model.get('type')!r}: a single stage "
+                         "(type 'lumped') is needed here")
+    return _stage(str(path), data, model.get("fidelity", "translational"), model.get("name", "")), \
+        int(model.get("harmonics", 0))
 
 
 def load_system(path):
