@@ -139,7 +139,9 @@ def truncated(method) -> bool:
 
 
 def _tongue_lookup(table: TongueTable) -> dict:
-    return {(min(t.l, t.k), max(t.l, t.k), t.harmonic, t.kind): i for i, t in enumerate(table)}
+    """``(l, k, L, kind)`` (``l <= k``) of every member pair of every tongue -> its index in the table."""
+    return {(min(a, b), max(a, b), t.harmonic, t.kind): i for i, t in enumerate(table)
+            for a in t.members_l for b in t.members_k}
 
 
 def label_grid(table: TongueTable, W, E, out: dict, tol):
@@ -391,6 +393,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
     names : sequence of str, optional
         Names of the modes for the labels and the tongue table (e.g. the paper's); default ``ω<index>``.
+        The table (:func:`instab.perturbation.tongues`) groups degenerate modes and modes split by less than
+        their tongues' reach at the largest eps of the chart into clusters, one tongue per cluster resonance.
     store, pilot : optional
         Incremental, resumable storage of the sweep and a timing hook; see :func:`instab.sweep.run_points`.
 
@@ -429,7 +433,7 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     else:
         md = compute_modes(mean) if modes is None or rigid.n_eliminated else modes
         md = numbered_like_full(md, rigid.n_eliminated)
-    table = compute_tongues(mean, modes=md, names=names)
+    table = compute_tongues(mean, modes=md, names=names, eps_max=float(np.max(e_axis)))
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
     if modal:

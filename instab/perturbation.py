@@ -26,16 +26,17 @@ from __future__ import annotations
 
 import csv
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from .io.csvfile import EPS_CONVENTION, write_csv
 from .modal import Modes
 from .modal import modes as compute_modes
+from .resonance import CLUSTER_RTOL, ClusterResonance, cluster_groups
 
-__all__ = ["SUPPRESSED_TOL", "TONGUE_CSV_COLUMNS", "Tongue", "TongueTable", "tongue_csv_columns", "tongue_label",
-           "tongues"]
+__all__ = ["CLUSTER_RTOL", "SUPPRESSED_TOL", "TONGUE_CSV_COLUMNS", "Tongue", "TongueTable", "cluster_note",
+           "resonance_tongues", "tongue_csv_columns", "tongue_label", "tongues"]
 
 #: Relative coupling at or below which a tongue counts as suppressed (round-off level): ``|chi|`` over the
 #: largest value its terms allow (``|K_L| |u_l| |u_k|`` here; the sum of the planet terms' magnitudes in
@@ -43,13 +44,33 @@ __all__ = ["SUPPRESSED_TOL", "TONGUE_CSV_COLUMNS", "Tongue", "TongueTable", "ton
 SUPPRESSED_TOL = 1e-10
 
 
-def tongue_label(name_l: str, name_k: str, harmonic: int, kind: str = "sum") -> str:
-    """The one label format of a tongue: ``"2ω3, L=1"``, ``"ω3+ω5, L=1"``, ``"ω5-ω3, L=2"``."""
+def tongue_label(name_l: str, name_k: str, harmonic: int, kind: str = "sum", note: str = "") -> str:
+    """The one label format of a tongue: ``"2ω3, L=1"``, ``"ω3+ω5, L=1"``, ``"ω5-ω3, L=2"``; a cluster is named
+    by its members, with an optional note on what it is: ``"2(ω3,ω4) (pair, d = ±1), L=1"``."""
     if kind == "difference":
         pair = f"{name_l}-{name_k}"
     else:
         pair = f"2{name_l}" if name_l == name_k else f"{name_l}+{name_k}"
-    return f"{pair}, L={harmonic}"
+    return f"{pair}{f' ({note})' if note else ''}, L={harmonic}"
+
+
+def _phase_set(d, n_planets: int) -> str:
+    ds = sorted({int(x) % n_planets for x in d})
+    if len(ds) == 2 and (ds[0] + ds[1]) % n_planets == 0:
+        return f"±{min(ds[0], ds[1])}"
+    return ", ".join(str(x) for x in ds)
+
+
+def cluster_note(d_a, d_b, n_planets: int, kind: str = "sum") -> str:
+    """Label note of a resonance of two clusters with member phase indices ``d_a``, ``d_b`` (cyclic gears; ``d_b``
+    None: the cluster with itself): e.g. ``"pair, d = ±1"``, ``"d = 0 + pair, d = ±1"``; empty when both are
+    single modes."""
+    sides = [d_a] if d_b is None else [d_a, d_b]
+    if all(len(x) == 1 for x in sides):
+        return ""
+    size = {1: "", 2: "pair, ", 3: "triple, "}
+    words = [f"{size.get(len(x), f'{len(x)} modes, ')}d = {_phase_set(x, n_planets)}" for x in sides]
+    return (" + " if kind == "sum" else " - ").join(words)
 
 
 def default_mode_name(index: int) -> str:
@@ -68,6 +89,13 @@ class Tongue:
     A model may name the modes (``mode_l``, ``mode_k``, e.g. the paper's ``"w29"``; default ``ω<index>``),
     give their categories and phase indices ``d_l``, ``d_k`` (cyclic gears, Wang & Parker 2021 Eq. 39), and the
     verdict of its phase-index rule (``rule_exists``, ``rule_reason``; Eqs. 42-46), None where it has no rule.
+
+    A resonance of frequency clusters (:mod:`instab.resonance`) carries its amplitude equations in ``cluster``:
+    ``l``, ``k`` are the clusters' first members, ``omega_l``, ``omega_k`` their mean frequencies, ``coupling`` the
+    largest singular value of the coupling block, ``center`` the zero-detuning point and ``half_width_per_eps`` the
+    half-width the cluster would have without splitting; :meth:`bounds` and :meth:`growth_rate` solve the amplitude
+    equations with the actual splitting, so a split cluster's tongue is not symmetric about ``center`` and its
+    width is not linear in eps. ``note`` says what the clusters are (e.g. ``"pair, d = ±1"``).
     """
 
     l: int
@@ -89,6 +117,17 @@ class Tongue:
     d_k: int | None = None
     rule_exists: bool | None = None
     rule_reason: str = ""
+    cluster: ClusterResonance | None = None
+    note: str = ""
+
+    @property
+    def members_l(self) -> tuple:
+        """Mode indices of the first cluster (``(l,)`` for a single mode)."""
+        return (self.l,) if self.cluster is None else self.cluster.members_a
+
+    @property
+    def members_k(self) -> tuple:
+        return (self.k,) if self.cluster is None else self.cluster.members_b
 
     @property
     def name_l(self) -> str:
@@ -109,23 +148,49 @@ class Tongue:
         return float(np.sqrt(self.omega_l * self.omega_k) * abs(self.coupling)) if self.exists else 0.0
 
     def bounds(self, eps):
-        """Lower and upper ``omega_m`` boundaries at amplitude(s) eps (rad/s)."""
+        """Lower and upper ``omega_m`` boundaries at amplitude(s) eps (rad/s).
+
+        For a cluster resonance, the lowest and highest detunings where its amplitude equations are marginal
+        (:meth:`instab.resonance.ClusterResonance.intervals`; a strongly split cluster may have stable gaps inside,
+        :meth:`intervals` lists them); ``(center, center)`` where nothing is unstable.
+        """
         eps = np.asarray(eps, dtype=float)
-        hw = self.half_width_per_eps * eps if self.exists else 0.0 * eps
-        return self.center - hw, self.center + hw
+        if self.cluster is None or not self.exists:
+            hw = self.half_width_per_eps * eps if self.exists else 0.0 * eps
+            return self.center - hw, self.center + hw
+        ends = [(iv[0][0], iv[-1][1]) if iv else (0.0, 0.0) for iv in map(self._sigma_intervals, eps.ravel())]
+        lo, hi = (np.reshape([(self.cluster.resonance + e[i]) / self.harmonic for e in ends], eps.shape)
+                  for i in (0, 1))
+        return (float(lo), float(hi)) if eps.ndim == 0 else (lo, hi)
+
+    def _sigma_intervals(self, eps: float) -> list:
+        return self.cluster.intervals(eps) if eps > 0 else []
+
+    def intervals(self, eps: float) -> list:
+        """``omega_m`` intervals ``[(lower, upper), ...]`` (rad/s) unstable at first order at amplitude eps."""
+        if self.cluster is None:
+            lo, hi = self.bounds(float(eps))
+            return [(float(lo), float(hi))] if self.exists and eps > 0 else []
+        return [((self.cluster.resonance + a) / self.harmonic, (self.cluster.resonance + b) / self.harmonic)
+                for a, b in (self._sigma_intervals(float(eps)) if self.exists else [])]
 
     def growth_rate(self, omega_m, eps):
         """First-order growth rate (1/s) at (omega_m, eps); negative values mean stable (zero clipped)."""
         omega_m, eps = np.asarray(omega_m, float), np.asarray(eps, float)
         if not self.exists:
             return np.zeros(np.broadcast_shapes(omega_m.shape, eps.shape))
+        if self.cluster is not None:
+            w, e = np.broadcast_arrays(omega_m, eps)
+            sigma = self.harmonic * w - self.cluster.resonance
+            g = [self.cluster.growth(np.array([s]), float(x))[0] for s, x in zip(sigma.ravel(), e.ravel())]
+            return np.clip(np.reshape(g, w.shape), 0.0, None)
         delta = self.harmonic * omega_m - (self.omega_l + (self.omega_k if self.kind == "sum" else -self.omega_k))
         s2 = (eps * self.growth_per_eps) ** 2 - delta**2 / 4
         return np.sqrt(np.clip(s2, 0.0, None))
 
     @property
     def label(self) -> str:
-        return tongue_label(self.name_l, self.name_k, self.harmonic, self.kind)
+        return tongue_label(self.name_l, self.name_k, self.harmonic, self.kind, self.note)
 
 
 #: Columns of a tongue table CSV (``tongues.csv``, :meth:`TongueTable.to_csv`): ``name [unit]`` as in
@@ -186,10 +251,20 @@ class TongueTable:
         return self._keep(lambda t: t.name_l in names and t.name_k in names)
 
     def find(self, l, k, harmonic: int, kind: str = "sum") -> Tongue:
-        """The tongue of modes ``l``, ``k`` (indices, or names such as ``"w29"``) at harmonic L, either order."""
+        """The tongue of modes ``l``, ``k`` (indices, or names such as ``"w29"``) at harmonic L, either order; for
+        a cluster resonance, any member of each cluster (or the cluster's name) finds it."""
         for t in self.tongues:
-            pair = {t.name_l, t.name_k} if isinstance(l, str) else {t.l, t.k}
-            if pair == {l, k} and (t.harmonic, t.kind) == (harmonic, kind):
+            if (t.harmonic, t.kind) != (harmonic, kind):
+                continue
+            if t.cluster is None:
+                pair = {t.name_l, t.name_k} if isinstance(l, str) else {t.l, t.k}
+                if pair == {l, k}:
+                    return t
+                continue
+            sides = [set(t.members_l), set(t.members_k)]
+            if isinstance(l, str):
+                sides = [{self.mode_name(i) for i in s} | {n} for s, n in zip(sides, (t.name_l, t.name_k))]
+            if (l in sides[0] and k in sides[1]) or (l in sides[1] and k in sides[0]):
                 return t
         raise KeyError(f"no tongue (l={l}, k={k}, L={harmonic}, {kind}) in the table")
 
@@ -244,31 +319,73 @@ class TongueTable:
         return "\n".join(rows)
 
 
-def frequency_groups(omega, rtol: float) -> list:
-    """Runs of modes whose consecutive frequencies differ by at most ``rtol * max(w, 1)`` (ascending ``omega``)."""
-    omega = np.asarray(omega, dtype=float)
-    gap = np.diff(omega) > rtol * np.maximum(np.abs(omega[:-1]), 1.0)
-    return np.split(np.arange(omega.size), np.flatnonzero(gap) + 1) if omega.size else []
+def _record(a, b, L, kind, w, kap, c, scale, idx, nm, cluster=None) -> Tongue:
+    """One tongue record of modes (or cluster first members) at positions a, b (frequencies ``w``, Krein ``kap``)
+    with coupling ``c`` and its round-off scale."""
+    rel = float(abs(c) / scale) if scale > 0 else 0.0
+    allowed = kap[a] * kap[b] > 0 if kind == "sum" else kap[a] * kap[b] < 0
+    centre = (w[a] + w[b]) / L if kind == "sum" else (w[a] - w[b]) / L
+    return Tongue(int(idx[a]), int(idx[b]), L, kind, float(w[a]), float(w[b]), complex(c), rel, float(centre),
+                  float(2 * np.sqrt(w[a] * w[b]) * abs(c) / L), bool(allowed and rel > SUPPRESSED_TOL),
+                  nm(idx[a]), nm(idx[b]), cluster=cluster)
 
 
 def _cluster_name(nm, members) -> str:
     return nm(members[0]) if len(members) == 1 else "(" + ",".join(nm(i) for i in members) + ")"
 
 
-def _cluster_tongue(ga, gb, L, chi, scale, w, kap, idx, nm) -> Tongue:
-    """The one sum tongue of clusters ``ga``, ``gb`` (positions in the elastic-mode list) at harmonic L."""
+def _cluster_record(ga, gb, L, kind, w, kap, chi, scale, idx, nm) -> Tongue:
+    """The tongue of the resonance of clusters ``ga``, ``gb`` (positions): mean frequencies, the largest singular
+    value of the coupling block as coupling (so ``half_width_per_eps`` is the unsplit value) and the amplitude
+    equations in ``cluster`` (:class:`instab.resonance.ClusterResonance`)."""
     block = chi[np.ix_(ga, gb)]
     s_max = float(np.linalg.svd(block, compute_uv=False)[0])
-    wa, wb = float(np.mean(w[ga])), float(np.mean(w[gb]))
-    rel = s_max / float(np.max(scale[np.ix_(ga, gb)]))
-    exists = bool(kap[ga[0]] * kap[gb[0]] > 0 and rel > SUPPRESSED_TOL)
-    return Tongue(int(idx[ga[0]]), int(idx[gb[0]]), L, "sum", wa, wb, complex(s_max), rel, (wa + wb) / L,
-                  2 * np.sqrt(wa * wb) * s_max / L, exists, _cluster_name(nm, idx[ga]), _cluster_name(nm, idx[gb]))
+    res = ClusterResonance(kind, L, tuple(int(i) for i in idx[ga]), tuple(int(i) for i in idx[gb]), w[ga].copy(),
+                           w[gb].copy(), kap[ga].astype(float), kap[gb].astype(float), block.copy())
+    wm = np.array([np.mean(w[ga]), np.mean(w[gb])])
+    t = _record(0, 1, L, kind, wm, np.array([kap[ga[0]], kap[gb[0]]]), s_max, float(np.max(scale[np.ix_(ga, gb)])),
+                idx[[ga[0], gb[0]]], nm, cluster=res)
+    return replace(t, mode_l=_cluster_name(nm, idx[ga]), mode_k=_cluster_name(nm, idx[gb]))
+
+
+def resonance_tongues(groups, L, w, kap, chi_sum, scale_sum, nm, idx=None, chi_diff=None, scale_diff=None) -> list:
+    """Tongue records of every resonance of the clusters ``groups`` (position arrays, from
+    :func:`instab.resonance.cluster_groups`) at harmonic L: sum type for every pair of groups (a group with itself
+    included), difference type (``chi_diff`` given) for pairs of opposite Krein signs, higher frequency first.
+
+    ``chi_sum[a, b] = conj(u_a)^T K_L conj(u_b)``, ``chi_diff[a, b] = u_a^H K_L u_b`` over the positions, the
+    ``scale`` arrays their round-off scale (``relative_coupling = |chi| / scale``); ``idx`` maps positions to mode
+    indices (default identity) and ``nm`` a mode index to its name. Two single modes give the per-mode record of
+    :func:`tongues`; anything else the cluster record of :class:`Tongue`.
+    """
+    idx = np.arange(w.size) if idx is None else idx
+    out = []
+    for i, ga in enumerate(groups):
+        for gb in groups[i:]:
+            single = ga.size == 1 and gb.size == 1
+            a, b = int(ga[0]), int(gb[0])
+            out.append(_record(a, b, L, "sum", w, kap, chi_sum[a, b], scale_sum[a, b], idx, nm) if single
+                       else _cluster_record(ga, gb, L, "sum", w, kap, chi_sum, scale_sum, idx, nm))
+            if chi_diff is None or ga is gb or kap[a] * kap[b] >= 0:
+                continue
+            hi, lo = (ga, gb) if np.mean(w[ga]) >= np.mean(w[gb]) else (gb, ga)
+            out.append(_record(int(hi[0]), int(lo[0]), L, "difference", w, kap, chi_diff[hi[0], lo[0]],
+                               scale_diff[hi[0], lo[0]], idx, nm) if single
+                       else _cluster_record(hi, lo, L, "difference", w, kap, chi_diff, scale_diff, idx, nm))
+    return out
+
+
+def tongue_reach(w, chis, eps_max: float) -> np.ndarray:
+    """Largest first-order tongue half-width in ``L w_m`` of each mode at ``eps_max``: ``2 eps_max max_(L, b)
+    sqrt(w_i w_b) |chi_ib|`` over the coupling matrices ``chis`` (all harmonics, sum and difference)."""
+    root = np.sqrt(np.outer(w, w))
+    return 2 * float(eps_max) * np.max([np.max(root * np.abs(c), axis=1) for c in chis], axis=0)
 
 
 def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
-            include_difference: bool = True, names=None, clusters: float | None = None) -> TongueTable:
-    """First-order (multiple-scales) tongues for every mode pair ``l <= k`` and harmonic L.
+            include_difference: bool = True, names=None, clusters: float | None = CLUSTER_RTOL,
+            eps_max: float | None = None) -> TongueTable:
+    """First-order (multiple-scales) tongues for every resonance of modes or frequency clusters and harmonic L.
 
     Parameters
     ----------
@@ -284,14 +401,20 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
         (only then can a difference tongue exist at first order).
     names : sequence of str, optional
         A name for every mode of ``modes`` (labels, CSV, :meth:`TongueTable.find`); default ``ω<index>``.
-    clusters : float, optional
-        Relative frequency splitting (e.g. 1e-7) at or below which modes of one Krein sign form a degenerate
-        cluster. The amplitude equations of two clusters A, B at ``L w_m = W_A + W_B`` couple all their members,
-        ``a_a' = j W_A sum_b chi_ab conj(a_b)``, so the growth rate at exact resonance is
-        ``eps sqrt(W_A W_B) s_max(chi_AB)`` with ``s_max`` the largest singular value of the coupling block (the
-        Takagi value for A = B; Nayfeh & Mook §5.4, Lin & Parker 2002 for degenerate planetary modes): one sum
-        tongue per cluster pair, ``l``, ``k`` its first members, named ``"(ω3,ω4)"``. A single-mode cluster gives
-        exactly the per-mode record. None (default): every mode on its own.
+    clusters : float or None
+        Cluster rule (:func:`instab.resonance.cluster_groups`): consecutive modes of one Krein sign whose
+        frequencies differ by at most ``clusters * max(w, 1)`` (default :data:`CLUSTER_RTOL`, equal to round-off)
+        or, with ``eps_max``, by at most the sum of their widest first-order tongue half-widths (in ``L w_m``) at
+        ``eps_max`` form one cluster. The amplitude equations of two clusters at ``L w_m = W_A +- W_B`` couple all
+        their members and are solved together (:mod:`instab.resonance`; Nayfeh & Mook §5.4-5.7, Lin & Parker 2002
+        for degenerate planetary modes): one tongue per resonance, named by its members (``"2(ω3,ω4), L=1"``),
+        with the exact first-order boundaries of the split cluster in :meth:`Tongue.bounds`. An exactly degenerate
+        cluster's half-width is ``2 eps sqrt(W_A W_B) s_max / L`` (``s_max`` the largest singular value of the
+        coupling block). A single mode gives the per-mode record. None: every mode on its own (on pure phase-index
+        modes of a cyclic gear the pairwise records give the cluster's singular values one by one).
+    eps_max : float, optional
+        Largest amplitude of interest (e.g. a chart's); groups modes split by less than their tongues' reach
+        there.
 
     Returns
     -------
@@ -311,45 +434,34 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
         names = tuple(str(x) for x in names)
         if len(names) != md.n_modes:
             raise ValueError(f"names has {len(names)} entries for {md.n_modes} modes; give one name per mode")
+    if clusters is not None and not clusters >= 0:
+        raise ValueError(f"clusters must be a relative splitting >= 0 or None; got {clusters!r}")
+    if eps_max is not None and not eps_max >= 0:
+        raise ValueError(f"eps_max must be >= 0; got {eps_max!r}")
     nm = (lambda i: names[i]) if names is not None else default_mode_name
     Ls = range(1, system.n_harmonics + 1) if harmonics is None else list(harmonics)
+    for L in Ls:
+        if not 1 <= L <= system.n_harmonics:
+            raise ValueError(f"harmonic L={L} is outside 1..{system.n_harmonics}")
     idx = np.flatnonzero(~md.rigid & (md.krein != 0))
     U = md.shapes[:, idx]
     w = md.omega[idx]
     kap = md.krein[idx]
     unorm = np.linalg.norm(U, axis=0)
-    groups = [np.array([i]) for i in range(idx.size)]
-    if clusters is not None:
-        groups = [g for sign in (1, -1) for g in frequency_groups(w[kap == sign], clusters)
-                  for g in [np.flatnonzero(kap == sign)[g]]]
-        groups.sort(key=lambda g: w[g[0]])
+    chi_sum = {L: U.conj().T @ system.harmonics[L - 1] @ U.conj() for L in Ls}  # conj(u_l)^T K_L conj(u_k)
+    chi_diff = {L: U.conj().T @ system.harmonics[L - 1] @ U for L in Ls}  # u_l^H K_L u_k
+    if clusters is None:
+        groups = [np.array([i]) for i in range(idx.size)]
+    else:
+        reach = (tongue_reach(w, [*chi_sum.values(), *chi_diff.values()], eps_max)
+                 if eps_max is not None and Ls and w.size else None)
+        groups = cluster_groups(w, kap, clusters, reach)
     out = []
     for L in Ls:
-        if not 1 <= L <= system.n_harmonics:
-            raise ValueError(f"harmonic L={L} is outside 1..{system.n_harmonics}")
-        KL = system.harmonics[L - 1]
-        kn = np.linalg.norm(KL, 2)
-        chi_sum = U.conj().T @ KL @ U.conj()  # conj(u_l)^T K_L conj(u_k), symmetric
-        chi_diff = U.conj().T @ KL @ U  # u_l^H K_L u_k
+        kn = np.linalg.norm(system.harmonics[L - 1], 2)
         scale = np.maximum(kn * np.outer(unorm, unorm), np.finfo(float).tiny)
-        for ga, gb in ((ga, gb) for i, ga in enumerate(groups) for gb in groups[i:]):
-            if ga.size > 1 or gb.size > 1:
-                out.append(_cluster_tongue(ga, gb, L, chi_sum, scale, w, kap, idx, nm))
-                continue
-            a, b = int(ga[0]), int(gb[0])
-            rel = float(abs(chi_sum[a, b]) / scale[a, b])
-            out.append(Tongue(int(idx[a]), int(idx[b]), L, "sum", float(w[a]), float(w[b]),
-                              complex(chi_sum[a, b]), rel, float((w[a] + w[b]) / L),
-                              float(2 * np.sqrt(w[a] * w[b]) * abs(chi_sum[a, b]) / L),
-                              bool(kap[a] * kap[b] > 0 and rel > SUPPRESSED_TOL), nm(idx[a]), nm(idx[b])))
-            if include_difference and a != b and kap[a] * kap[b] < 0:
-                hi, lo = (a, b) if w[a] >= w[b] else (b, a)
-                c = chi_diff[hi, lo]
-                rel = float(abs(c) / scale[a, b])
-                out.append(Tongue(int(idx[hi]), int(idx[lo]), L, "difference", float(w[hi]), float(w[lo]),
-                                  complex(c), rel, float((w[hi] - w[lo]) / L),
-                                  float(2 * np.sqrt(w[hi] * w[lo]) * abs(c) / L), rel > SUPPRESSED_TOL,
-                                  nm(idx[hi]), nm(idx[lo])))
+        out += resonance_tongues(groups, L, w, kap, chi_sum[L], scale, nm, idx,
+                                 chi_diff[L] if include_difference else None, scale)
     if window is not None:
         lo, hi = window
         out = [t for t in out if lo <= t.center <= hi]

@@ -25,14 +25,11 @@ import scipy.linalg as sla
 
 from ..floquet.cyclic import PhaseBlock, phase_index_blocks
 from ..modal import Modes
+from ..resonance import CLUSTER_RTOL
 
 __all__ = ["CLUSTER_RTOL", "PhaseBlock", "category_of", "frequency_clusters", "label_symmetry_operator",
            "phase_index_blocks", "phase_indices", "pure_cluster", "resolve_degenerate", "symmetry_defect"]
 
-#: Relative frequency difference below which modes count as one degenerate cluster (``|w_j - w_i| <=
-#: CLUSTER_RTOL * max(|w_i|, 1)``). Symmetry-degenerate frequencies agree to round-off (1e-12 and below), split
-#: pairs of a spinning system differ by far more than this.
-CLUSTER_RTOL = 1e-7
 
 _CENTRAL = re.compile(r"^(sun|carrier|ring)\.(x|y|u)$")
 _PLANET = re.compile(r"^planet(\d+)\.(\w+)$")
@@ -59,7 +56,8 @@ def category_of(d: int, n_planets: int) -> str:
 
 
 def frequency_clusters(omega, rtol: float = CLUSTER_RTOL) -> list:
-    """Index groups of consecutive (numerically) equal frequencies of an ascending array.
+    """Index groups of consecutive (numerically) equal frequencies of an ascending array (the tolerance
+    :data:`instab.resonance.CLUSTER_RTOL` of the tongue tables' cluster rule).
 
     A group starts at its lowest member ``w_i`` and holds every following ``w_j`` with
     ``|w_j - w_i| <= rtol * max(|w_i|, 1)``.

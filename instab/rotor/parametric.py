@@ -93,7 +93,7 @@ def mesh_tongues(rotor: GearedRotor, n_modes: int = 20) -> list[MeshTongue]:
     types = [i.type for i in classify_modes(m, md)]
     rotation = 1 if rotor.gearbox.speed_ratios["carrier"] - rotor.gearbox.speed_ratios["ring"] > 0 else -1
     out = []
-    for t in tongues(system, modes=md, include_difference=False).tongues:
+    for t in tongues(system, modes=md, include_difference=False, clusters=None).tongues:  # pure-d modes, pairwise
         verdict = rule_verdict(int(d[t.l]), int(d[t.k]), t.harmonic, N, rotor.spec.ring_teeth, rotation)
         mesh_hz = t.center / (2 * np.pi)
         out.append(MeshTongue(t.l, t.k, t.harmonic, types[t.l], types[t.k], int(d[t.l]), int(d[t.k]), mesh_hz,

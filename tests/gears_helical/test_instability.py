@@ -160,7 +160,7 @@ def test_pairwise_tongues_on_pure_d_modes_are_the_cluster_tongues(zs, zr):
     md = classify_modes(s, m.symmetry_operator(), 5).modes
     groups = [c for c in frequency_clusters(md.omega) if md.omega[c[0]] < 2 * np.pi * 2500]
     assert max(len(c) for c in groups) == 2
-    table = tongues(s, modes=md, include_difference=False)
+    table = tongues(s, modes=md, include_difference=False, clusters=None)
     unorm = np.linalg.norm(md.shapes, axis=0)
     checked = 0
     for L in (1, 2):

@@ -31,7 +31,7 @@ def _system(zs, zr, rotation=None):
 def test_couplings_vanish_exactly_when_rule_says_suppressed(zs, zr, rotation):
     s, c = _system(zs, zr, rotation)
     d = {r.index: r.phase_index for r in c}
-    tt = tongues(s, modes=c.modes, include_difference=False)
+    tt = tongues(s, modes=c.modes, include_difference=False, clusters=None)  # pairwise, pure-d modes
     assert len(tt) == 2 * 21 * 22 // 2
     sup = [t.relative_coupling for t in tt if not rule_verdict(d[t.l], d[t.k], t.harmonic, 5, zr, rotation).exists]
     ex = [t.relative_coupling for t in tt if rule_verdict(d[t.l], d[t.k], t.harmonic, 5, zr, rotation).exists]
@@ -51,7 +51,7 @@ def test_floquet_shows_no_tongue_where_suppressed(zs, zr):
     seen = set()
     for L, (l, k), eps in FLOQUET:
         sL = s.only_harmonic(L)
-        t = tongues(sL, modes=c.modes, harmonics=[L], include_difference=False).find(l, k, L)
+        t = tongues(sL, modes=c.modes, harmonics=[L], include_difference=False, clusters=None).find(l, k, L)
         v = rule_verdict(d[l], d[k], L, 5, zr)
         assert v.exists == (not t.suppressed)
         if v.exists:

@@ -22,7 +22,8 @@ def _table(case, carrier_speed=300.0, rotation=1, fourier=None):
     assert np.max(defect) < 1e-10
     f = wang_parker_2021_table7() if fourier is None else fourier
     zs, zr = CASES[case]
-    tab = closed_form_tongues(md.omega, md.shapes, st.B_s, st.B_r, f, zs, zr, d, cat, rotation=rotation)
+    tab = closed_form_tongues(md.omega, md.shapes, st.B_s, st.B_r, f, zs, zr, d, cat, rotation=rotation,
+                              clusters=None)  # pairwise records on pure phase-index modes
     return st, md, d, tab, f
 
 
@@ -31,7 +32,7 @@ def test_eq36_equals_multiple_scales_engine(case):
     st, md, _, tab, f = _table(case)
     zs, zr = CASES[case]
     s = with_mesh_harmonics(st.system, st.B_s, st.B_r, f, zs, zr, +1)
-    generic = tongues(s, modes=md, include_difference=False)
+    generic = tongues(s, modes=md, include_difference=False, clusters=None)
     hw = max(t.half_width_per_eps for t in tab)
     assert len(generic) == len(tab) == 5 * 24 * 25 // 2
     for t in tab:

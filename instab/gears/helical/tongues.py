@@ -102,7 +102,8 @@ def named_tongues(system, classification: HelicalClassification, n_planets: int,
         As in :func:`instab.perturbation.tongues` (window in rad/s).
     """
     md = classification.modes
-    table = compute_tongues(system, modes=md, harmonics=harmonics, window=window, include_difference=False)
+    table = compute_tongues(system, modes=md, harmonics=harmonics, window=window, include_difference=False,
+                           clusters=None)  # pairwise on pure phase-index modes: the cluster's singular values
     rows = classification.rows
     motion, at = _motion_names(system, md.shapes)
     out = []

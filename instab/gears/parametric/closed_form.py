@@ -11,15 +11,20 @@ per-unit-eps coefficients of Eq. (28). ``D_lk`` equals the multiple-scales coupl
 ``conj(u_l)^T K_L conj(u_k)`` of :mod:`instab.perturbation` (same normalization), which a test checks. With
 cyclic modes (Eq. 39) the planet sum factors into ``sum_n e^{-j(d_l + d_k -+ L Z_r) psi_n}`` (Eqs. 41, 45), so
 the tongue exists only when the phase-index rule (Eqs. 42-46) allows it; each tongue carries that verdict.
-The records are the generic :class:`instab.perturbation.Tongue` (one table type, one suppression threshold).
+Degenerate modes (the d, N - d families at zero speed) form clusters whose resonances are solved together
+(:mod:`instab.resonance`): the records are the generic :class:`instab.perturbation.Tongue` (one table type, one
+suppression threshold, one cluster rule).
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ...errors import ModelError
-from ...perturbation import SUPPRESSED_TOL, Tongue, TongueTable
+from ...perturbation import TongueTable, cluster_note, resonance_tongues, tongue_reach
+from ...resonance import CLUSTER_RTOL, cluster_groups
 from ..phasing import mesh_phases, rule_verdict
 from ..waveforms import phase_factors
 from .harmonics import MeshFourier
@@ -29,8 +34,9 @@ __all__ = ["closed_form_tongues"]
 
 def closed_form_tongues(omega, shapes, B_s, B_r, fourier: MeshFourier, z_sun: int, z_ring: int, d, categories,
                         names=None, rotation: int = +1, harmonics=None, window=None,
-                        include_vanishing: bool = True) -> TongueTable:
-    """Eq. (36) tongues for every pair ``l <= k`` of the given modes and every harmonic L.
+                        include_vanishing: bool = True, clusters: float | None = CLUSTER_RTOL,
+                        eps_max: float | None = None) -> TongueTable:
+    """Eq. (36) tongues for every resonance of the given modes (or of their frequency clusters) and harmonic L.
 
     Parameters
     ----------
@@ -55,13 +61,19 @@ def closed_form_tongues(omega, shapes, B_s, B_r, fourier: MeshFourier, z_sun: in
         Keep tongues whose centre lies in this ``w_m`` range (rad/s).
     include_vanishing : bool
         Keep tongues whose D is zero to round-off (suppressed ones), so their verdicts can be listed.
+    clusters, eps_max
+        The cluster rule of :func:`instab.perturbation.tongues`: degenerate (or, with ``eps_max``, close) modes
+        form one cluster and each resonance of two clusters is one tongue from the amplitude equations of all their
+        members (:mod:`instab.resonance`), with D_AB the coupling block; None: every mode on its own.
 
     Returns
     -------
     TongueTable
-        Sum-type tongues sorted by centre; ``l``, ``k`` index the given modes, ``relative_coupling`` is ``|D_lk|``
-        over the sum of its planet terms' magnitudes (round-off level when the planets cancel), ``exists`` means
-        it is above :data:`instab.perturbation.SUPPRESSED_TOL`.
+        Sum-type tongues sorted by centre; ``l``, ``k`` index the given modes (a cluster's first members),
+        ``relative_coupling`` is ``|D_lk|`` over the sum of its planet terms' magnitudes (round-off level when the
+        planets cancel), ``exists`` means it is above :data:`instab.perturbation.SUPPRESSED_TOL`. A cluster's
+        rule verdict allows the tongue when the rule allows any of its member pairs; its label notes the clusters'
+        sizes and phase indices (``"2(w3,w4) (pair, d = ±1), L=1"``).
     """
     omega = np.asarray(omega, dtype=float)
     U = np.asarray(shapes)
@@ -82,26 +94,29 @@ def closed_form_tongues(omega, shapes, B_s, B_r, fourier: MeshFourier, z_sun: in
     Ls = range(1, H + 1) if harmonics is None else [int(h) for h in harmonics]
     cs, cr = fourier.per_unit_eps()
     Ps, Pr = phase_factors(gamma_s, H), phase_factors(gamma_r, H)
-    out = []
+    D, scale = {}, {}
     for L in Ls:
         if not 1 <= L <= H:
             raise ModelError(f"harmonic L={L} is outside 1..{H}")
         ws, wr = cs[L - 1] * Ps[L - 1], cr[L - 1] * Pr[L - 1]
-        D = (Ds.conj().T * ws) @ Ds.conj() + (Dr.conj().T * wr) @ Dr.conj()  # Eq. (36b), all pairs
-        scale = abs(cs[L - 1]) * np.abs(Ds).T @ np.abs(Ds) + abs(cr[L - 1]) * np.abs(Dr).T @ np.abs(Dr)
-        for a in range(r):
-            for b in range(a, r):
-                centre = (omega[a] + omega[b]) / L
-                if window is not None and not window[0] <= centre <= window[1]:
-                    continue
-                rel = float(abs(D[a, b]) / scale[a, b]) if scale[a, b] > 0 else 0.0
-                exists = rel > SUPPRESSED_TOL
-                if not exists and not include_vanishing:
-                    continue
-                v = rule_verdict(int(d[a]), int(d[b]), L, N, z_ring, rotation)
-                out.append(Tongue(
-                    a, b, L, "sum", float(omega[a]), float(omega[b]), complex(D[a, b]), rel, float(centre),
-                    float(2 * np.sqrt(omega[a] * omega[b]) * abs(D[a, b]) / L), exists, names[a], names[b],
-                    str(categories[a]), str(categories[b]), int(d[a]), int(d[b]), bool(v.exists), v.reason))
+        D[L] = (Ds.conj().T * ws) @ Ds.conj() + (Dr.conj().T * wr) @ Dr.conj()  # Eq. (36b), all pairs
+        scale[L] = abs(cs[L - 1]) * np.abs(Ds).T @ np.abs(Ds) + abs(cr[L - 1]) * np.abs(Dr).T @ np.abs(Dr)
+    kap = np.ones(r)
+    groups = ([np.array([i]) for i in range(r)] if clusters is None else
+              cluster_groups(omega, kap, clusters, None if eps_max is None or not Ls
+                             else tongue_reach(omega, list(D.values()), eps_max)))
+    out = []
+    for L in Ls:
+        for t in resonance_tongues(groups, L, omega, kap, D[L], scale[L], names.__getitem__):
+            if window is not None and not window[0] <= t.center <= window[1]:
+                continue
+            if not t.exists and not include_vanishing:
+                continue
+            la, lb = t.members_l, t.members_k
+            verdicts = [rule_verdict(int(d[a]), int(d[b]), L, N, z_ring, rotation) for a in la for b in lb]
+            v = next((x for x in verdicts if x.exists), verdicts[0])
+            note = cluster_note(d[list(la)], None if la == lb else d[list(lb)], N)
+            out.append(replace(t, category_l=str(categories[t.l]), category_k=str(categories[t.k]), d_l=int(d[t.l]),
+                               d_k=int(d[t.k]), rule_exists=bool(v.exists), rule_reason=v.reason, note=note))
     out.sort(key=lambda t: (t.center, t.harmonic, t.l, t.k))
     return TongueTable(tuple(out), None, tuple(names))
