@@ -72,6 +72,7 @@ API_MODULES = [
     "instab.system",
     "instab.modal",
     "instab.perturbation",
+    "instab.resonance",
     "instab.floquet",
     "instab.floquet.monodromy",
     "instab.floquet.methods",

@@ -17,6 +17,7 @@ from ...damping import validate_zeta
 from ...errors import ModelError
 from ...floquet import CyclicSymmetryMethod, Magnus
 from ...perturbation import TongueTable
+from ...resonance import CLUSTER_RTOL
 from ..elastic.modelfile import check_below_critical_speed, load_builtin, parametric_inputs, read_model_dict
 from ..kinematics import rotation_sign
 from .closed_form import closed_form_tongues
@@ -77,8 +78,10 @@ class ParametricCase:
         return self.z_ring * abs(self.ring_speed - self.carrier_speed)
 
     def tongues(self, names=None, harmonics=None, window=None, fourier: MeshFourier | None = None,
-                include_vanishing: bool = True) -> TongueTable:
-        """Eq. (36) tongues among the named modes (default all elastic ones) for the given harmonics."""
+                include_vanishing: bool = True, clusters: float | None = CLUSTER_RTOL,
+                eps_max: float | None = None) -> TongueTable:
+        """Eq. (36) tongues among the named modes (default all elastic ones) for the given harmonics; degenerate
+        (or, with ``eps_max``, close) modes as clusters (:func:`~.closed_form.closed_form_tongues`)."""
         md = self.named.modes
         cols = np.flatnonzero(~md.rigid) if names is None else self.named.select(names)
         Bs, Br = self.model.mesh_rows()
@@ -86,7 +89,7 @@ class ParametricCase:
                                    self.z_sun, self.z_ring, self.named.d[cols],
                                    [self.named.category[i] for i in cols], [self.named.names[i] for i in cols],
                                    rotation=self.rotation, harmonics=harmonics, window=window,
-                                   include_vanishing=include_vanishing)
+                                   include_vanishing=include_vanishing, clusters=clusters, eps_max=eps_max)
 
     def excited(self, fourier: MeshFourier):
         """The mean system with another excitation (e.g. ``fourier.only([2])``)."""
