@@ -393,8 +393,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
     names : sequence of str, optional
         Names of the modes for the labels and the tongue table (e.g. the paper's); default ``ω<index>``.
-        The table (:func:`instab.perturbation.tongues`) groups degenerate modes and modes split by less than
-        their tongues' reach at the largest eps of the chart into clusters, one tongue per cluster resonance.
+        The table (:func:`instab.perturbation.tongues`) groups degenerate modes into clusters, one tongue per
+        cluster resonance; points are labelled by the tongue of any member pair.
     store, pilot : optional
         Incremental, resumable storage of the sweep and a timing hook; see :func:`instab.sweep.run_points`.
 
@@ -433,7 +433,7 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
     else:
         md = compute_modes(mean) if modes is None or rigid.n_eliminated else modes
         md = numbered_like_full(md, rigid.n_eliminated)
-    table = compute_tongues(mean, modes=md, names=names, eps_max=float(np.max(e_axis)))
+    table = compute_tongues(mean, modes=md, names=names)
     E, W = np.meshgrid(e_axis, w_axis, indexing="ij")
     t0 = time.perf_counter()
     if modal:
