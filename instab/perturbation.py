@@ -413,8 +413,8 @@ def tongues(system, modes: Modes | None = None, harmonics=None, window=None,
         coupling block). A single mode gives the per-mode record. None: every mode on its own (on pure phase-index
         modes of a cyclic gear the pairwise records give the cluster's singular values one by one).
     eps_max : float, optional
-        Largest amplitude of interest (e.g. a chart's); groups modes split by less than their tongues' reach
-        there.
+        Largest amplitude of interest; also groups modes split by less than their tongues' reach there (opt-in:
+        at large eps_max whole bands of close modes chain into one cluster).
 
     Returns
     -------
