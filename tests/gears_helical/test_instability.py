@@ -114,11 +114,13 @@ def test_every_unstable_chart_point_belongs_to_a_rule_allowed_tongue(study):
         unstable = chart["label"][chart["unstable"]]
         assert unstable.size
         for label in unstable:
-            m = re.fullmatch(r"(?:2ω(\d+)|ω(\d+)\+ω(\d+)), L=(\d)", label)
+            # a mode "ω13" or a degenerate cluster "(ω13,ω14)" (the chart's tongue table groups them)
+            m = re.fullmatch(r"(?:2(ω\d+|\(ω[\d,ω]+\))|(ω\d+|\(ω[\d,ω]+\))\+(ω\d+|\(ω[\d,ω]+\))), L=(\d)", label)
             assert m, label
             a, b = (m.group(1), m.group(1)) if m.group(1) else (m.group(2), m.group(3))
+            sides = [set().union(*(cl[f"w{i}"] for i in re.findall(r"ω(\d+)", x))) for x in (a, b)]
             ok = any((x, y, m.group(4)) in allowed or (y, x, m.group(4)) in allowed
-                     for x in cl[f"w{a}"] for y in cl[f"w{b}"])
+                     for x in sides[0] for y in sides[1])
             assert ok, (case, label)
 
 
