@@ -15,11 +15,13 @@ table, the key, the value, the expected unit and the rule.
 from __future__ import annotations
 
 import math
+import tomllib
 from dataclasses import dataclass
+from pathlib import Path
 
 from ..errors import ModelError
 
-__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "check_table", "stem"]
+__all__ = ["FOREIGN_SUFFIXES", "SI_SUFFIXES", "Key", "breaches", "check_table", "read_toml", "stem"]
 
 #: Unit suffix of a key -> the unit it states (the model-file dialect).
 SI_SUFFIXES = {
@@ -160,7 +162,7 @@ def _problem(spec: Key, v) -> str | None:
     return None
 
 
-def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
+def check_table(source: str, where: str, table, schema: dict[str, Key], what: str = "model file") -> dict:
     """Validate one model-file table against ``schema``; return it unchanged.
 
     Parameters
@@ -172,6 +174,8 @@ def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
     table : object
         The parsed table.
     schema : dict[str, Key]
+    what : str
+        What the file is, for the message (``"model file"``, ``"sweep spec"``).
 
     Raises
     ------
@@ -179,7 +183,7 @@ def check_table(source: str, where: str, table, schema: dict[str, Key]) -> dict:
         Naming the file, table, key, value, expected unit and rule; an unknown key in another unit or
         spelling names the key to use instead.
     """
-    head = f"model file {source} [{where}]"
+    head = f"{what} {source} [{where}]"
     if not isinstance(table, dict):
         raise ModelError(f"{head}: expected a table, got {type(table).__name__} {table!r}")
     for key, value in table.items():
@@ -232,3 +236,15 @@ def breaches(table: dict) -> list[str]:
         elif rule is None and not math.isfinite(value):
             out.append(f"{key} = {value!r} (expected a finite number)")
     return out
+
+
+def read_toml(path, what: str = "model file") -> dict:
+    """The parsed TOML file; FileNotFoundError if it does not exist, ModelError (naming it) if it is not TOML."""
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"{what} {str(path)!r} does not exist")
+    with open(p, "rb") as f:
+        try:
+            return tomllib.load(f)
+        except tomllib.TOMLDecodeError as exc:
+            raise ModelError(f"{what} {str(path)!r} is not valid TOML: {exc}") from None
