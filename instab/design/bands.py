@@ -145,7 +145,8 @@ def _node_tongues(stage, n, teeth, speed, modes, ident, harmonics, eps, zeta):
     """Per tongue identity ``(L, id_l, id_k)``: (record, damped lower, damped upper) at one node."""
     _, system = candidate_system(stage, n, *teeth, speed, harmonics)
     out = {}
-    for t in tongues(system, modes=modes, harmonics=harmonics, include_difference=False):
+    # pairwise on pure phase-index modes (the cluster's singular values one by one), so identities persist across speeds
+    for t in tongues(system, modes=modes, harmonics=harmonics, include_difference=False, clusters=None):
         a, b = ident[t.l], ident[t.k]
         lo, hi = damped_bounds(t, eps, zeta) if t.exists else (t.center, t.center)
         if np.isnan(lo):

@@ -28,8 +28,8 @@ ROOT = Path(__file__).resolve().parents[2]
 PKG = ROOT / "instab"
 
 GENERIC = ("instab.system", "instab.modal", "instab.rigid", "instab.perturbation", "instab.resonance",
-           "instab.floquet", "instab.reduction", "instab.sweep", "instab.chart", "instab.refine", "instab.trace", "instab.cluster",
-           "instab.errors")
+           "instab.floquet", "instab.reduction", "instab.sweep", "instab.chart", "instab.refine", "instab.trace",
+           "instab.cluster", "instab.errors")
 GEARS = ("instab.gears", "instab.rotor")
 ABOVE_GEARS = ("instab.chart", "instab.sweep", "instab.refine", "instab.trace", "instab.cluster", "instab.catalog",
                "instab.design", "instab.cli", "instab.plot")
