@@ -141,7 +141,9 @@ def truncated(method) -> bool:
 
 
 def _tongue_lookup(table: TongueTable) -> dict:
-    return {(min(t.l, t.k), max(t.l, t.k), t.harmonic, t.kind): i for i, t in enumerate(table)}
+    """``(l, k, L, kind)`` (``l <= k``) of every member pair of every tongue -> its index in the table."""
+    return {(min(a, b), max(a, b), t.harmonic, t.kind): i for i, t in enumerate(table)
+            for a in t.members_l for b in t.members_k}
 
 
 def label_grid(table: TongueTable, W, E, out: dict, tol):
@@ -391,6 +393,8 @@ def stability_chart(system, omega_m, eps, method=None, executor=None, chunk_size
         Floor of the threshold on ``spectral_radius - 1`` (see :attr:`StabilityChart.tolerance`).
     names : sequence of str, optional
         Names of the modes for the labels and the tongue table (e.g. the paper's); default ``ω<index>``.
+        The table (:func:`instab.perturbation.tongues`) groups degenerate modes into clusters, one tongue per
+        cluster resonance; points are labelled by the tongue of any member pair.
     store, pilot : optional
         Incremental, resumable storage of the sweep and a timing hook; see :func:`instab.sweep.run_points`.
 

@@ -82,7 +82,7 @@ def mesh_tongues(rotor: GearedRotor, n_modes: int = 20) -> TongueTable:
     names = tuple(f"w{i + 1}" for i in range(n))
     rotation = 1 if rotor.gearbox.speed_ratios["carrier"] - rotor.gearbox.speed_ratios["ring"] > 0 else -1
     out = []
-    for t in tongues(system, modes=md, include_difference=False).tongues:
+    for t in tongues(system, modes=md, include_difference=False, clusters=None).tongues:  # pure-d modes, pairwise
         verdict = rule_verdict(int(d[t.l]), int(d[t.k]), t.harmonic, N, rotor.spec.ring_teeth, rotation)
         out.append(replace(t, mode_l=names[t.l], mode_k=names[t.k], category_l=types[t.l], category_k=types[t.k],
                            d_l=int(d[t.l]), d_k=int(d[t.k]), rule_exists=bool(verdict.exists),
