@@ -139,7 +139,9 @@ def truncated(method) -> bool:
 
 
 def _tongue_lookup(table: TongueTable) -> dict:
-    return {(min(t.l, t.k), max(t.l, t.k), t.harmonic, t.kind): i for i, t in enumerate(table)}
+    """(l, k, L, kind) -> tongue index; a cluster tongue answers for every pair of its members."""
+    return {(min(a, b), max(a, b), t.harmonic, t.kind): i for i, t in enumerate(table)
+            for a in t.modes_l for b in t.modes_k}
 
 
 def label_grid(table: TongueTable, W, E, out: dict, tol):

@@ -68,6 +68,8 @@ class Tongue:
     A model may name the modes (``mode_l``, ``mode_k``, e.g. the paper's ``"w29"``; default ``ω<index>``),
     give their categories and phase indices ``d_l``, ``d_k`` (cyclic gears, Wang & Parker 2021 Eq. 39), and the
     verdict of its phase-index rule (``rule_exists``, ``rule_reason``; Eqs. 42-46), None where it has no rule.
+    A cluster tongue (``tongues(..., clusters=)``) lists its clusters' modes in ``members_l``, ``members_k``
+    (indices like ``l``, ``k``; empty for a single mode, see :attr:`modes_l`).
     """
 
     l: int
@@ -89,6 +91,18 @@ class Tongue:
     d_k: int | None = None
     rule_exists: bool | None = None
     rule_reason: str = ""
+    members_l: tuple = ()
+    members_k: tuple = ()
+
+    @property
+    def modes_l(self) -> tuple:
+        """Indices of the modes on the l side: the cluster's members, or ``(l,)``."""
+        return tuple(self.members_l) or (self.l,)
+
+    @property
+    def modes_k(self) -> tuple:
+        """Indices of the modes on the k side: the cluster's members, or ``(k,)``."""
+        return tuple(self.members_k) or (self.k,)
 
     @property
     def name_l(self) -> str:
@@ -263,7 +277,8 @@ def _cluster_tongue(ga, gb, L, chi, scale, w, kap, idx, nm) -> Tongue:
     rel = s_max / float(np.max(scale[np.ix_(ga, gb)]))
     exists = bool(kap[ga[0]] * kap[gb[0]] > 0 and rel > SUPPRESSED_TOL)
     return Tongue(int(idx[ga[0]]), int(idx[gb[0]]), L, "sum", wa, wb, complex(s_max), rel, (wa + wb) / L,
-                  2 * np.sqrt(wa * wb) * s_max / L, exists, _cluster_name(nm, idx[ga]), _cluster_name(nm, idx[gb]))
+                  2 * np.sqrt(wa * wb) * s_max / L, exists, _cluster_name(nm, idx[ga]), _cluster_name(nm, idx[gb]),
+                  members_l=tuple(int(i) for i in idx[ga]), members_k=tuple(int(i) for i in idx[gb]))
 
 
 def tongues(system, modes: Modes | None = None, harmonics=None, window=None,

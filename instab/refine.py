@@ -32,55 +32,76 @@ to the retained modes by frequency.
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .chart import ModalProjector, floquet_eigen, truncated
+from .chart import PIECEWISE_HARMONICS, ModalProjector, floquet_eigen, label_points, truncated
 from .floquet.result import UNSTABLE_TOL
+from .io.csvfile import EPS_CONVENTION, column, write_csv
 from .modal import Modes
 from .modal import modes as compute_modes
+from .perturbation import tongues as compute_tongues
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
+from .system import PiecewiseSystem
 
-__all__ = ["CLOSED", "FOUND", "NOT_FOUND", "TongueBoundaries", "refine_boundaries"]
+__all__ = ["CLOSED", "FOUND", "MERGED", "NOT_FOUND", "TongueBoundaries", "refine_boundaries"]
 
-FOUND, CLOSED, NOT_FOUND = "found", "tongue closed", "not found"
+FOUND, MERGED, CLOSED, NOT_FOUND = "found", "merged", "closed", "not_found"
 
 _INSIDE = np.array([0.0, -0.4, 0.4, -0.8, 0.8])  # in first-order half-widths, nearest the centre first
 _OUTSIDE = np.array([0.0, 0.5, 1.0, 2.0, 4.0, 8.0])  # beyond the first-order bound, in half-widths
 
+#: Share of an unstable Floquet vector on a tongue's modes from which a tongue that is not unstable on its own
+#: branch inside its first-order bounds counts as part of that vector's region (``merged``), not ``closed``.
+MERGE_SHARE = 0.25
 
-def _on_pair_log_rho(mu, p, omega, il, ik):
-    """``log|mu|`` of the largest multiplier whose Floquet vector lives on modes (il, ik) (shares ``p``)."""
+
+def _branch_stats(mu, p, thr, ti, sides, ratio):
+    """Per point: ``log|mu|`` of the largest multiplier on the tongue's branch, the number of unstable multipliers,
+    and the unstable multiplier off the branch that holds most of the tongue's modes (its share and modes).
+
+    ``p`` (P, m, r): modal shares of the eigenvectors; ``ti`` (P,): tongue of each point; ``sides`` (2, nt, r):
+    masks of the l and k sides of each tongue; ``ratio`` (nt,): ``W_l / W_k`` (NaN: one cluster, ``l == k``).
+    """
     rows = np.arange(mu.shape[0])
-    pl, pk = p[rows, :, il], p[rows, :, ik]  # (P, m): share of mode l / k in each eigenvector
-    pair = (il != ik)[:, None]
-    # a combination tongue's vector holds both modes in the ratio p_l / p_k = w_l / w_k (module docstring)
-    expected = (omega[il] / omega[ik])[:, None]
-    ratio = pl / np.maximum(pk, np.finfo(float).tiny) / expected
-    on_pair = np.where(pair, (pl + pk >= 0.5) & (ratio >= 0.25) & (ratio <= 4.0), pl >= 0.5)
-    return np.where(on_pair, np.log(np.abs(mu)), -np.inf).max(axis=-1)
+    ml, mk = sides[0][ti], sides[1][ti]  # (P, r)
+    pl, pk = np.einsum("pmr,pr->pm", p, ml), np.einsum("pmr,pr->pm", p, mk)
+    pair = np.isfinite(ratio[ti])[:, None]
+    # a combination tongue's vector holds both sides in the ratio p_l / p_k = W_l / W_k (module docstring)
+    r = pl / np.maximum(pk, np.finfo(float).tiny) / np.where(pair, ratio[ti][:, None], 1.0)
+    on = np.where(pair, (pl + pk >= 0.5) & (r >= 0.25) & (r <= 4.0), pl >= 0.5)
+    own = np.einsum("pmr,pr->pm", p, ml | mk)
+    log_mu = np.log(np.abs(mu))
+    unstable = log_mu > thr[:, None]
+    off = np.where(unstable & ~on, own, -1.0)
+    j = np.argmax(off, axis=-1)
+    pj = p[rows, j, :]
+    top = np.argsort(-pj, axis=-1, kind="stable")[:, :2]
+    other = np.argmax(np.where(ml | mk, -1.0, pj), axis=-1)
+    return {"log_rho": np.where(on, log_mu, -np.inf).max(axis=-1), "n_unstable": unstable.sum(axis=-1),
+            "off_share": off[rows, j], "off_modes": top, "off_share2": np.take_along_axis(pj, top, axis=-1),
+            "off_other": other}
 
 
-def _pair_kernel(system, omega_m, eps, method, mode_l, mode_k, projector: ModalProjector):
-    """Sweep kernel: ``log|mu|`` of the largest multiplier living on modes (l, k) of each point."""
+def _pair_kernel(system, omega_m, eps, method, ti, projector: ModalProjector, sides, ratio, unstable_tol):
+    """Sweep kernel (full state): :func:`_branch_stats` of each point, mode indices of the modal list."""
     res, mu, V = floquet_eigen(system, omega_m, eps, method)
-    pos = {int(m): i for i, m in enumerate(projector.index)}
-    il = np.array([pos[int(m)] for m in mode_l])
-    ik = np.array([pos[int(m)] for m in mode_k])
-    log_rho = _on_pair_log_rho(mu, projector.participation(V), projector.omega, il, ik)
     symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
-    return {"log_rho": log_rho, "defect": np.fmax(res.liouville_defect, symp),
-            "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+    defect = np.fmax(res.liouville_defect, symp)
+    out = _branch_stats(mu, projector.participation(V), np.maximum(unstable_tol, np.sqrt(defect)),
+                        np.asarray(ti, int), sides, ratio)
+    out["off_modes"], out["off_other"] = projector.index[out["off_modes"]], projector.index[out["off_other"]]
+    return {**out, "defect": defect, "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
 
 
-def _modal_pair_kernel(system, omega_m, eps, method, mode_l, mode_k, omega):
+def _modal_pair_kernel(system, omega_m, eps, method, ti, sides, ratio, unstable_tol):
     """:func:`_pair_kernel` for a band-truncated modal method (mode indices of its retained modes)."""
     res = method.modal_floquet(system, omega_m, eps, shares=True)
-    log_rho = _on_pair_log_rho(res.multipliers, res.shares, omega, np.asarray(mode_l, int), np.asarray(mode_k, int))
-    return {"log_rho": log_rho, "defect": res.liouville_defect,
-            "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
+    defect = res.liouville_defect
+    out = _branch_stats(res.multipliers, res.shares, np.maximum(unstable_tol, np.sqrt(defect)), np.asarray(ti, int),
+                        sides, ratio)
+    return {**out, "defect": defect, "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
 
 
 #: Offsets of the section points around the secant estimate, in units of its distance to the bracket ends.
@@ -132,12 +153,22 @@ class TongueBoundaries:
         The tongues refined (from :func:`instab.perturbation.tongues` of the same system).
     eps : (n_eps,) float
     lower, upper : (n_tongues, n_eps) float
-        Numerical boundaries (rad/s); NaN unless the status is ``"found"``.
+        Numerical boundaries (rad/s): the midpoint of the final bracket; NaN unless the status is ``"found"``.
     predicted_lower, predicted_upper : (n_tongues, n_eps) float
         First-order multiple-scales bounds ``centre -+ eps * half_width_per_eps``.
     status_lower, status_upper : (n_tongues, n_eps) str
-        ``"found"``, ``"tongue closed"`` (no unstable point on the tongue's modes inside the predicted
-        tongue) or ``"not found"`` (no stable point within 8 half-widths beyond the predicted bound).
+        ``"found"``: the tongue's multiplier returns to the unit circle there (the number of unstable multipliers
+        drops across the final bracket); ``"merged"``: its branch joins another tongue's unstable region, so no
+        separate boundary exists (the unstable multiplier only changes modes across the bracket, or, inside the
+        first-order bounds, the tongue's modes hold at least :data:`MERGE_SHARE` of an unstable vector of another
+        branch); ``"closed"``: no unstable point on the tongue's modes inside the first-order bounds and none of
+        another branch carrying them; ``"not_found"``: no point off the tongue's branch within 8 half-widths
+        beyond the first-order bound.
+    bracket_lower, bracket_upper : (n_tongues, n_eps) float
+        Length of the final bracket (rad/s) of a ``"found"`` boundary, NaN otherwise.
+    merged_lower, merged_upper : (n_tongues, n_eps) str
+        Label of the tongue a ``"merged"`` branch joins (from the dominant modes of the unstable vector, as the
+        chart labels it), ``""`` otherwise.
     rtol : float
         Relative tolerance on omega_m (bracket length / centre).
     method : str
@@ -153,6 +184,10 @@ class TongueBoundaries:
     predicted_upper: np.ndarray
     status_lower: np.ndarray
     status_upper: np.ndarray
+    bracket_lower: np.ndarray
+    bracket_upper: np.ndarray
+    merged_lower: np.ndarray
+    merged_upper: np.ndarray
     rtol: float
     method: str = ""
     cost: dict = field(default_factory=dict)
@@ -181,18 +216,44 @@ class TongueBoundaries:
         centre = 0.5 * (self.predicted_lower + self.predicted_upper)
         return np.fmax(np.abs(self.lower_error), np.abs(self.upper_error)) / centre
 
-    def to_csv(self, path) -> None:
-        """One row per (tongue, eps): label, l, k, harmonic, kind, eps, bounds, predictions, statuses."""
-        with open(path, "w", newline="", encoding="utf-8") as f:
-            w = csv.writer(f)
-            w.writerow(["label", "l", "k", "harmonic", "kind", "eps", "lower", "upper", "predicted_lower",
-                        "predicted_upper", "status_lower", "status_upper"])
-            for i, t in enumerate(self.tongues):
-                for j, e in enumerate(self.eps):
-                    w.writerow([t.label, t.l, t.k, t.harmonic, t.kind, repr(float(e)), repr(float(self.lower[i, j])),
-                                repr(float(self.upper[i, j])), repr(float(self.predicted_lower[i, j])),
-                                repr(float(self.predicted_upper[i, j])), self.status_lower[i, j],
-                                self.status_upper[i, j]])
+    def side_status(self, i: int, j: int, side: str) -> str:
+        """Status of one side (``"lower"`` / ``"upper"``) of tongue i at eps j, ``"merged with <label>"`` if merged."""
+        st, partner = getattr(self, f"status_{side}")[i, j], getattr(self, f"merged_{side}")[i, j]
+        return f"{MERGED} with {partner}" if st == MERGED else str(st)
+
+    def status(self, i: int, j: int) -> str:
+        """Both sides of tongue i at eps j in one text: the common status, else ``"lower <s>; upper <s>"``."""
+        lo, hi = self.side_status(i, j, "lower"), self.side_status(i, j, "upper")
+        return lo if lo == hi else f"lower {lo}; upper {hi}"
+
+    def summary(self, frequency_unit: float = 1.0, unit: str = "rad/s") -> str:
+        """One line per (tongue, eps): boundaries in ``unit`` (omega / ``frequency_unit``), statuses."""
+        lines = [f"tongue boundaries ({unit}; rtol {self.rtol:g}, {self.method}):"]
+        for i, t in enumerate(self.tongues):
+            for j, e in enumerate(self.eps):
+                side = [f"{v / frequency_unit:.6f}" if np.isfinite(v) else "-" for v in (self.lower[i, j],
+                                                                                         self.upper[i, j])]
+                lines.append(f"  {t.label}, eps={e:g}: {side[0]} .. {side[1]} ({self.status(i, j)})")
+        return "\n".join(lines)
+
+    def to_csv(self, path, frequency_unit: float = 1.0, unit: str = "rad/s", meta: dict | None = None) -> None:
+        """One row per (tongue, eps): label, l, k, harmonic, kind, eps, bounds, predictions, bracket lengths,
+        statuses and merge partners (self-describing, :mod:`instab.io.csvfile`; frequencies in ``unit``,
+        omega / ``frequency_unit``)."""
+        nt, ne = self.lower.shape
+        ti, ej = np.meshgrid(np.arange(nt), np.arange(ne), indexing="ij")
+        ts = [self.tongues[i] for i in ti.ravel()]
+        f = 1.0 / frequency_unit
+        cols = {"label": [t.label for t in ts], "l": [t.l for t in ts], "k": [t.k for t in ts],
+                "harmonic": [t.harmonic for t in ts], "kind": [t.kind for t in ts],
+                column("eps", "1"): self.eps[ej.ravel()]}
+        for name in ("lower", "upper", "predicted_lower", "predicted_upper", "bracket_lower", "bracket_upper"):
+            cols[column(name, unit)] = getattr(self, name).ravel() * f
+        for name in ("status_lower", "status_upper", "merged_lower", "merged_upper"):
+            cols[name] = getattr(self, name).ravel()
+        head = {"method": self.method, "rtol": self.rtol, "eps_convention": EPS_CONVENTION,
+                "frequency_scale_rad_s": frequency_unit, "frequency_unit": unit}
+        write_csv(path, cols, {**head, **(meta or {})}, "tongue boundaries")
 
 
 def _mode_of(t, idx: int, w: float, md: Modes) -> int:
@@ -209,29 +270,71 @@ def _mode_of(t, idx: int, w: float, md: Modes) -> int:
     return int(near[0])
 
 
+def _side_modes(t, members: tuple, w: float, md: Modes) -> list:
+    """Indices in ``md`` of one side of a tongue: a single mode by :func:`_mode_of`; a cluster's members as they
+    are, checked against the cluster's mean frequency ``w``."""
+    if len(members) == 1:
+        return [_mode_of(t, members[0], w, md)]
+    idx = np.asarray(members, dtype=int)
+    if np.any(idx < 0) or np.any(idx >= md.n_modes) or abs(np.mean(md.omega[idx]) - w) > 1e-8 * max(abs(w), 1.0):
+        raise ValueError(f"cluster tongue {t.label} (modes {list(members)}) does not belong to these modes; compute it "
+                         "with instab.tongues(system, modes=..., clusters=...) on the modes refine_boundaries uses")
+    return idx.tolist()
+
+
 def _check_tongues(tongues, md: Modes) -> tuple:
+    """The tongues as a tuple and each one's l and k side as lists of indices in ``md``."""
     ts = tuple(tongues)
     if not ts:
         raise ValueError("tongues is empty: select at least one tongue to refine")
-    pairs = []
+    sides = []
     for t in ts:
-        pairs.append((_mode_of(t, t.l, t.omega_l, md), _mode_of(t, t.k, t.omega_k, md)))
         if not t.exists:
             raise ValueError(f"tongue {t.label} does not exist at first order (Krein signs or zero coupling); "
                              "there is no estimate to refine from")
-    return ts, np.array(pairs, dtype=int).reshape(-1, 2)
+        sides.append((_side_modes(t, t.modes_l, t.omega_l, md), _side_modes(t, t.modes_k, t.omega_k, md)))
+    return ts, sides
+
+
+def _partners(table, own, omega_m, eps, ti, out) -> np.ndarray:
+    """Label of the tongue whose region a merged branch joins, at each point: among the existing tongues of the
+    table other than the tongue itself (``own[i]``: harmonic, kind, mode set of tongue i) that involve the
+    dominant mode of the off-branch vector and whose other side holds its first or second mode, the one whose
+    first-order region is nearest in half-widths; with none, the chart's label of those modes."""
+    by_mode: dict = {}
+    for i, t in enumerate(table):
+        if t.exists:
+            for m in set(t.modes_l) | set(t.modes_k):
+                by_mode.setdefault(m, []).append(i)
+    _, fallback = label_points(table, omega_m, eps, out["off_modes"], out["off_share2"])
+    labels = np.empty(omega_m.size, dtype=object)
+    for p, (a, b) in enumerate(np.asarray(out["off_modes"]).reshape(-1, 2)):
+        best, score = fallback[p], np.inf
+        for i in by_mode.get(int(a), ()):
+            t = table[i]
+            modes = set(t.modes_l) | set(t.modes_k)
+            other = set(t.modes_k) if int(a) in t.modes_l else set(t.modes_l)
+            if (t.harmonic, t.kind, frozenset(modes)) == own[ti[p]] or not other & {int(a), int(b)}:
+                continue
+            d = abs(omega_m[p] - t.center) / max(eps[p] * t.half_width_per_eps, np.finfo(float).tiny)
+            if d < score:
+                best, score = t.label, d
+        labels[p] = best
+    return labels
 
 
 def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e-9, modes: Modes | None = None,
                       executor=None, chunk_size: int = DEFAULT_CHUNK_SIZE,
-                      unstable_tol: float = UNSTABLE_TOL, max_rounds: int = 60) -> TongueBoundaries:
-    """Both boundaries of each selected tongue at each eps, found numerically from the closed form.
+                      unstable_tol: float = UNSTABLE_TOL, max_rounds: int = 60, names=None) -> TongueBoundaries:
+    """Both boundaries of each selected tongue at each eps, found numerically from the closed form on the
+    tongue's own Floquet branch (module docstring); statuses ``found`` / ``merged`` / ``closed`` / ``not_found``.
 
     Parameters
     ----------
     system : PeriodicSystem
     tongues : iterable of Tongue
-        Tongues of this system (e.g. ``instab.tongues(system).existing()`` or a selection of it).
+        Tongues of this system (e.g. ``instab.tongues(system).existing()`` or a selection of it; cluster tongues
+        of ``instab.tongues(system, clusters=...)`` follow the branch on all the cluster's modes).
     eps_levels : 1-D array
         Amplitudes (> 0).
     method : MonodromyMethod, optional
@@ -248,6 +351,8 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         Floor of the threshold on ``log|mu|`` (raised to ``sqrt(defect)`` as in the chart).
     max_rounds : int
         Safety cap on sectioning rounds.
+    names : sequence of str, optional
+        Names of ``modes`` for the labels of merge partners (default ``ω<index>``).
 
     Returns
     -------
@@ -270,47 +375,73 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     if not rtol > 0:
         raise ValueError(f"rtol must be positive; got {rtol!r}")
     modal = truncated(method)
-    md = (method.modes if modal else compute_modes(system)) if modes is None else modes
-    ts, pairs = _check_tongues(tongues, md)
-    if modal:
-        kernel, extra = _modal_pair_kernel, (md.omega,)
-    else:
-        kernel, extra = _pair_kernel, (ModalProjector.from_modes(system, md),)
+    mean = system.fourier_equivalent(PIECEWISE_HARMONICS) if isinstance(system, PiecewiseSystem) else system
+    md = (method.modes if modal else compute_modes(mean)) if modes is None else modes
+    ts, side_modes = _check_tongues(tongues, md)
     nt, ne = len(ts), eps.size
+    if modal:
+        position = {i: i for i in range(md.n_modes)}
+        extra = ()
+        kernel = _modal_pair_kernel
+    else:
+        projector = ModalProjector.from_modes(mean, md)
+        position = {int(m): i for i, m in enumerate(projector.index)}
+        extra = (projector,)
+        kernel = _pair_kernel
+    sides = np.zeros((2, nt, len(position)), dtype=bool)
+    for i, (ml, mk) in enumerate(side_modes):
+        sides[0, i, [position[m] for m in ml]] = True
+        sides[1, i, [position[m] for m in mk]] = True
+    ratio = np.array([np.nan if (sides[0, i] == sides[1, i]).all() else t.omega_l / t.omega_k
+                      for i, t in enumerate(ts)])
+    extra = (*extra, sides, ratio, unstable_tol)
     centre = np.array([[t.center] * ne for t in ts])
     hw = np.array([t.half_width_per_eps for t in ts])[:, None] * eps[None, :]
-    L = pairs[:, :1] * np.ones(ne, dtype=int)
-    K = pairs[:, 1:] * np.ones(ne, dtype=int)
+    TI = np.arange(nt)[:, None] * np.ones(ne, dtype=int)
     E = np.broadcast_to(eps, (nt, ne))
     cost = {"evaluations": 0, "rounds": 0, "expm": 0}
 
     square = not system.is_damped  # undamped: log|mu|^2 is linear in omega_m at a boundary, damped: log|mu|
 
-    def unstable(w, e, l, k):
-        """Instability flags on the tongue's modes, and the secant function g (NaN at stable points)."""
+    def evaluate(w, e, ti):
+        """Kernel outputs at points ``w`` (any shape, ``e``, ``ti`` broadcast), flattened, with the instability
+        flag on the tongue's branch and the secant function g (NaN where the branch is stable)."""
+        w, e, ti = (np.ravel(x) for x in np.broadcast_arrays(w, e, ti))
         out, info = run_points(kernel, system, w, e, method=method, executor=executor, chunk_size=chunk_size,
-                               progress=False, args=extra, point_args=(l, k))
+                               progress=False, args=extra, point_args=(ti,))
         cost["evaluations"] += info["n_points"]
         cost["rounds"] += 1
         cost["expm"] += round(out["expm"].sum())
-        unstable.method = info["method"]
-        flag = out["log_rho"] > np.maximum(unstable_tol, np.sqrt(out["defect"]))
-        g = np.where(flag, out["log_rho"] ** 2 if square else out["log_rho"], np.nan)
-        return flag, g
+        evaluate.method = info["method"]
+        out = {k: np.reshape(v, (w.size, *np.shape(v)[w.ndim:])) for k, v in out.items()}
+        out["flag"] = out["log_rho"] > np.maximum(unstable_tol, np.sqrt(out["defect"]))
+        out["g"] = np.where(out["flag"], out["log_rho"] ** 2 if square else out["log_rho"], np.nan)
+        return out, (w, e, ti)
 
+    table = compute_tongues(mean, modes=md, names=names)
+    own = [(t.harmonic, t.kind, frozenset(ml) | frozenset(mk)) for t, (ml, mk) in zip(ts, side_modes)]
     # 1. inside points
     w_in = centre[..., None] + hw[..., None] * _INSIDE
-    u_in, g_in = unstable(w_in, E[..., None], L[..., None], K[..., None])
+    o_in, pts_in = evaluate(w_in, E[..., None], TI[..., None])
+    u_in, g_in = o_in["flag"].reshape(w_in.shape), o_in["g"].reshape(w_in.shape)
     has_in = u_in.any(axis=-1)
     first = np.argmax(u_in, axis=-1)[..., None]
     inside = np.take_along_axis(w_in, first, axis=-1)[..., 0]
     g_inside = np.take_along_axis(g_in, first, axis=-1)[..., 0]
+    carried = (o_in["off_share"] >= MERGE_SHARE).reshape(w_in.shape)  # the tongue's modes in another region
+    merged_in = ~has_in & carried.any(axis=-1)
+    flat = np.ravel_multi_index((*np.indices(has_in.shape), np.argmax(carried, axis=-1)), w_in.shape)
+    partner_in = np.full(has_in.shape, "", dtype=object)
+    if np.any(merged_in):
+        sel = flat[merged_in]
+        sub = {k: v[sel] for k, v in o_in.items()}
+        partner_in[merged_in] = _partners(table, own, pts_in[0][sel], pts_in[1][sel], pts_in[2][sel], sub)
     # 2. outside probes, lower side (sign -1) and upper side (sign +1), stacked on a leading side axis
     sign = np.array([-1.0, 1.0])[:, None, None]
     w_out = centre + sign * hw
     probes = w_out[..., None] + sign[..., None] * hw[..., None] * _OUTSIDE
     probes = np.maximum(probes, 1e-3 * centre[..., None])  # omega_m stays positive
-    s_out = ~unstable(probes, E[..., None], L[..., None], K[..., None])[0]
+    s_out = ~evaluate(probes, E[..., None], TI[..., None])[0]["flag"].reshape(probes.shape)
     has_out = s_out.any(axis=-1)
     outside = np.take_along_axis(probes, np.argmax(s_out, axis=-1)[..., None], axis=-1)[..., 0]
     # 3. sectioning of [unstable end a, stable end b], points placed around the secant root of g
@@ -320,6 +451,7 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     # the two unstable samples before a (nearest first) and their g
     p1, g1, p2, g2 = (np.full(a.shape, np.nan) for _ in range(4))
     active = has_in & has_out
+    E2, T2 = np.broadcast_to(E, a.shape), np.broadcast_to(TI, a.shape)
     for _ in range(max_rounds):
         live = active & (np.abs(b - a) > rtol * centre)
         if not np.any(live):
@@ -327,8 +459,8 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         al, bl, gal = a[live], b[live], ga[live]
         t = _section_points(al, bl, _root_estimate(al, gal, p1[live], g1[live], p2[live], g2[live]))
         x = al[:, None] + (bl - al)[:, None] * t  # ordered from the unstable end outward
-        u, g = unstable(x, np.broadcast_to(E, a.shape)[live][:, None], np.broadcast_to(L, a.shape)[live][:, None],
-                        np.broadcast_to(K, a.shape)[live][:, None])
+        o = evaluate(x, E2[live][:, None], T2[live][:, None])[0]
+        u, g = o["flag"].reshape(x.shape), o["g"].reshape(x.shape)
         n = t.shape[1]
         first_stable = np.where((~u).any(axis=-1), np.argmax(~u, axis=-1), n)
         # history: p2, p1, a, section points, b; the new a is the last unstable point before first_stable
@@ -340,10 +472,26 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         p1[live], g1[live] = hist[rows, ia - 1], ghist[rows, ia - 1]
         a[live], ga[live] = hist[rows, ia], ghist[rows, ia]
         b[live] = hist[rows, ia + 1]
-    bound = np.where(active, 0.5 * (a + b), np.nan)
-    status = np.where(active, FOUND, np.where(has_in, NOT_FOUND, CLOSED))
+    # 4. the branch's multiplier must leave across the final bracket; if as many stay unstable, it changed modes
+    joined = np.zeros(a.shape, dtype=bool)
+    partner = np.where(merged_in, partner_in, "").astype(object)
+    partner = np.broadcast_to(partner, a.shape).copy()
+    if np.any(active):
+        ends, pts = evaluate(np.stack([a[active], b[active]], axis=-1), E2[active][:, None], T2[active][:, None])
+        n_end = ends["n_unstable"].reshape(-1, 2)
+        joined[active] = n_end[:, 1] >= n_end[:, 0]
+        if np.any(joined):
+            at_b = np.flatnonzero(joined[active]) * 2 + 1
+            partner[joined] = _partners(table, own, pts[0][at_b], pts[1][at_b], pts[2][at_b],
+                                        {k: v[at_b] for k, v in ends.items()})
+    found = active & ~joined
+    inner = np.where(merged_in, MERGED, CLOSED)
+    status = np.where(found, FOUND, np.where(joined, MERGED, np.where(has_in, NOT_FOUND, inner)))
+    bound = np.where(found, 0.5 * (a + b), np.nan)
+    bracket = np.where(found, np.abs(b - a), np.nan)
     pred = centre + sign * hw
     return TongueBoundaries(tongues=ts, eps=eps, lower=bound[0], upper=bound[1], predicted_lower=pred[0],
                             predicted_upper=pred[1], status_lower=status[0].astype(str),
-                            status_upper=status[1].astype(str), rtol=float(rtol),
-                            method=getattr(unstable, "method", ""), cost=cost)
+                            status_upper=status[1].astype(str), bracket_lower=bracket[0], bracket_upper=bracket[1],
+                            merged_lower=partner[0].astype(str), merged_upper=partner[1].astype(str),
+                            rtol=float(rtol), method=getattr(evaluate, "method", ""), cost=cost)

@@ -64,7 +64,7 @@ def test_overlapped_tongue_is_followed_on_its_own_modes():
 def test_closed_tongue_and_bad_input():
     s = instab.random_gyroscopic_system(3, n_harmonics=1, seed=3)
     t = instab.tongues(s).find(0, 1, 1)
-    # with the harmonic removed the tongue's modes never grow: every boundary reports "tongue closed"
+    # with the harmonic removed the tongue's modes never grow: every boundary reports "closed"
     flat = s.with_harmonics([np.zeros_like(s.harmonics[0])])
     b = refine_boundaries(flat, [t], [0.01])
     assert b.status_lower[0, 0] == CLOSED and np.isnan(b.lower[0, 0])
