@@ -139,9 +139,13 @@ def truncated(method) -> bool:
 
 
 def _tongue_lookup(table: TongueTable) -> dict:
-    """(l, k, L, kind) -> tongue index; a cluster tongue answers for every pair of its members."""
-    return {(min(a, b), max(a, b), t.harmonic, t.kind): i for i, t in enumerate(table)
-            for a in t.modes_l for b in t.modes_k}
+    """(l, k, kind) -> indices of the tongues of that mode pair (every harmonic); a cluster tongue answers for
+    every pair of its members."""
+    out: dict = {}
+    for i, t in enumerate(table):
+        for key in {(min(a, b), max(a, b), t.kind) for a in t.modes_l for b in t.modes_k}:
+            out.setdefault(key, []).append(i)
+    return out
 
 
 def label_grid(table: TongueTable, W, E, out: dict, tol):
@@ -162,13 +166,15 @@ def label_grid(table: TongueTable, W, E, out: dict, tol):
 def label_points(table: TongueTable, omega_m, eps, top_modes, top_share):
     """Tongue index (into ``table``, -1 if none) and label of each point from its two dominant modes.
 
-    Candidates are ``2 w_l`` (l the dominant mode) and, when the second mode k carries at least a quarter
-    of the share a combination tongue gives it (``w_k / w_l`` relative to mode l), ``w_l + w_k`` and
-    ``|w_l - w_k|``, each at ``L = round(combination / w_m)``. The existing first-order tongue whose
-    centre is nearest in units of its half-width ``eps * half_width_per_eps`` wins; farther than 3
-    half-widths its label gets ``" (off first-order bounds)"`` (a tongue bent by O(eps^2) terms at large
-    eps). With no existing candidate the label names the modes and says ``(order >= 2)``: an instability
-    the first-order table does not have (products of harmonics, or a suppressed first-order tongue).
+    Candidates are the tongues ``2 w_l`` (l the dominant mode) and, when the second mode k carries at least a
+    quarter of the share a combination tongue gives it (``w_k / w_l`` relative to mode l), ``w_l + w_k`` and
+    ``|w_l - w_k|``, at ``L = round(combination / w_m)`` and at any other harmonic of the table whose tongue
+    holds the point within 3 of its half-widths (a tongue widened far from its centre at large eps keeps its
+    harmonic). The existing first-order tongue whose centre is nearest in units of its half-width
+    ``eps * half_width_per_eps`` wins; farther than 3 half-widths its label gets ``" (off first-order bounds)"``
+    (a tongue bent by O(eps^2) terms at large eps). With no existing
+    candidate the label names the modes at ``L = round(combination / w_m)`` and says ``(order >= 2)``: an
+    instability the first-order table does not have (products of harmonics, or a suppressed first-order tongue).
     """
     lookup = _tongue_lookup(table)
     omega = table.modes.omega
@@ -188,13 +194,13 @@ def label_points(table: TongueTable, omega_m, eps, top_modes, top_share):
             L = round(comb / omega_m[p])
             if fallback is None and kind == "sum" and (a != b or len(cands) == 1):
                 fallback = (a, b, max(L, 1))
-            i = lookup.get((min(a, b), max(a, b), L, kind))
-            if i is None or not table[i].exists:
-                continue
-            t = table[i]
-            score = abs(omega_m[p] - t.center) / max(eps[p] * t.half_width_per_eps, np.finfo(float).tiny)
-            if score < best_score:
-                best, best_score = i, score
+            for i in lookup.get((min(a, b), max(a, b), kind), ()):
+                t = table[i]
+                if not t.exists:
+                    continue
+                score = abs(omega_m[p] - t.center) / max(eps[p] * t.half_width_per_eps, np.finfo(float).tiny)
+                if score < best_score and (t.harmonic == L or score <= _MAX_SCORE):
+                    best, best_score = i, score
         if best >= 0:
             index[p] = best
             labels[p] = table[best].label + ("" if best_score <= _MAX_SCORE else " (off first-order bounds)")

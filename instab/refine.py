@@ -2,28 +2,36 @@
 
 For a tongue of modes (l, k) and harmonic L and an amplitude eps, the two boundary omega_m values are
 found by bracketing and sectioning: each round evaluates 7 points of every bracket in one batched
-monodromy call and keeps the sub-interval holding the stable/unstable transition). The instability indicator *follows the Floquet solution that lives on the tongue's modes*:
-at each point only the multipliers whose eigenvectors have at least half of their modal participation
-(:class:`instab.chart.ModalProjector`, A-inner product of Wang & Parker 2021 Eq. 34) on modes l and k
-count, so an overlapping tongue of another mode pair does not hide or fake the boundary. For a
-combination tongue (l != k) both modes must take part in the ratio the amplitude equations give,
-``p_l / p_k = w_l / w_k`` (docs/theory/multiple_scales.md; ``|b_l|^2 (s^2 + sigma^2/4) = w_l^2 |chi|^2 |b_k|^2`` and
-the same with l, k swapped), within a factor 4; otherwise a ``2 w_l`` tongue overlapping the ``w_l + w_k``
-one would count as the latter.
+monodromy call and keeps the sub-interval holding the stable/unstable transition. The instability indicator
+*follows the Floquet solution that lives on the tongue's modes* (its branch): at each point only the multipliers
+whose eigenvectors have at least half of their modal participation (:class:`instab.chart.ModalProjector`,
+A-inner product of Wang & Parker 2021 Eq. 34) on the tongue's modes count (all the members of a cluster tongue,
+:func:`instab.perturbation.tongues` with ``clusters=``), so an overlapping tongue of another mode pair does not
+hide or fake the boundary. For a combination tongue (two different sides) both sides must take part in the ratio
+the amplitude equations give, ``p_l / p_k = w_l / w_k`` (docs/theory/multiple_scales.md;
+``|b_l|^2 (s^2 + sigma^2/4) = w_l^2 |chi|^2 |b_k|^2`` and the same with l, k swapped), within a factor 4;
+otherwise a ``2 w_l`` tongue overlapping the ``w_l + w_k`` one would count as the latter.
 
 Procedure for each (tongue, eps), all of them batched together:
 
 1. inside point: the tongue centre and four points at +-0.4, +-0.8 of the first-order half-width
-   (docs/theory/multiple_scales.md); the unstable one nearest the centre. None unstable: status ``"tongue closed"``.
+   (docs/theory/multiple_scales.md); the unstable one nearest the centre. None unstable: status ``"merged"`` if
+   at one of them the tongue's modes hold at least :data:`MERGE_SHARE` of an unstable Floquet vector of another
+   branch (its region has swallowed the tongue), else ``"closed"``.
 2. outside point, per side: probes at the first-order bound and 0.5, 1, 2, 4, 8 half-widths beyond it;
-   the first stable probe going outward. None stable: status ``"not found"``.
-3. sectioning of [inside, outside] until the bracket is shorter than ``rtol * centre``; the boundary is
-   the bracket midpoint (status ``"found"``). The 7 points of a round cluster around the root of the
-   quadratic (or, with two samples, linear) interpolant of ``g`` through the unstable samples nearest
-   the boundary, plus the bracket midpoint; ``g`` is
+   the first one off the branch going outward. None: status ``"not_found"``.
+3. sectioning of [inside, outside] until the bracket is shorter than ``rtol * centre``. The 7 points of a round
+   cluster around the root of the quadratic (or, with two samples, linear) interpolant of ``g`` through the
+   unstable samples nearest the boundary, plus the bracket midpoint; ``g`` is
    ``log|mu|^2`` for an undamped system (the first-order growth rate, ``s^2 = eps^2 w_l w_k |chi|^2
    - delta^2/4``, is quadratic in omega_m and vanishes linearly at a boundary) and ``log|mu|`` for a
    damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section).
+4. branch check: at a boundary the branch's multiplier returns to the unit circle, so fewer multipliers are
+   unstable at the stable end of the final bracket than at its unstable end: status ``"found"``, the boundary
+   the bracket midpoint, the bracket length recorded. If as many stay unstable, the growing solution only moved
+   to other modes: the branch runs into another tongue's region and has no boundary of its own there, status
+   ``"merged"`` with that tongue's label (from the growing vector's dominant modes). So a reported boundary is
+   never inside an unstable region the tongue's branch belongs to.
 
 A band-truncated :class:`~instab.floquet.ModalMethod` (the cyclic-symmetry method on retained modes) is used
 through its modal multipliers and Floquet-vector shares; a tongue from any table of the same system is matched
