@@ -14,8 +14,12 @@ Every chart is :func:`instab.stability_chart` with the case's cyclic-symmetry me
 (:meth:`~instab.gears.parametric.cases.ParametricCase.floquet_method`), modes named as in the paper.
 
 Outputs in ``out``: ``fig{8,9}.png``, ``tongues.csv`` (:func:`instab.perturbation.tongue_csv_columns`,
-frequencies in units of sqrt(k_zeta/m_p), appended when the file exists for the other case) and one
-``chart_case<case>_<panel>.csv`` per panel.
+frequencies in units of sqrt(k_zeta/m_p), appended when the file exists for the other case), one
+``chart_case<case>_<panel>.csv`` per panel and ``boundaries.csv``: the Floquet boundaries of the five modes'
+existing tongues (:func:`instab.refine_boundaries` on each tongue's own branch, the case's cyclic method on the
+tongue's phase-index block of the band) at :func:`boundary_levels`, with the whole Table 7 excitation
+(``full``) and with the tongue's harmonic alone (``harmonic_only``); columns :data:`BOUNDARY_COLUMNS`, one row
+per (case, tongue, excitation, eps), the other case's rows kept.
 """
 
 from __future__ import annotations
@@ -27,12 +31,65 @@ import numpy as np
 
 from instab.chart import stability_chart
 from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case
+from instab.io.csvfile import EPS_CONVENTION, column, read_csv, write_csv
+from instab.refine import refine_boundaries
 
 #: omega_m windows (units of sqrt(k_zeta/m_p)) of the paper's L = 1 and L = 2 panels.
 WINDOWS = {1: (4.45, 5.55), 2: (2.22, 2.78)}
 
 #: Display unit of the frequencies.
 UNIT = "ω/√(kζ/mp)"
+
+#: Columns of ``boundaries.csv`` (frequencies in :data:`UNIT`, as in ``tongues.csv``).
+BOUNDARY_COLUMNS = ("case", "harmonic", "mode_l", "mode_k", "excitation", column("eps", "1"), column("lower", UNIT),
+                    column("upper", UNIT), "status")
+
+#: Relative bracket length of the boundaries (``--quick``: coarser, the same statuses).
+BOUNDARY_RTOL = {False: 1e-9, True: 1e-4}
+
+
+def boundary_levels(case) -> np.ndarray:
+    """eps levels of ``boundaries.csv``: 0.01, 0.05, eps_0 and 2 eps_0."""
+    return np.array([0.01, 0.05, case.eps0, 2.0 * case.eps0])
+
+
+def case_boundaries(case, table, eps, rtol: float) -> list:
+    """``(tongue, excitation, TongueBoundaries, row index)`` of every existing tongue of ``table`` for the
+    ``full`` and ``harmonic_only`` excitations; tongues sharing a system and a phase-index block are refined in
+    one batched call."""
+    groups: dict = {}
+    for t in (t for t in table if t.exists):
+        cols = case.block_of(case.band(), t.d_l)
+        for excitation in ("full", "harmonic_only"):
+            groups.setdefault((excitation, t.harmonic if excitation != "full" else 0, tuple(cols)), []).append(t)
+    out = []
+    for (excitation, L, cols), ts in groups.items():
+        system = case.system if excitation == "full" else case.excited(case.fourier.only([L]))
+        b = refine_boundaries(system, ts, eps, method=case.floquet_method(np.array(cols)),
+                              names=case.names_of(cols), rtol=rtol)
+        out += [(t, excitation, b, i) for i, t in enumerate(ts)]
+    return sorted(out, key=lambda r: (r[0].harmonic, r[0].center, r[1]))
+
+
+def write_boundaries(path, case_name: str, results, frequency_unit: float, rtol: float) -> None:
+    """``boundaries.csv`` (:data:`BOUNDARY_COLUMNS`) with the rows of ``case_name`` replaced, other cases kept."""
+    rows = [(case_name, t.harmonic, t.mode_l, t.mode_k, excitation, float(e), b.lower[i, j] / frequency_unit,
+             b.upper[i, j] / frequency_unit, b.status(i, j))
+            for t, excitation, b, i in results for j, e in enumerate(b.eps)]
+    path = Path(path)
+    if path.exists():
+        old = read_csv(path)
+        kinds = (str, int, str, str, str, float, float, float, str)
+        names = [c.split(" [")[0] for c in BOUNDARY_COLUMNS]
+        rows = [tuple(f(old[n][r]) for f, n in zip(kinds, names)) for r in np.flatnonzero(old["case"] != case_name)
+                ] + rows
+    cols = {title: [r[i] for r in rows] for i, title in enumerate(BOUNDARY_COLUMNS)}
+    head = {"frequency_scale_rad_s": float(frequency_unit), "frequency_unit": UNIT, "eps_convention": EPS_CONVENTION,
+            "rtol": rtol, "method": "refine_boundaries on the tongue's own Floquet branch, cyclic-symmetry method on "
+                                    "the tongue's phase-index block of the modes <= 6 sqrt(k_zeta/m_p)",
+            "status": "found | merged with <tongue> (no separate boundary) | closed | not_found; "
+                      "'lower <s>; upper <s>' when the sides differ; lower/upper NaN unless found"}
+    write_csv(path, cols, head, "tongue boundaries")
 
 
 def _panels(case, quick: bool):
@@ -84,6 +141,9 @@ def paper_figure(case_name: str, out, quick: bool = False, progress: bool = Fals
         ax.axhline(case.eps0, color="0.5", lw=0.6, ls=":")
     fig.savefig(out / f"fig{8 if case_name == 'I' else 9}.png", dpi=120)
     plt.close(fig)
+    rtol = BOUNDARY_RTOL[quick]
+    write_boundaries(out / "boundaries.csv", case_name, case_boundaries(case, table, boundary_levels(case), rtol), u,
+                     rtol)
     return charts
 
 
