@@ -16,10 +16,11 @@ import os
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):  # small batched products: one thread
     os.environ.setdefault(_v, "1")
 
-import numpy as np  # noqa: E402  (after the thread settings)
+import numpy as np  # after the thread settings (numpy loads BLAS)
 
-from instab import refine_boundaries  # noqa: E402
-from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case  # noqa: E402
+from instab import refine_boundaries
+from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case
+from instab.refine import FOUND
 
 RTOL = 1e-9
 
@@ -68,9 +69,9 @@ def table(case) -> str:
              "|---|---|---|---|---|---|---|"]
     for row in ROWS[:5]:
         t, b, i = res[row]
-        cells = [_sci(b.deviation[i, j]) if b.status(i, j) == "found" else b.status(i, j) for j in cols]
+        cells = [_sci(b.deviation[i, j]) if b.status(i, j) == FOUND else b.status(i, j) for j in cols]
         order = np.mean(np.log2(b.deviation[i, 1:3] / b.deviation[i, 0:2]))
-        ratio = [f"{b.width[i, j] / (2 * eps[j] * t.half_width_per_eps):.3f}" if b.status(i, j) == "found"
+        ratio = [f"{b.width[i, j] / (2 * eps[j] * t.half_width_per_eps):.3f}" if b.status(i, j) == FOUND
                  else "-" for j in (4, 5)]
         what = "" if row[2] == 1 else (", full Table 7" if row[3] == "full" else ", 2nd harmonic alone")
         name = f"2{_name(row[0])}" if row[0] == row[1] else f"{_name(row[0])}+{_name(row[1])}"
@@ -78,7 +79,7 @@ def table(case) -> str:
     lines.append("")
     for full, alone, js in ((ROWS[3], ROWS[4], [1, 2, 3, 4, 5]), (ROWS[5], ROWS[6], [1, 2, 4, 5])):
         (t, bf, i), (_, ba, k) = res[full], res[alone]
-        ratio = [f"{bf.width[i, j] / ba.width[k, j]:.3f}" if bf.status(i, j) == ba.status(k, j) == "found"
+        ratio = [f"{bf.width[i, j] / ba.width[k, j]:.3f}" if bf.status(i, j) == ba.status(k, j) == FOUND
                  else bf.status(i, j) for j in js]
         at = " / ".join(f"{e:g}" if e < 0.1 else ("ε₀" if j == 4 else "2ε₀") for j, e in zip(js, eps[js]))
         name = f"2{_name(full[0])}" if full[0] == full[1] else f"{_name(full[0])}+{_name(full[1])}"

@@ -35,8 +35,8 @@ def _check_boundaries(path, case, n_tongues):
     assert eps[:2] == [0.01, 0.05] and eps[3] == pytest.approx(2 * eps[2]) and len(eps) == 4
     for r, status in enumerate(table["status"]):
         assert STATUS.match(status), status
-        sides = {"lower": status, "upper": status} if ";" not in status else dict(
-            (part.split(" ", 1)[0], part.split(" ", 1)[1]) for part in status.split("; "))
+        sides = {"lower": status, "upper": status} if ";" not in status else {
+            part.split(" ", 1)[0]: part.split(" ", 1)[1] for part in status.split("; ")}
         for side in ("lower", "upper"):
             assert np.isfinite(table[side][r]) == (sides[side] == "found"), (r, status)
     return table
