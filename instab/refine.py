@@ -421,13 +421,18 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         cost["rounds"] += 1
         cost["expm"] += round(out["expm"].sum())
         evaluate.method = info["method"]
-        out = {k: np.reshape(v, (w.size, *np.shape(v)[w.ndim:])) for k, v in out.items()}
         out["flag"] = out["log_rho"] > np.maximum(unstable_tol, np.sqrt(out["defect"]))
         out["g"] = np.where(out["flag"], out["log_rho"] ** 2 if square else out["log_rho"], np.nan)
         return out, (w, e, ti)
 
-    table = compute_tongues(mean, modes=md, names=names)
     own = [(t.harmonic, t.kind, frozenset(ml) | frozenset(mk)) for t, (ml, mk) in zip(ts, side_modes)]
+    tables: list = []  # the system's whole tongue table, built at the first merge
+
+    def partners(omega_m, e, ti, sub):
+        if not tables:
+            tables.append(compute_tongues(mean, modes=md, names=names))
+        return _partners(tables[0], own, omega_m, e, ti, sub)
+
     # 1. inside points
     w_in = centre[..., None] + hw[..., None] * _INSIDE
     o_in, pts_in = evaluate(w_in, E[..., None], TI[..., None])
@@ -443,7 +448,7 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     if np.any(merged_in):
         sel = flat[merged_in]
         sub = {k: v[sel] for k, v in o_in.items()}
-        partner_in[merged_in] = _partners(table, own, pts_in[0][sel], pts_in[1][sel], pts_in[2][sel], sub)
+        partner_in[merged_in] = partners(pts_in[0][sel], pts_in[1][sel], pts_in[2][sel], sub)
     # 2. outside probes, lower side (sign -1) and upper side (sign +1), stacked on a leading side axis
     sign = np.array([-1.0, 1.0])[:, None, None]
     w_out = centre + sign * hw
@@ -490,7 +495,7 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         joined[active] = n_end[:, 1] >= n_end[:, 0]
         if np.any(joined):
             at_b = np.flatnonzero(joined[active]) * 2 + 1
-            partner[joined] = _partners(table, own, pts[0][at_b], pts[1][at_b], pts[2][at_b],
+            partner[joined] = partners(pts[0][at_b], pts[1][at_b], pts[2][at_b],
                                         {k: v[at_b] for k, v in ends.items()})
     found = active & ~joined
     inner = np.where(merged_in, MERGED, CLOSED)
