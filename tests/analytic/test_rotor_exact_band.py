@@ -49,7 +49,7 @@ def test_mode_by_mode_tongues_report_no_false_boundary(phi):
     merged (with a tongue of the pair), none is reported inside the band. At eps = 0.8 the w0+w1 branch used to
     give a boundary 19 % inside the band."""
     s = _rotor(phi)
-    table = instab.tongues(s).existing()
+    table = instab.tongues(s, clusters=None).existing()  # mode by mode, not the default cluster tongue
     assert len(table) >= 2
     b = instab.refine_boundaries(s, list(table), EPS, rtol=1e-9)
     lo, hi = _exact(EPS)
@@ -61,7 +61,8 @@ def test_mode_by_mode_tongues_report_no_false_boundary(phi):
         rel = np.abs(value - edge[None, :]) / edge[None, :]
         assert np.all(rel[ok] < TOL), b.summary()
         partners = getattr(b, f"merged_{side}")[status == MERGED]
-        assert set(partners) <= {t.label for t in table}, partners
+        # the partner is a tongue of the pair: a per-mode one or the cluster tongue of both (the default table)
+        assert set(partners) <= {t.label for t in table} | {t.label for t in instab.tongues(s)}, partners
 
 
 @pytest.mark.parametrize("phi", PHASES)
