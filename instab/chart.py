@@ -241,6 +241,9 @@ class StabilityChart:
         The multiple-scales table used for the labels (all harmonics, all mode pairs).
     method : str
         Name of the monodromy method.
+    truncation : str
+        How the chart's model was truncated and the check that the truncation is converged in the chart's
+        window ("" when the chart integrates its system as given).
     cost : dict
         ``points``, ``chunks``, ``expm`` (matrix exponentials) and ``seconds``.
     system_name : str
@@ -262,6 +265,7 @@ class StabilityChart:
     method: str = ""
     cost: dict = field(default_factory=dict)
     system_name: str = ""
+    truncation: str = ""
 
     @property
     def shape(self) -> tuple:
@@ -306,7 +310,7 @@ class StabilityChart:
             "liouville_defect": (dims, self.liouville_defect),
             "symplectic_defect": (dims, self.symplectic_defect),
         }
-        head = {"system": self.system_name, "method": self.method,
+        head = {"system": self.system_name, "method": self.method, "truncation": self.truncation or "none",
                 "max_liouville_defect": self.max_liouville_defect,
                 "max_symplectic_defect": self.max_symplectic_defect, "eps_convention": EPS_CONVENTION,
                 "frequency_scale_rad_s": 1.0, "frequency_unit": "rad/s",
@@ -336,7 +340,7 @@ class StabilityChart:
         E, W = np.meshgrid(self.eps, self.omega_m, indexing="ij")
         cols = {column("eps", "1"): E, column("omega_m", "rad/s"): W, column("growth_rate", "1/s"): self.growth_rate,
                 column("spectral_radius", "1"): self.spectral_radius, "unstable": self.unstable, "label": self.label}
-        head = {"model": self.system_name, "method": self.method,
+        head = {"model": self.system_name, "method": self.method, "truncation": self.truncation or "none",
                 "accuracy": f"max Liouville defect {self.max_liouville_defect:.3g}, max symplectic defect "
                             f"{self.max_symplectic_defect:.3g}", "eps_convention": EPS_CONVENTION,
                 "frequency_scale_rad_s": 1.0, "frequency_unit": "rad/s"}

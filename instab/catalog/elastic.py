@@ -15,12 +15,12 @@ from dataclasses import replace
 import numpy as np
 
 from ..chart import stability_chart
-from ..errors import AccuracyWarning
+from ..errors import AccuracyWarning, ModelError
 from ..floquet import CyclicSymmetryMethod, Magnus, cyclic_modes
 from ..gears.elastic.modelfile import parametric_inputs
 from ..gears.parametric.cases import PAPER_MODES, ParametricCase, load_case, wang_parker_case
 from ..modal import Modes
-from ..reduction import band_reach, reduce_to_modes
+from ..reduction import BAND_TOL, BandConvergence, converge_band, reduce_to_modes
 from . import ChartSpec
 
 __all__ = ["case_chart_spec", "load_chart_spec"]
@@ -65,15 +65,15 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 
     def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
         # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction), modes named
-        # as in the paper; the band is checked against the full model's first-order tongues in the window
-        fourier = c.fourier if harmonics is None else c.fourier.only(harmonics)
-        reach = band_reach(c.tongues(window=(min(omega_m), max(omega_m)), fourier=fourier, include_vanishing=False),
-                           band_dimless * u, max(eps), (max(omega_m) - min(omega_m)) / (2 * max(len(omega_m) - 1, 1)))
-        if not reach.converged:
-            warnings.warn(reach.summary(u, UNIT), AccuracyWarning, stacklevel=2)
-        return stability_chart(c.system if harmonics is None else c.excited(fourier), omega_m, eps,
-                               method=c.floquet_method(band, zeta=zeta), names=c.names_of(band), executor=executor,
-                               **run)
+        # as in the paper; the band is the narrowest that a widening test on the chart's own window confirms
+        system = c.system if harmonics is None else c.excited(c.fourier.only(harmonics))
+        check = window_band(c, system, omega_m, eps, zeta, band_dimless)
+        if not check.converged:
+            warnings.warn(check.summary(u, UNIT), AccuracyWarning, stacklevel=2)
+        cols = c.band(check.band)
+        result = stability_chart(system, omega_m, eps, method=c.floquet_method(cols, zeta=zeta),
+                                 names=c.names_of(cols), executor=executor, **run)
+        return replace(result, truncation=f"{cols.size} modes; " + check.summary(u, UNIT))
 
     def overlay(chart):
         # the chart's table numbers the reduced system's modes in ascending order: draw the tongues of the
@@ -93,9 +93,43 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit=UNIT,
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
-                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of the "
-                     f"{band.size} modes up to {band_dimless:g} sqrt(k_zeta/m_p) (exact modes of the {red.n_full}-DOF "
-                     f"model; system: their {red.n_dof}-DOF Galerkin projection)"))
+                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of "
+                     f"the {red.n_full}-DOF model's modes up to the band that a widening test on the chart's window "
+                     f"confirms, from {band_dimless:g} sqrt(k_zeta/m_p) on (spec system: the {red.n_dof}-DOF "
+                     f"Galerkin projection on the {band.size} modes up to {band_dimless:g})"))
+
+
+#: Candidate bands of the widening test (units of sqrt(k_zeta/m_p)), above the spec's starting band.
+TRIAL_BANDS = (3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 16.0, 20.0, 25.0, 30.0)
+
+#: Probe points of the widening test: this many mesh frequencies across the window at eps_max / 2 and eps_max.
+PROBE_OMEGA = 40
+
+
+def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: float) -> BandConvergence:
+    """The retained band a chart of ``system`` needs in its own window (:func:`instab.reduction.converge_band`).
+
+    Growth rates on :data:`PROBE_OMEGA` mesh frequencies spanning the window (between grid lines) at half and all
+    of the largest eps are computed with the modes up to each of :data:`TRIAL_BANDS` from ``start_dimless`` on;
+    the first band that the next two confirm to :data:`instab.reduction.BAND_TOL` of the window's peak growth
+    is the chart's. The verdict changes between bands are recorded with it.
+    """
+    u = c.model.omega_scale
+    lo, hi = float(np.min(omega_m)), float(np.max(omega_m))
+    k = np.arange(PROBE_OMEGA) + 0.5
+    w = np.tile(lo + (hi - lo) * k / PROBE_OMEGA, 2)
+    e = np.repeat([0.5 * float(np.max(eps)), float(np.max(eps))], PROBE_OMEGA)
+    top = float(c.named.modes.omega.max()) / u
+    bands = [b for b in TRIAL_BANDS if start_dimless <= b <= top] or [top]
+
+    def growth(band):
+        cols = c.band(band)
+        return c.floquet_method(cols, zeta=zeta).modal_floquet(system, w, e).growth_rate
+
+    if len(bands) < 3:
+        raise ModelError(f"the widening test needs three trial bands from band_dimless={start_dimless:g} up to the "
+                         f"model's highest mode ({top:.4g}); lower band_dimless")
+    return converge_band(growth, [b * u for b in bands], tol=BAND_TOL, confirm=2)
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,

@@ -108,6 +108,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"chart {n_eps} x {n_omega} (eps x omega_m), {chart.cost['seconds']:.1f} s, method {chart.method}, "
           f"max Liouville defect {chart.max_liouville_defect:.1e}, max symplectic defect "
           f"{chart.max_symplectic_defect:.1e}")
+    if chart.truncation:
+        print(f"truncation: {chart.truncation}")
     if spec.tongue_table is not None:
         print(spec.tongue_table((lo, hi), eps_max))
     else:

@@ -106,11 +106,16 @@ def cyclic_modes(system, R, n_planets: int):
 
 @dataclass(frozen=True, eq=False)
 class _Block:
-    """One first-order complex block ``y' = [J0 + eps D(phase)] y`` integrated over ``T / nu``.
+    """One first-order block ``y' = [J0 + eps D(phase)] y`` integrated over ``T / nu``.
 
     The Magnus scheme sees the phase ``phase = nu w_m t`` running over ``[0, 2 pi]``; ``coeffs`` maps a rate
     ``L / nu`` to the matrix of ``e^{j (L/nu) phase}`` (``L`` negative for the conjugate terms). The block's
     multipliers are the eigenvalues of ``(P^-1 Psi)^nu`` with ``P = diag(phase_factor)``.
+
+    A block that holds every column's conjugate (columns ``c`` and ``c + r``; the sequential-phasing block, and the
+    in-phase blocks delta = 0 and N/2) is integrated in real coordinates ``y_k = p_k + j q_k``,
+    ``conj(y_k) = p_k - j q_k`` (``y = T xi``): its generator is real, so each step costs real instead of complex
+    arithmetic, a quarter of the flops, with the same multipliers. ``T`` is None for a complex block.
     """
 
     columns: np.ndarray
@@ -120,23 +125,65 @@ class _Block:
     phase_factor: np.ndarray
     rho0: float
     fluct_norm: float
+    T: np.ndarray | None = None
 
     def fluctuation(self, phase):
         phase = np.asarray(phase, dtype=float)
         D = np.zeros(phase.shape + self.J0.shape, dtype=complex)
         for rate, C in self.coeffs.items():
             D += C * np.exp(1j * rate * phase)[..., None, None]
-        return D
+        return D if self.T is None else 2.0 * D.real  # real block: coeffs hold the positive rates only
 
     def spectral_bound(self, eps=0.0):
         """Bound on ``|eig J(t)|`` (steps of :meth:`instab.floquet.Magnus.n_steps`)."""
         return self.rho0 + np.asarray(eps, dtype=float) * self.fluct_norm
 
+    def unshift(self, Psi):
+        """``P^-1 Psi`` in the block's coordinates."""
+        if self.T is None:
+            return Psi / self.phase_factor[:, None]
+        m = self.phase_factor.size // 2
+        c, s = self.phase_factor[:m].real, self.phase_factor[:m].imag  # P^-1: rotate (p_k, q_k) by -theta_k
+        out = np.empty_like(Psi)
+        out[..., :m, :] = c[:, None] * Psi[..., :m, :] + s[:, None] * Psi[..., m:, :]
+        out[..., m:, :] = -s[:, None] * Psi[..., :m, :] + c[:, None] * Psi[..., m:, :]
+        return out
 
-def _make_block(cols, J0, coeffs, nu, phase_factor):
+    def modal(self, X, right: bool = True):
+        """Block-coordinate vectors (``right=False``) or matrices (``right=True``) in the modal coordinates y."""
+        if self.T is None:
+            return X
+        Y = self.T @ X
+        return Y @ np.linalg.inv(self.T) if right else Y
+
+
+def _make_block(cols, J0, coeffs, nu, phase_factor, r):
+    """A block on modal columns ``cols``; real coordinates when ``cols`` holds every column's conjugate."""
+    cols = np.asarray(cols)
     norm = float(sum(np.linalg.norm(C, 2) for C in coeffs.values()))
-    return _Block(np.asarray(cols), J0, coeffs, int(nu), np.asarray(phase_factor),
-                  float(np.max(np.abs(np.diag(J0)))), norm)
+    rho0 = float(np.max(np.abs(np.diag(J0))))
+    mode_cols = cols[cols < r]
+    if not np.array_equal(np.sort(cols), np.sort(np.concatenate([mode_cols, mode_cols + r]))):
+        return _Block(cols, J0, coeffs, int(nu), np.asarray(phase_factor), rho0, norm)
+    # y = T xi with xi = (p, q): y_k = p_k + j q_k, conj(y_k) = p_k - j q_k (T / sqrt 2 unitary: same norms)
+    order = np.concatenate([np.flatnonzero(cols < r), [int(np.flatnonzero(cols == c + r)[0]) for c in mode_cols]])
+    m = mode_cols.size
+    eye = np.eye(m)
+    T = np.block([[eye, 1j * eye], [eye, -1j * eye]])
+    Tinv = 0.5 * np.block([[eye, eye], [-1j * eye, 1j * eye]])
+
+    def real_form(C):
+        return Tinv @ C[np.ix_(order, order)] @ T
+
+    J0r = real_form(J0)
+    real = {rate: real_form(C) for rate, C in coeffs.items() if rate > 0}
+    scale = max(norm, np.abs(J0).max(), np.finfo(float).tiny)
+    defect = max([np.abs(J0r.imag).max()] + [np.abs(real_form(coeffs[-rate]) - A.conj()).max()
+                                             for rate, A in real.items()]) / scale
+    if defect > 1e-9:
+        raise ValueError(f"the conjugate columns of a modal block are not conjugate (defect {defect:.3g}): the "
+                         "system is not real")
+    return _Block(cols[order], J0r.real, real, int(nu), np.asarray(phase_factor)[order], rho0, norm, T)
 
 
 @dataclass(frozen=True, eq=False)
@@ -176,11 +223,11 @@ class CyclicModalFloquet:
         """Per block: ``Q = P^-1 Psi`` over ``T / nu`` for the 1-D points (w, e), and the exponentials used."""
         for blk in self.blocks:
             S = self.method.n_steps(blk, blk.nu * w, max(1, self.n_harmonics // blk.nu), e)
-            Psi = np.empty((w.size,) + blk.J0.shape, dtype=complex)
+            Psi = np.empty((w.size,) + blk.J0.shape, dtype=blk.J0.dtype)
             for count in np.unique(S):
                 idx = np.flatnonzero(S == count)
                 Psi[idx] = self.method.period_product(blk, blk.nu * w[idx], e[idx], int(count))
-            yield blk, Psi / blk.phase_factor[:, None], int(S.sum())
+            yield blk, blk.unshift(Psi), int(S.sum())
 
     def modal_monodromy(self, omega_m, eps) -> np.ndarray:
         """Monodromy in the modal coordinates y (columns: modes, then conjugates), shape ``(P, 2r, 2r)``."""
@@ -189,7 +236,7 @@ class CyclicModalFloquet:
         Phi = np.zeros((w.size, 2 * r, 2 * r), dtype=complex)
         for blk, Q, _ in self._propagators(w, e):
             c = blk.columns
-            Phi[:, c[:, None], c[None, :]] = np.linalg.matrix_power(Q, blk.nu)
+            Phi[:, c[:, None], c[None, :]] = blk.modal(np.linalg.matrix_power(Q, blk.nu))
             if self.strategy == "blocks":
                 d0 = self.delta[c[0]]
                 if (self.n_planets - d0) % self.n_planets != d0:  # conjugate block on the conjugate columns
@@ -218,6 +265,7 @@ class CyclicModalFloquet:
             expm += n_exp
             if participation or shares:
                 lam, V = np.linalg.eig(Q)
+                V = blk.modal(V, right=False)
                 pv = np.zeros((w.size, lam.shape[-1], r))  # modal shares of every Floquet vector
                 np.add.at(np.moveaxis(pv, -1, 0), blk.columns % r, np.moveaxis(np.abs(V) ** 2, 1, 0))
                 pv /= pv.sum(axis=-1, keepdims=True)
@@ -346,14 +394,14 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
         coeffs = {}
         for L in range(1, H + 1):
             coeffs[L / N], coeffs[-L / N] = Cp[L - 1], Cm[L - 1]
-        blocks.append(_make_block(np.arange(2 * r), J0, coeffs, N, np.exp(2j * np.pi * dp / N)))
+        blocks.append(_make_block(np.arange(2 * r), J0, coeffs, N, np.exp(2j * np.pi * dp / N), r))
     else:
         for cols in _group_blocks(delta, N, strategy):
             coeffs = {}
             for L in range(1, H + 1):
                 coeffs[float(L)] = Cp[L - 1][np.ix_(cols, cols)]
                 coeffs[-float(L)] = Cm[L - 1][np.ix_(cols, cols)]
-            blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size)))
+            blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size), r))
     return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H, float(mu.sum()))
 
 

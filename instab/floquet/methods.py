@@ -24,10 +24,10 @@ from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
-import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
 from ..system import PeriodicSystem, PiecewiseSystem
+from .expm import expm_stack
 
 __all__ = ["Magnus", "ModalMethod", "MonodromyMethod", "MpmathMagnus", "PiecewiseExact", "Reference", "StateScaling",
            "default_method"]
@@ -250,7 +250,7 @@ class Magnus:
                 C1 = _comm(a1, a2)
                 C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
                 Om = a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
-            Phi = sla.expm(Om) @ Phi
+            Phi = expm_stack(Om) @ Phi
         return Phi
 
 
@@ -276,7 +276,7 @@ class PiecewiseExact:
         e = eps[:, None, None]
         Phi = np.broadcast_to(np.eye(scaling.J0.shape[0]), (omega_m.size,) + scaling.J0.shape).copy()
         for d, Jd in zip(system.durations, scaling.Jdev):
-            Phi = sla.expm((scaling.J0 + e * Jd) * (d * T)) @ Phi
+            Phi = expm_stack((scaling.J0 + e * Jd) * (d * T)) @ Phi
         return Phi, {"expm": system.n_segments * omega_m.size}
 
 
