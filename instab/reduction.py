@@ -338,6 +338,8 @@ class BandConvergence:
     tol : float
     n_points : int
         Probe points.
+    strong : float or None
+        The own-growth rule of :func:`converge_band` (None: peak-relative only).
     """
 
     band: float
@@ -347,17 +349,23 @@ class BandConvergence:
     converged: bool
     tol: float
     n_points: int
+    strong: float | None = None
 
     def summary(self, scale: float = 1.0, unit: str = "rad/s") -> str:
+        rule = (f"move < {self.tol:g} of the peak when widened" if self.strong is None else
+                f"move < {self.tol:g} of their own growth where it is >= {self.strong:g} of the peak, < {self.tol:g} "
+                "of the peak elsewhere, when widened")
+        if len(self.bands) == 1:
+            return f"retained band {self.band / scale:.4g} {unit}: exact at eps = 0 (no widening test needed)"
         steps = ", ".join(f"{a / scale:.4g}->{b / scale:.4g}: {c:.3g} ({v} verdicts)" for a, b, c, v in
                           zip(self.bands[:-1], self.bands[1:], self.changes, self.verdict_changes))
         state = "converged" if self.converged else "NOT converged"
         return (f"retained band {self.band / scale:.4g} {unit}: {state} (growth rates on {self.n_points} probe points "
-                f"move < {self.tol:g} of the peak when widened; {steps})")
+                f"{rule}; {steps})")
 
 
 def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2,
-                  floor: float | None = None) -> BandConvergence:
+                  floor: float | None = None, strong: float | None = None) -> BandConvergence:
     """Widen the retained band until the chart's growth rates on probe points stop moving.
 
     Parameters
@@ -376,6 +384,10 @@ def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2,
     floor : float, optional
         Growth rate at or below which a point counts as stable (for ``verdict_changes``); default 1e-6 of the
         peak (round-off of a stable point's growth rate is not a verdict).
+    strong : float, optional
+        Also hold the points whose growth rate is at least ``strong`` times the peak to ``tol`` of their *own*
+        growth rate (a weak tongue's growth may move by ``tol`` of the peak, a strong one's only by ``tol`` of
+        itself). ``changes`` are then the largest change in units of the allowance.
 
     Returns
     -------
@@ -390,25 +402,34 @@ def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2,
     g = [np.asarray(growth_rates(bands[0]), float)]
 
     def rel(a, b):
-        return float(np.max(np.abs(a - b))) / max(float(np.max(np.abs(b))), np.finfo(float).tiny)
+        return _change(a, b, strong)
 
     for i in range(1, len(bands)):
         g.append(np.asarray(growth_rates(bands[i]), float))
         j = i - confirm
         if j >= 0 and all(rel(g[j], g[k]) <= tol for k in range(j + 1, i + 1)):
-            return _band_result(bands[j], bands[:i + 1], g, tol, floor, True)
-    return _band_result(bands[-1], bands, g, tol, floor, False)
+            return _band_result(bands[j], bands[:i + 1], g, tol, floor, True, strong)
+    return _band_result(bands[-1], bands, g, tol, floor, False, strong)
 
 
-def _band_result(band, bands, g, tol, floor, converged) -> BandConvergence:
+def _change(a, b, strong) -> float:
+    """Largest change from growth rates ``b`` to ``a``, in units of the allowance of :func:`converge_band`."""
+    peak = max(float(np.max(np.abs(b))), np.finfo(float).tiny)
+    allowed = np.full(b.shape, peak)
+    if strong is not None:
+        allowed = np.where(np.abs(b) >= strong * peak, np.abs(b), peak)
+    return float(np.max(np.abs(a - b) / allowed))
+
+
+def _band_result(band, bands, g, tol, floor, converged, strong) -> BandConvergence:
     changes, verdicts = [], []
     for a, b in pairwise(g):
         peak = max(float(np.max(np.abs(b))), np.finfo(float).tiny)
-        changes.append(float(np.max(np.abs(a - b))) / peak)
+        changes.append(_change(a, b, strong))
         f = 1e-6 * peak if floor is None else floor
         verdicts.append(int(np.count_nonzero((a > f) != (b > f))))
     return BandConvergence(float(band), tuple(bands), tuple(changes), tuple(verdicts), converged, float(tol),
-                           g[-1].size)
+                           g[-1].size, strong)
 
 
 @dataclass(frozen=True, eq=False)

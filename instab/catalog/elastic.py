@@ -62,12 +62,16 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 
     paper_omega = c.named.modes.omega[c.named.select(PAPER_MODES)]
     band = c.band(band_dimless * u)
+    checks = {}  # widening tests already run, by window, eps_max, damping and harmonics
 
     def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
         # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction), modes named
         # as in the paper; the band is the narrowest that a widening test on the chart's own window confirms
         system = c.system if harmonics is None else c.excited(c.fourier.only(harmonics))
-        check = window_band(c, system, omega_m, eps, zeta, band_dimless)
+        key = (min(omega_m), max(omega_m), max(eps), tuple(np.ravel(zeta)), tuple(harmonics or ()))
+        if key not in checks:
+            checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless)
+        check = checks[key]
         if not check.converged:
             warnings.warn(check.summary(u, UNIT), AccuracyWarning, stacklevel=2)
         cols = c.band(check.band)
@@ -102,23 +106,23 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 #: Candidate bands of the widening test (units of sqrt(k_zeta/m_p)), above the spec's starting band.
 TRIAL_BANDS = (3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 16.0, 20.0, 25.0, 30.0)
 
-#: Probe points of the widening test: this many mesh frequencies across the window at eps_max / 2 and eps_max.
-PROBE_OMEGA = 40
-
+#: Probe points growing at least this fraction of the window's peak are held to BAND_TOL of their own growth rate.
+STRONG = 0.1
 
 def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: float) -> BandConvergence:
     """The retained band a chart of ``system`` needs in its own window (:func:`instab.reduction.converge_band`).
 
-    Growth rates on :data:`PROBE_OMEGA` mesh frequencies spanning the window (between grid lines) at half and all
-    of the largest eps are computed with the modes up to each of :data:`TRIAL_BANDS` from ``start_dimless`` on;
-    the first band that the next two confirm to :data:`instab.reduction.BAND_TOL` of the window's peak growth
-    is the chart's. The verdict changes between bands are recorded with it.
+    Growth rates at every mesh frequency of the chart at its largest eps (where tongues are widest) are computed
+    with the modes up to each of :data:`TRIAL_BANDS` from ``start_dimless`` on;
+    the first band that the next two confirm is the chart's: no probe growth rate moves by more than
+    :data:`instab.reduction.BAND_TOL` of its own value where it is at least :data:`STRONG` of the window's peak,
+    or of the peak elsewhere. The verdict changes between bands are recorded with it.
     """
     u = c.model.omega_scale
-    lo, hi = float(np.min(omega_m)), float(np.max(omega_m))
-    k = np.arange(PROBE_OMEGA) + 0.5
-    w = np.tile(lo + (hi - lo) * k / PROBE_OMEGA, 2)
-    e = np.repeat([0.5 * float(np.max(eps)), float(np.max(eps))], PROBE_OMEGA)
+    if float(np.max(eps)) == 0.0:  # the mean system's modal form is exact on any band
+        return BandConvergence(start_dimless * u, (start_dimless * u,), (), (), True, BAND_TOL, 0)
+    w = np.unique(np.asarray(omega_m, float))
+    e = np.full(w.shape, float(np.max(eps)))
     top = float(c.named.modes.omega.max()) / u
     bands = [b for b in TRIAL_BANDS if start_dimless <= b <= top] or [top]
 
@@ -129,7 +133,7 @@ def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: fl
     if len(bands) < 3:
         raise ModelError(f"the widening test needs three trial bands from band_dimless={start_dimless:g} up to the "
                          f"model's highest mode ({top:.4g}); lower band_dimless")
-    return converge_band(growth, [b * u for b in bands], tol=BAND_TOL, confirm=2)
+    return converge_band(growth, [b * u for b in bands], tol=BAND_TOL, confirm=2, strong=STRONG)
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,

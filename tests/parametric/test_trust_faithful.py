@@ -24,10 +24,14 @@ def test_main_job_chart_modes_are_full_model_modes(wp_case, wp_spec):
     chart = spec.chart(w, [c.eps0], progress=False)
     used = chart.tongues.modes.omega
     err = np.min(np.abs(used[:, None] - full.omega[None, :]), axis=1) / used
-    assert used.size == np.count_nonzero(~full.rigid & (full.omega <= 3.0 * u)) and np.max(err) < 1e-12
+    # the band the widening test chose (issue 9 item 5): the lowest elastic modes, as many as the chart says
+    assert chart.truncation.startswith(f"{used.size} modes; retained band") and " converged " in chart.truncation
+    assert np.allclose(np.sort(used), np.sort(full.omega[~full.rigid])[:used.size], rtol=1e-12)
+    assert np.max(err) < 1e-12 and used.size > np.count_nonzero(~full.rigid & (full.omega <= 3.0 * u))
     assert chart.unstable.any()
     # every label names paper modes of the band (zero-speed numbering), never one the full model lacks
-    names = {c.named.names[i] for i in np.flatnonzero(~full.rigid & (full.omega <= 3.0 * u))}
+    band = used.max() * (1 + 1e-9)
+    names = {c.named.names[i] for i in np.flatnonzero(~full.rigid & (full.omega <= band))}
     for lab in set(chart.label[chart.unstable]):
         assert set(re.findall(r"w\d+", lab)) <= names and re.findall(r"w\d+", lab), lab
 
