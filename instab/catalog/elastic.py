@@ -16,12 +16,12 @@ from dataclasses import replace
 import numpy as np
 
 from ..chart import stability_chart
-from ..errors import AccuracyWarning
+from ..errors import AccuracyWarning, ModelError
 from ..floquet import CyclicSymmetryMethod, Magnus, cyclic_modes
 from ..gears.elastic.modelfile import parametric_inputs
 from ..gears.parametric.cases import PAPER_MODES, ParametricCase, load_case, wang_parker_case
 from ..modal import Modes
-from ..reduction import band_reach, reduce_to_modes
+from ..reduction import BAND_TOL, BandConvergence, converge_band, reduce_to_modes
 from . import ChartSpec
 
 __all__ = ["case_chart_spec", "load_chart_spec"]
@@ -30,7 +30,8 @@ __all__ = ["case_chart_spec", "load_chart_spec"]
 UNIT = "ω/√(kζ/mp)"
 
 
-def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str):
+def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str,
+                band_max_dimless: float = 12.0):
     u = c.model.omega_scale
     R = c.model.symmetry_operator()
     w, U, _ = cyclic_modes(c.system, R, c.n_planets)  # pure phase index, so span(T) is exactly R-invariant
@@ -62,19 +63,23 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         return "\n".join(rows)
 
     band = c.band(band_dimless * u)
+    checks = {}  # widening tests already run, by window, eps_max, damping and harmonics
 
     def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
         # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction), modes named
-        # as in the paper; the band is checked against the full model's first-order tongues in the window
-        fourier = c.fourier if harmonics is None else c.fourier.only(harmonics)
-        reach = band_reach(c.tongues(window=(min(omega_m), max(omega_m)), fourier=fourier, include_vanishing=False),
-                           band_dimless * u, max(eps), (max(omega_m) - min(omega_m)) / (2 * max(len(omega_m) - 1, 1)))
-        if not reach.converged:
-            warnings.warn(reach.summary(u, UNIT), AccuracyWarning, stacklevel=2)
-        chart = stability_chart(c.system if harmonics is None else c.excited(fourier), omega_m, eps,
-                                method=c.floquet_method(band, zeta=zeta), names=c.names_of(band), executor=executor,
-                                **run)
-        return replace(chart, tongues=c.named_table(chart.tongues, band))
+        # as in the paper; the band is the narrowest that a widening test on the chart's own window confirms
+        system = c.system if harmonics is None else c.excited(c.fourier.only(harmonics))
+        key = (min(omega_m), max(omega_m), max(eps), tuple(np.ravel(zeta)), tuple(harmonics or ()))
+        if key not in checks:
+            checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless, band_max_dimless)
+        check = checks[key]
+        if not check.converged:
+            warnings.warn(check.summary(u, UNIT), AccuracyWarning, stacklevel=2)
+        cols = c.band(check.band)
+        result = stability_chart(system, omega_m, eps, method=c.floquet_method(cols, zeta=zeta),
+                                 names=c.names_of(cols), executor=executor, **run)
+        return replace(result, tongues=c.named_table(result.tongues, cols),
+                       truncation=f"{cols.size} modes; " + check.summary(u, UNIT))
 
     def overlay(chart):
         # the chart's own tongues (paper names) of the paper's five modes
@@ -86,13 +91,50 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         omega_window=(window_dimless[0] * u, window_dimless[1] * u),
         eps_max=1.5 * c.eps0 if eps_max is None else float(eps_max), freq_scale=u, freq_unit=UNIT,
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
-                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of the "
-                     f"{band.size} modes up to {band_dimless:g} sqrt(k_zeta/m_p) (exact modes of the {red.n_full}-DOF "
-                     f"model; system: their {red.n_dof}-DOF Galerkin projection)"))
+                     f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of "
+                     f"the {red.n_full}-DOF model's modes up to the band that a widening test on the chart's window "
+                     f"confirms, from {band_dimless:g} sqrt(k_zeta/m_p) on (spec system: the {red.n_dof}-DOF "
+                     f"Galerkin projection on the {band.size} modes up to {band_dimless:g})"))
+
+
+#: Candidate bands of the widening test (units of sqrt(k_zeta/m_p)), above the spec's starting band.
+TRIAL_BANDS = (3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 16.0, 20.0, 25.0, 30.0)
+
+#: Probe points growing at least this fraction of the window's peak are held to BAND_TOL of their own growth rate.
+STRONG = 0.1
+
+def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: float,
+                max_dimless: float = 12.0) -> BandConvergence:
+    """The retained band a chart of ``system`` needs in its own window (:func:`instab.reduction.converge_band`).
+
+    Growth rates at every mesh frequency of the chart at its largest eps (where tongues are widest) are computed
+    with the modes up to each of :data:`TRIAL_BANDS` from ``start_dimless`` to ``max_dimless`` (the cost bound);
+    the first band that the next two confirm is the chart's: no probe growth rate moves by more than
+    :data:`instab.reduction.BAND_TOL` of its own value where it is at least :data:`STRONG` of the window's peak,
+    or of the peak elsewhere. The verdict changes between bands are recorded with it.
+    """
+    u = c.model.omega_scale
+    if float(np.max(eps)) == 0.0:  # the mean system's modal form is exact on any band
+        return BandConvergence(start_dimless * u, (start_dimless * u,), (), (), True, BAND_TOL, 0)
+    w = np.unique(np.asarray(omega_m, float))
+    e = np.full(w.shape, float(np.max(eps)))
+    top = float(c.named.modes.omega.max()) / u
+    bands = [b for b in TRIAL_BANDS if start_dimless <= b <= min(top, max_dimless)]
+
+    def growth(band):
+        cols = c.band(band)
+        return c.floquet_method(cols, zeta=zeta).modal_floquet(system, w, e).growth_rate
+
+    if len(bands) < 3:
+        raise ModelError(f"the widening test needs three of the trial bands {TRIAL_BANDS} between band_dimless="
+                         f"{start_dimless:g} and min(band_max_dimless={max_dimless:g}, the model's highest mode "
+                         f"{top:.4g}); got {bands}")
+    return converge_band(growth, [b * u for b in bands], tol=BAND_TOL, confirm=2, strong=STRONG)
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,
-                    window_dimless=(2.2, 5.6), eps_max: float | None = None) -> ChartSpec:
+                    window_dimless=(2.2, 5.6), eps_max: float | None = None,
+                    band_max_dimless: float = 12.0) -> ChartSpec:
     """:class:`instab.catalog.ChartSpec` of Wang & Parker 2021 Case I / II (Table 6) at the given ring speed.
 
     The system is the Table 3 model with the Table 7 excitation projected on its modes up to ``band_dimless``
@@ -103,14 +145,17 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
     """
     c = wang_parker_case(case, ring_speed_dimless)
     return _chart_spec(c, f"wang_parker_2021_case_{case}", band_dimless, window_dimless, eps_max,
-                       f"ring speed {ring_speed_dimless:g}, carrier fixed (Wang & Parker 2021 Case {case})")
+                       f"ring speed {ring_speed_dimless:g}, carrier fixed (Wang & Parker 2021 Case {case})",
+                       band_max_dimless)
 
 
 def load_chart_spec(data: dict, path) -> ChartSpec:
     """Catalog loader (``[model] type = "elastic_parametric"``, :func:`instab.gears.parametric.cases.load_case`);
-    ``[operating]`` may also give ``band_dimless`` (3.0), ``window_dimless`` ([lo, hi], default (2.2, 5.6)) and
+    ``[operating]`` may also give ``band_dimless`` (3.0, where the widening test starts), ``band_max_dimless`` (12.0,
+    where it stops), ``window_dimless`` ([lo, hi], default (2.2, 5.6)) and
     ``eps_max``."""
     c = load_case(data, path)
     inp = parametric_inputs(data, str(path))
     return _chart_spec(c, str(path), inp["band"], inp["window"], inp["eps_max"],
-                       f"ring speed {inp['ring_speed']:g}, carrier speed {inp['carrier_speed']:g} (dimensionless)")
+                       f"ring speed {inp['ring_speed']:g}, carrier speed {inp['carrier_speed']:g} (dimensionless)",
+                       inp["band_max"])

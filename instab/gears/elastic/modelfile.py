@@ -24,7 +24,7 @@ another unit (``radius_mm``, ``youngs_modulus_GPa``) is refused with the key to 
 A chart model (``[model] type = "elastic_parametric"``) adds ``[excitation]`` (``sun_planet_n_per_m``,
 ``ring_planet_n_per_m``: planet-1 mesh-stiffness Fourier coefficients as ``[re, im]`` pairs, L = 1, 2, ...;
 Wang & Parker 2021 Eq. 23) and ``[operating]`` (``ring_speed_dimless``, ``carrier_speed_dimless``,
-``band_dimless``, ``window_dimless``, ``eps_max``), read by :func:`parametric_inputs`.
+``band_dimless``, ``band_max_dimless``, ``window_dimless``, ``eps_max``), read by :func:`parametric_inputs`.
 """
 
 from __future__ import annotations
@@ -108,6 +108,7 @@ SCHEMA = {
     "operating": {"ring_speed_dimless": Key("number", "1", required=True),
                   "carrier_speed_dimless": Key("number", "1"),
                   "band_dimless": Key("number", "1", **_POS),
+                  "band_max_dimless": Key("number", "1", **_POS),
                   "window_dimless": Key("list", "1", items="number", length=2, low=0.0),
                   "eps_max": Key("number", "1", **_POS)},
 }
@@ -283,6 +284,7 @@ def parametric_inputs(d: dict, source: str = "<dict>") -> dict:
             "ring": tuple(complex(a, b) for a, b in ex["ring_planet_n_per_m"]),
             "ring_speed": float(op["ring_speed_dimless"]), "carrier_speed": float(op.get("carrier_speed_dimless", 0.0)),
             "band": float(op.get("band_dimless", 3.0)), "window": window,
+            "band_max": float(op.get("band_max_dimless", 12.0)),
             "eps_max": float(op["eps_max"]) if "eps_max" in op else None,
             "sun_teeth": d["gear"]["sun_teeth"], "ring_teeth": d["gear"]["ring_teeth"]}
 
