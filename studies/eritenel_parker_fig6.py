@@ -3,8 +3,8 @@
     python studies/eritenel_parker_fig6.py --out DIR [--quick]
 
 Planet bearings moved out together, L^A = 40 mm - L^B, L^B = 20 ... 80 mm in 5 mm steps (``--quick``: 4
-positions). Writes ``DIR/fig6.csv`` (planet_bearing_b_mm,family,phase_index,multiplicity,frequency_hz,
-pattern_defect; every mode below 3000 Hz) and ``DIR/fig6.png``, and prints the largest pattern defect: each mode
+positions). Writes ``DIR/fig6.csv`` (planet_bearing_b [mm], family, phase_index, multiplicity, frequency [Hz],
+pattern_defect [1]; every mode below 3000 Hz; self-describing, :mod:`instab.io.csvfile`) and ``DIR/fig6.png``, and prints the largest pattern defect: each mode
 keeps its family (rotational-axial, translational-tilting, planet) at every position. The figure itself is not
 digitized; the curves are predictions of the model of :func:`instab.gears.helical.eritenel_parker_2009`.
 """
@@ -12,7 +12,6 @@ digitized; the curves are predictions of the model of :func:`instab.gears.helica
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -23,6 +22,7 @@ import numpy as np
 
 from instab.gears.helical.classify import FAMILIES
 from instab.gears.helical.compare import fig6_sweep
+from instab.io.csvfile import column, frequency_meta, write_csv
 
 STYLE = {FAMILIES[0]: ("tab:blue", "o"), FAMILIES[1]: ("tab:orange", "s"), FAMILIES[2]: ("tab:green", "^")}
 
@@ -35,12 +35,12 @@ def main(argv=None) -> int:
     positions = np.linspace(0.02, 0.08, 4 if args.quick else 13)
     rows = fig6_sweep(positions)
     args.out.mkdir(parents=True, exist_ok=True)
-    with (args.out / "fig6.csv").open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["planet_bearing_b_mm", "family", "phase_index", "multiplicity", "frequency_hz", "pattern_defect"])
-        for r in rows:
-            w.writerow([f"{1e3 * r.bearing_b:.3f}", r.family, r.phase_index, r.multiplicity, f"{r.frequency_hz:.3f}",
-                        f"{r.defect:.3e}"])
+    write_csv(args.out / "fig6.csv", {
+        column("planet_bearing_b", "mm"): [1e3 * r.bearing_b for r in rows], "family": [r.family for r in rows],
+        "phase_index": [r.phase_index for r in rows], "multiplicity": [r.multiplicity for r in rows],
+        column("frequency", "Hz"): [r.frequency_hz for r in rows], column("pattern_defect", "1"): [r.defect for r in rows]},
+        {"model": "Eritenel & Parker 2009 example, N = 4, planet bearings L^A = 40 mm - L^B", **frequency_meta("Hz"),
+         "method": "modes of the mean system at rest (instab.gears.helical.compare.fig6_sweep)"}, "natural frequencies")
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for fam, (color, marker) in STYLE.items():
         sel = [r for r in rows if r.family == fam]

@@ -4,8 +4,8 @@
 
 The Eritenel & Parker 2009 example (N = 4, planet bearings at L^A = 15 mm, L^B = 25 mm) with every gyroscopic and
 centripetal term of :mod:`instab.gears.helical.speed`, carrier speed -400 ... 400 rad/s (``--quick``: 5 speeds
-instead of 41). Writes ``DIR/loci.csv`` (carrier_speed_rad_s,ring_speed_rad_s,phase_index,family,frequency_hz;
-signed frequencies of each phase-index block, below 2000 Hz in magnitude) and ``DIR/loci.png``, and prints the
+instead of 41). Writes ``DIR/loci.csv`` (carrier_speed [rad/s], ring_speed [rad/s], phase_index, family, frequency [Hz];
+self-describing, :mod:`instab.io.csvfile`; signed frequencies of each phase-index block, below 2000 Hz in magnitude) and ``DIR/loci.png``, and prints the
 largest defect of the reversal symmetry: the spectrum of d at +Omega equals that of N - d at -Omega. The seed
 gives no speed results (its Omega_c = 0); these are predictions of the model.
 """
@@ -13,7 +13,6 @@ gives no speed results (its Omega_c = 0); these are predictions of the model.
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -24,6 +23,7 @@ import numpy as np
 
 from instab.gears.helical import eritenel_parker_2009, helical_model
 from instab.gears.helical.loci import loci_by_phase_index
+from instab.io.csvfile import column, frequency_meta, write_csv
 
 N = 4
 LIMIT_HZ = 2000.0
@@ -38,11 +38,15 @@ def main(argv=None) -> int:
     model = helical_model(eritenel_parker_2009(N, planet_bearings=(0.015, 0.025)))
     rows = loci_by_phase_index(model, speeds)
     args.out.mkdir(parents=True, exist_ok=True)
-    with (args.out / "loci.csv").open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["carrier_speed_rad_s", "ring_speed_rad_s", "phase_index", "family", "frequency_hz"])
-        w.writerows((r.carrier_speed, r.ring_speed, r.phase_index, r.family, repr(r.frequency_hz))
-                    for r in rows if abs(r.frequency_hz) < LIMIT_HZ)
+    kept = [r for r in rows if abs(r.frequency_hz) < LIMIT_HZ]
+    write_csv(args.out / "loci.csv", {
+        column("carrier_speed", "rad/s"): [r.carrier_speed for r in kept],
+        column("ring_speed", "rad/s"): [r.ring_speed for r in kept], "phase_index": [r.phase_index for r in kept],
+        "family": [r.family for r in kept], column("frequency", "Hz"): [r.frequency_hz for r in kept]},
+        {"model": f"Eritenel & Parker 2009 example, N = {N}, planet bearings L^A = 15 mm, L^B = 25 mm",
+         **frequency_meta("Hz"), "method": "modes of the mean system per phase-index block with every gyroscopic and "
+                                           "centripetal term (instab.gears.helical.loci.loci_by_phase_index)"},
+        "eigenvalue loci")
     defect = 0.0
     for wc in speeds:
         for d in range(N):

@@ -27,7 +27,7 @@ import numpy as np
 
 from .atomic import atomic_path
 
-__all__ = ["EPS_CONVENTION", "CsvTable", "column", "read_csv", "write_csv"]
+__all__ = ["EPS_CONVENTION", "CsvTable", "column", "frequency_meta", "read_csv", "write_csv"]
 
 #: The ε convention every instab result uses (docs/conventions.md, "The system and the ε convention").
 EPS_CONVENTION = ("K(t) = K0 + eps * sum_L (K_L exp(j L omega_m t) + c.c.); K_L stored per unit eps, so a model "
@@ -39,6 +39,16 @@ _HEADER = re.compile(r"^(?P<name>.*?)\s*\[(?P<unit>[^\]]*)\]\s*$")
 def column(name: str, unit: str | None) -> str:
     """Column title ``"name [unit]"`` (``unit=None``: a flag or label, no unit)."""
     return name if unit is None else f"{name} [{unit}]"
+
+
+def frequency_meta(unit: str, scale_rad_s: float | None = None) -> dict:
+    """Header entries of a file whose frequencies are in ``unit``: ``frequency_scale_rad_s`` (rad/s per unit, so
+    a written value is omega / scale) and ``frequency_unit``; ``scale_rad_s`` may be omitted for Hz and rad/s."""
+    known = {"Hz": 2.0 * np.pi, "rad/s": 1.0}
+    if scale_rad_s is None and unit not in known:
+        raise ValueError(f"frequency_meta: unit {unit!r} needs scale_rad_s (known without it: {', '.join(known)})")
+    scale = known[unit] if scale_rad_s is None else float(scale_rad_s)
+    return {"frequency_scale_rad_s": scale, "frequency_unit": unit}
 
 
 @dataclass(frozen=True)

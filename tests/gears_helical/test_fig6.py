@@ -1,11 +1,11 @@
 """Eritenel & Parker 2009 Fig. 6 sweep (planet bearings moved axially): the study's --quick run and the modes."""
 
-import csv
-
+import numpy as np
 import pytest
 
 from instab.gears.helical.classify import FAMILIES
 from instab.gears.helical.compare import fig6_sweep
+from instab.io.csvfile import read_csv
 
 RA, TT, P = FAMILIES
 
@@ -15,18 +15,19 @@ def fig6(tmp_path_factory, run_study):
     out = tmp_path_factory.mktemp("fig6")
     run_study("eritenel_parker_fig6.py", out, "--quick")
     assert (out / "fig6.png").stat().st_size > 0
-    with (out / "fig6.csv").open(encoding="utf-8") as fh:
-        return list(csv.DictReader(fh))
+    table = read_csv(out / "fig6.csv")
+    assert table.units["planet_bearing_b"] == "mm" and table.units["frequency"] == "Hz"
+    assert table.number("frequency_scale_rad_s") == pytest.approx(2 * np.pi)
+    return table
 
 
 def test_every_mode_keeps_its_family(fig6):
     """Pure phase index and the family's central-member pattern at every position (no mixed modes)."""
-    positions = sorted({float(r["planet_bearing_b_mm"]) for r in fig6})
+    positions = sorted(set(fig6["planet_bearing_b"]))
     assert positions == pytest.approx([20, 40, 60, 80])
-    assert {r["family"] for r in fig6} == set(FAMILIES)
-    assert max(float(r["pattern_defect"]) for r in fig6) < 1e-8
-    for r in fig6:
-        d, fam = int(r["phase_index"]), r["family"]
+    assert set(fig6["family"]) == set(FAMILIES)
+    assert max(fig6["pattern_defect"]) < 1e-8
+    for d, fam in zip(fig6["phase_index"], fig6["family"]):
         assert fam == (RA if d == 0 else TT if d in (1, 3) else P)
 
 
@@ -34,8 +35,8 @@ def test_lowest_modes_follow_an_independent_implementation(fig6):
     """Lowest P 954 -> 556 Hz, R-A 435 -> 221 Hz, T-T 392 -> 355 Hz from L^B = 20 to 80 mm (predictions of an
     independent implementation of the same model; the paper's figure is not digitized)."""
     def lowest(pos, fam):
-        return min(float(r["frequency_hz"]) for r in fig6 if float(r["planet_bearing_b_mm"]) == pos
-                   and r["family"] == fam)
+        sel = (fig6["planet_bearing_b"] == pos) & (fig6["family"] == fam)
+        return fig6["frequency"][sel].min()
 
     for fam, a, b in ((P, 954.3, 556.3), (RA, 435.2, 221.3), (TT, 392.5, 355.0)):
         assert lowest(20, fam) == pytest.approx(a, abs=0.1)

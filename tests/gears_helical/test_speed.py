@@ -1,13 +1,12 @@
 """Speed terms of the 3-D model: kinematics, tilt gyroscopic limits, d <-> N - d under reversal of rotation."""
 
-import csv
-
 import numpy as np
 import pytest
 
 from instab.gears.helical import Body, eritenel_parker_2009, helical_model
 from instab.gears.helical.loci import block_frequencies, loci_by_phase_index
 from instab.gears.helical.speed import member_spins, speed_matrices
+from instab.io.csvfile import read_csv
 
 LABELS = tuple(f"b.{c}" for c in ("phi", "theta", "beta", "x", "y", "z"))
 BODY = Body(mass=2.0, tilt_inertia=0.3, polar_inertia=0.5)
@@ -81,13 +80,13 @@ def test_speed_loci_rows():
 def test_speed_loci_study_quick(tmp_path, run_study):
     """The loci study: d at +Omega is N - d at -Omega in its CSV; the T-T pair splits with speed."""
     run_study("eritenel_parker_speed_loci.py", tmp_path, "--quick")
-    with (tmp_path / "loci.csv").open(encoding="utf-8") as fh:
-        rows = list(csv.DictReader(fh))
+    loci = read_csv(tmp_path / "loci.csv")
+    assert loci.units["carrier_speed"] == "rad/s" and loci.units["frequency"] == "Hz"
+    assert loci.number("frequency_scale_rad_s") == pytest.approx(2 * np.pi)
     assert (tmp_path / "loci.png").stat().st_size > 0
 
     def freqs(w, d):
-        return np.sort([float(r["frequency_hz"]) for r in rows
-                        if float(r["carrier_speed_rad_s"]) == w and int(r["phase_index"]) == d])
+        return np.sort(loci["frequency"][(loci["carrier_speed"] == w) & (loci["phase_index"] == d)])
 
     for w in (200.0, 400.0):
         for d in range(4):
