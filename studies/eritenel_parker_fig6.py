@@ -4,8 +4,8 @@
 
 Planet bearings moved out together, L^A = 40 mm - L^B, L^B = 20 ... 80 mm in 5 mm steps (``--quick``: 4
 positions). Writes ``DIR/fig6.csv`` (planet_bearing_b [mm], family, phase_index, multiplicity, frequency [Hz],
-pattern_defect [1]; every mode below 3000 Hz; self-describing, :mod:`instab.io.csvfile`) and ``DIR/fig6.png``, and prints the largest pattern defect: each mode
-keeps its family (rotational-axial, translational-tilting, planet) at every position. The figure itself is not
+pattern_defect [1]; every mode below 3000 Hz; self-describing, :mod:`instab.io.csvfile`) and ``DIR/fig6.png``,
+and prints the largest pattern defect: each mode keeps its family (rotational-axial, translational-tilting, planet) at every position. The figure itself is not
 digitized; the curves are predictions of the model of :func:`instab.gears.helical.eritenel_parker_2009`.
 """
 
@@ -38,9 +38,11 @@ def main(argv=None) -> int:
     write_csv(args.out / "fig6.csv", {
         column("planet_bearing_b", "mm"): [1e3 * r.bearing_b for r in rows], "family": [r.family for r in rows],
         "phase_index": [r.phase_index for r in rows], "multiplicity": [r.multiplicity for r in rows],
-        column("frequency", "Hz"): [r.frequency_hz for r in rows], column("pattern_defect", "1"): [r.defect for r in rows]},
+        column("frequency", "Hz"): [r.frequency_hz for r in rows],
+        column("pattern_defect", "1"): [r.defect for r in rows]},
         {"model": "Eritenel & Parker 2009 example, N = 4, planet bearings L^A = 40 mm - L^B", **frequency_meta("Hz"),
-         "method": "modes of the mean system at rest (instab.gears.helical.compare.fig6_sweep)"}, "natural frequencies")
+         "method": "modes of the mean system at rest (instab.gears.helical.compare.fig6_sweep)"},
+        "natural frequencies")
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for fam, (color, marker) in STYLE.items():
         sel = [r for r in rows if r.family == fam]

@@ -4,10 +4,11 @@
 
 The Eritenel & Parker 2009 example (N = 4, planet bearings at L^A = 15 mm, L^B = 25 mm) with every gyroscopic and
 centripetal term of :mod:`instab.gears.helical.speed`, carrier speed -400 ... 400 rad/s (``--quick``: 5 speeds
-instead of 41). Writes ``DIR/loci.csv`` (carrier_speed [rad/s], ring_speed [rad/s], phase_index, family, frequency [Hz];
-self-describing, :mod:`instab.io.csvfile`; signed frequencies of each phase-index block, below 2000 Hz in magnitude) and ``DIR/loci.png``, and prints the
-largest defect of the reversal symmetry: the spectrum of d at +Omega equals that of N - d at -Omega. The seed
-gives no speed results (its Omega_c = 0); these are predictions of the model.
+instead of 41). Writes ``DIR/loci.csv`` (carrier_speed [rad/s], ring_speed [rad/s], phase_index, family,
+frequency [Hz]; self-describing, :mod:`instab.io.csvfile`; signed frequencies of each phase-index block, below
+2000 Hz in magnitude) and ``DIR/loci.png``, and prints the largest defect of the reversal symmetry: the
+spectrum of d at +Omega equals that of N - d at -Omega. The seed gives no speed results (its Omega_c = 0); these
+are predictions of the model.
 """
 
 from __future__ import annotations

@@ -23,7 +23,6 @@ and ``checks.csv`` (every Floquet check below). Printed and checked:
 from __future__ import annotations
 
 import argparse
-import csv
 import os
 from pathlib import Path
 
@@ -42,6 +41,7 @@ from instab.gears.helical.classify import classify_modes
 from instab.gears.helical.tongues import named_tongues, write_tongues_csv
 from instab.gears.lumped.components import Teeth
 from instab.gears.waveforms import RectangularWave
+from instab.io.csvfile import EPS_CONVENTION, column, write_csv
 from instab.plot import plot_chart
 
 N = 4
@@ -53,6 +53,10 @@ WINDOW_HZ = (750.0, 1800.0)
 ROUNDOFF = 1e-11  # relative coupling at or below which a coupling is zero
 STABLE_TOL = 1e-9  # |rho| - 1 at or below which the monodromy shows no instability
 HZ = 2 * np.pi
+MODEL = "Eritenel & Parker 2009 example, N = 4, planet bearings L^A = 15 mm, L^B = 25 mm (teeth assumed)"
+#: Columns of ``checks.csv``; a suppressed tongue has no closed-form value (NaN).
+CHECK_COLUMNS = ("case", "kind", "tongue", "name", column("eps", "1"), column("rho_minus_1", "1"),
+                 column("closed_form_rho_minus_1", "1"))
 
 
 def build(teeth: Teeth):
@@ -87,7 +91,8 @@ def analyse(case: str, teeth: Teeth, quick: bool, out: Path) -> dict:
     n_w, n_e = (90, 4) if quick else (360, 16)
     res["chart"] = stability_chart(red.system, np.linspace(w_lo, w_hi, n_w),
                                    np.linspace(0.0, 2 * EPS_NOMINAL, n_e + 1)[1:], progress=False)
-    res["chart"].to_csv(out / f"chart_{case}.csv")
+    res["chart"].to_csv(out / f"chart_{case}.csv", meta={"model": f"{MODEL}, {case} phasing",
+                                                         "nominal_eps": EPS_NOMINAL})
 
     eps2 = 2 * EPS_NOMINAL
     existing_in = [t for t in ex if t.tongue.exists]
@@ -97,7 +102,7 @@ def analyse(case: str, teeth: Teeth, quick: bool, out: Path) -> dict:
     for t in isolated:
         r = monodromy(red.system, t.tongue.center * np.linspace(0.995, 1.005, 5), eps2)
         res["checks"].append((case, "suppressed", t.tongue.label, t.name, eps2,
-                              float(np.max(r.spectral_radius - 1)), ""))
+                              float(np.max(r.spectral_radius - 1)), np.nan))
     axial = [t for t in existing_in if t.involves_axial_or_tilting and w_lo <= t.tongue.center <= w_hi]
     if axial:
         best = max(axial, key=lambda t: t.tongue.half_width_per_eps)
@@ -117,12 +122,14 @@ def analyse(case: str, teeth: Teeth, quick: bool, out: Path) -> dict:
 
 def _write(results, out: Path):
     write_tongues_csv(out / "tongues.csv", {res["case"]: res["named"] for res in results},
-                      {"model": "Eritenel & Parker 2009 example, N = 4 (teeth assumed)"})
-    with (out / "checks.csv").open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["case", "kind", "tongue", "name", "eps", "rho_minus_1", "closed_form_rho_minus_1"])
-        for res in results:
-            w.writerows(res["checks"])
+                      {"model": MODEL, "nominal_eps": EPS_NOMINAL,
+                       "method": "first-order multiple scales (instab.perturbation.tongues) on the mean modes"})
+    checks = [c for res in results for c in res["checks"]]
+    write_csv(out / "checks.csv", dict(zip(CHECK_COLUMNS, zip(*checks))),
+              {"model": MODEL, "eps_convention": EPS_CONVENTION, "nominal_eps": EPS_NOMINAL,
+               "method": f"monodromy (instab.monodromy) on the modal reduction below {CUTOFF_HZ:g} Hz",
+               "accuracy": f"suppressed: stable when rho_minus_1 <= {STABLE_TOL:g}; closed form first order in eps"},
+              "Floquet checks")
     fig, axes = plt.subplots(len(results), 1, figsize=(8, 3.6 * len(results)), squeeze=False)
     for ax, res in zip(axes[:, 0], results):
         plot_chart(res["chart"], ax=ax, omega_scale=HZ, omega_unit="Hz")

@@ -2,7 +2,6 @@
 family, suppressed couplings zero to round-off, no Floquet tongue where suppressed up to 2x the nominal eps,
 an existing tongue of tilting/axial motion confirmed by Floquet."""
 
-import csv
 import re
 from dataclasses import replace
 
@@ -20,16 +19,18 @@ from instab.gears.helical.tongues import csv_columns
 from instab.gears.lumped.components import Teeth
 from instab.gears.phasing import rule_verdict
 from instab.gears.waveforms import RectangularWave, TrapezoidalWave
+from instab.io.csvfile import column, read_csv
 
 N = 4
 Z_RING = {"in-phase": 72, "sequential": 70}
 
 
 def _read(path):
-    """Rows of a self-describing CSV as dicts keyed by column name without its unit."""
-    with path.open(encoding="utf-8") as fh:
-        rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))
-    return [{k.split(" [")[0]: v for k, v in r.items()} for r in rows]
+    """Rows of a self-describing CSV (:func:`instab.io.csvfile.read_csv`) as dicts keyed by column name without
+    its unit; numbers as floats."""
+    table = read_csv(path)
+    assert table.meta["encoding"] == "utf-8" and "model" in table.meta and "nominal_eps" in table.meta
+    return [dict(zip(table.columns, row)) for row in zip(*table.columns.values())]
 
 
 @pytest.fixture(scope="module")
@@ -43,9 +44,9 @@ def study(tmp_path_factory, run_study):
 
 def test_tongue_table_schema_families_and_phase_indices(study):
     rows = study["tongues"]
-    with (study["out"] / "tongues.csv").open(encoding="utf-8") as fh:
-        titles = next(csv.reader(line for line in fh if not line.startswith("#")))
-    assert titles == csv_columns()
+    table = read_csv(study["out"] / "tongues.csv")
+    assert [column(name, unit) for name, unit in table.units.items()] == csv_columns()
+    assert table.number("frequency_scale_rad_s") == 1.0
     assert {r["case"] for r in rows} == set(Z_RING)
     for r in rows:
         for s in "lk":
@@ -59,20 +60,20 @@ def test_rule_suppressed_couplings_are_zero_to_roundoff(study):
         for r in rows:
             v = rule_verdict(int(r["d_l"]), int(r["d_k"]), int(r["harmonic"]), N, zr, 1)
             assert int(r["rule_exists"]) == int(v.exists)
-        sup = [float(r["relative_coupling"]) for r in rows if r["rule_exists"] == "0"]
-        ex = [float(r["relative_coupling"]) for r in rows if r["rule_exists"] == "1"]
+        sup = [r["relative_coupling"] for r in rows if r["rule_exists"] == 0]
+        ex = [r["relative_coupling"] for r in rows if r["rule_exists"] == 1]
         assert sup and ex
         assert max(sup) < 1e-15
         assert min(ex) > 1e-9
-        fams = {(r["category_l"], r["category_k"], r["harmonic"]) for r in rows if r["rule_exists"] == "0"}
-        assert ("rotational-axial", "translational-tilting", "1") in fams or \
-            ("translational-tilting", "rotational-axial", "1") in fams
+        fams = {(r["category_l"], r["category_k"], r["harmonic"]) for r in rows if r["rule_exists"] == 0}
+        assert ("rotational-axial", "translational-tilting", 1) in fams or \
+            ("translational-tilting", "rotational-axial", 1) in fams
 
 
 def test_sequential_phasing_suppresses_the_rotational_axial_tongue_at_l1(study):
     """Z_r = 70 (sequential): (0 + 0 - 70)/4 is not an integer, so 2w(R-A) at L = 1 vanishes; Z_r = 72 keeps it."""
-    for case, expect in (("sequential", "0"), ("in-phase", "1")):
-        ra = [r for r in study["tongues"] if r["case"] == case and r["harmonic"] == "1"
+    for case, expect in (("sequential", 0), ("in-phase", 1)):
+        ra = [r for r in study["tongues"] if r["case"] == case and r["harmonic"] == 1
               and r["category_l"] == r["category_k"] == "rotational-axial"]
         assert ra and {r["rule_exists"] for r in ra} == {expect}
 
@@ -109,7 +110,7 @@ def test_every_unstable_chart_point_belongs_to_a_rule_allowed_tongue(study):
     for case in Z_RING:
         rows = [r for r in study["tongues"] if r["case"] == case]
         cl = _clusters(rows)
-        allowed = {(r["mode_l"], r["mode_k"], r["harmonic"]) for r in rows if r["rule_exists"] == "1"}
+        allowed = {(r["mode_l"], r["mode_k"], r["harmonic"]) for r in rows if r["rule_exists"] == 1}
         chart = study["charts"][case]
         unstable = chart["label"][chart["unstable"]]
         assert unstable.size
@@ -119,7 +120,8 @@ def test_every_unstable_chart_point_belongs_to_a_rule_allowed_tongue(study):
             assert m, label
             a, b = (m.group(1), m.group(1)) if m.group(1) else (m.group(2), m.group(3))
             sides = [set().union(*(cl[f"w{i}"] for i in re.findall(r"ω(\d+)", x))) for x in (a, b)]
-            ok = any((x, y, m.group(4)) in allowed or (y, x, m.group(4)) in allowed
+            L = int(m.group(4))
+            ok = any((x, y, L) in allowed or (y, x, L) in allowed
                      for x in sides[0] for y in sides[1])
             assert ok, (case, label)
 

@@ -26,7 +26,8 @@ def test_columns_and_all_22_values(table):
     assert len(table["planets"]) == 22
     for N in (4, 5):
         sel = table["planets"] == N
-        assert list(zip(table["paper_frequency"][sel], table["family"][sel])) == [(float(h), f) for h, f in TABLE1[N]]
+        expect = [(float(h), f) for h, f in TABLE1[N]]
+        assert list(zip(table["paper_frequency"][sel], table["family"][sel])) == expect
 
 
 def test_multiplicities(table):
