@@ -5,7 +5,8 @@
 Planet bearings moved out together, L^A = 40 mm - L^B, L^B = 20 ... 80 mm in 5 mm steps (``--quick``: 4
 positions). Writes ``DIR/fig6.csv`` (planet_bearing_b [mm], family, phase_index, multiplicity, frequency [Hz],
 pattern_defect [1]; every mode below 3000 Hz; self-describing, :mod:`instab.io.csvfile`) and ``DIR/fig6.png``,
-and prints the largest pattern defect: each mode keeps its family (rotational-axial, translational-tilting, planet) at every position. The figure itself is not
+and prints the largest pattern defect: each mode keeps its family (rotational-axial, translational-tilting,
+planet) at every position. The figure itself is not
 digitized; the curves are predictions of the model of :func:`instab.gears.helical.eritenel_parker_2009`.
 """
 

@@ -3,8 +3,9 @@
     python studies/wang_parker_2021_fig3.py --out DIR [--quick] [--truncation N] [--points P]
 
 Carrier stationary, dimensionless ring speed -0.05 ... 0.05 (paper's scaling sqrt(k_zeta/m_p)). Writes
-``DIR/fig3.csv`` (speed,mode_index,omega,category,phase_index; modes 1-30 numbered from their zero-speed ordering)
-and ``DIR/fig3.png``, and prints the Fig. 4 values at speed -0.05 and the Fig. 3 text checks.
+``DIR/fig3.csv`` (mode, ring_speed, frequency, category, phase_index; speed and frequency in units of
+sqrt(k_zeta/m_p), self-describing, :mod:`instab.io.csvfile`; modes w1-w30 numbered from their zero-speed
+ordering) and ``DIR/fig3.png``, and prints the Fig. 4 values at speed -0.05 and the Fig. 3 text checks.
 Defaults: truncation 60 (the model default, converged to 0.2 %), 41 speeds; ``--quick``: truncation 20, 11 speeds.
 """
 
@@ -16,7 +17,6 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -25,10 +25,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from instab.catalog.elastic import UNIT
 from instab.gears.elastic.compare import fig3_statements
 from instab.gears.elastic.loci import speed_loci
 from instab.gears.elastic.modelfile import load_builtin
 from instab.gears.elastic.paper import FIG4
+from instab.io.csvfile import column, frequency_meta, write_csv
 from instab.plot.elastic_ring import plot_loci
 
 
@@ -45,13 +47,15 @@ def main(argv=None) -> int:
     speeds = np.linspace(-0.05, 0.05, pts)
     loci = speed_loci(model, speeds, n_curves=30)
     args.out.mkdir(parents=True, exist_ok=True)
-    with (args.out / "fig3.csv").open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["speed", "mode_index", "omega", "category", "phase_index"])
-        for s in range(speeds.size):
-            for c in range(loci.mode_index.size):
-                w.writerow([f"{speeds[s]:.6f}", loci.mode_index[c], f"{loci.omega[s, c]:.6f}", loci.category[s, c],
-                            loci.phase_index[c]])
+    s, c = np.meshgrid(np.arange(speeds.size), np.arange(loci.mode_index.size), indexing="ij")
+    write_csv(args.out / "fig3.csv", {
+        "mode": [f"w{i}" for i in loci.mode_index[c.ravel()]], column("ring_speed", UNIT): speeds[s.ravel()],
+        column("frequency", UNIT): loci.omega.ravel(), "category": loci.category.ravel(),
+        "phase_index": loci.phase_index[c.ravel()]},
+        {"model": f"Wang & Parker 2021 Table 3, N = 6, truncation {n}, carrier fixed",
+         **frequency_meta(UNIT, model.omega_scale),
+         "method": "modes of the gyroscopic mean system, curves followed from zero speed "
+                   "(instab.gears.elastic.loci.speed_loci)"}, "eigenvalue loci")
     fig, ax = plt.subplots(figsize=(6, 7))
     plot_loci(loci, ax=ax)
     ax.set_title(f"Wang & Parker 2021 Fig. 3 (Table 3, N = 6, truncation {n})", fontsize=9)

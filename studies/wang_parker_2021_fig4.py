@@ -5,8 +5,9 @@ dimensionless ring speed -0.05 (Table 3, carrier stationary).
 
 Writes ``DIR/fig4a_rotational.png``, ``fig4b_translational.png``, ``fig4c_planet.png`` (real part, imaginary part,
 ring radial nodal-diameter amplitudes |a_l|), ``DIR/fig4_modes.csv`` (every DOF of the three modes, real and
-imaginary parts) and ``DIR/fig4_nodal.csv`` (|a_l|, |b_l|, |c_l| normalized by the max of |a_l|), and prints the
-three frequencies. Paper indices omega18, omega9, omega10 follow the curves from zero speed (instab.gears.elastic.loci).
+imaginary parts, arbitrary scale) and ``DIR/fig4_nodal.csv`` (|a_l|, |b_l|, |c_l| normalized by the max of |a_l|),
+both self-describing (:mod:`instab.io.csvfile`), and prints the three frequencies. Paper indices omega18,
+omega9, omega10 follow the curves from zero speed (instab.gears.elastic.loci).
 Default truncation 60 (the model default); ``--quick`` 20.
 """
 
@@ -18,7 +19,6 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -27,10 +27,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from instab.catalog.elastic import UNIT
 from instab.gears.elastic.classify import ring_spectrum
 from instab.gears.elastic.loci import curve_modes
 from instab.gears.elastic.modelfile import load_builtin
 from instab.gears.elastic.paper import FIG4
+from instab.io.csvfile import column, frequency_meta, write_csv
 from instab.plot.elastic_ring import plot_mode_shape, plot_nodal_bars
 
 
@@ -48,19 +50,25 @@ def main(argv=None) -> int:
     w = model.omega_dimless(md.omega)
     args.out.mkdir(parents=True, exist_ok=True)
     U = model.expand(md.shapes)
-    with (args.out / "fig4_modes.csv").open("w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["dof"] + [f"omega{i}_{part}" for i in idx for part in ("re", "im")])
-        for r, lab in enumerate(model.full_labels):
-            wr.writerow([lab] + [f"{x:.9e}" for k in range(len(idx)) for x in (U[r, k].real, U[r, k].imag)])
+    head = {"model": f"Wang & Parker 2021 Table 3, N = 6, truncation {n}, ring speed {speed}, carrier fixed",
+            **frequency_meta(UNIT, model.omega_scale),
+            **{f"frequency_w{i}": f"{float(w[k])!r} {UNIT}" for k, i in enumerate(idx)},
+            "method": "modes of the gyroscopic mean system (instab.gears.elastic.loci.curve_modes)"}
+    shapes = {"dof": model.full_labels}
+    for k, i in enumerate(idx):
+        shapes[column(f"w{i}_re", "a.u.")], shapes[column(f"w{i}_im", "a.u.")] = U[:, k].real, U[:, k].imag
+    write_csv(args.out / "fig4_modes.csv", shapes,
+              {**head, "normalization": "eigenvectors of instab.modal.modes, one arbitrary scale per mode "
+                                        "(the DOFs named in the dof column)"}, "mode shapes")
     spectra = {fld: ring_spectrum(model, md.shapes, fld) for fld in ("u", "v", "beta")}
-    with (args.out / "fig4_nodal.csv").open("w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["mode_index", "l", "abs_a", "abs_b", "abs_c"])
-        for k, i in enumerate(idx):
-            norm = np.max(np.abs(spectra["u"][1][:, k]))
-            for j, l in enumerate(spectra["u"][0]):
-                wr.writerow([i, l] + [f"{abs(spectra[f][1][j, k]) / norm:.6e}" for f in ("u", "v", "beta")])
+    ls = spectra["u"][0]
+    norm = np.max(np.abs(spectra["u"][1]), axis=0)
+    nodal = {"mode": [f"w{i}" for i in idx for _ in ls], "l": np.tile(ls, len(idx))}
+    for f, name in (("u", "abs_a"), ("v", "abs_b"), ("beta", "abs_c")):
+        nodal[column(name, "1")] = (np.abs(spectra[f][1]) / norm).T.ravel()
+    write_csv(args.out / "fig4_nodal.csv", nodal,
+              {**head, "normalization": "|a_l|, |b_l|, |c_l| of paper Eq. (5) divided by the mode's max |a_l|"},
+              "ring nodal-diameter amplitudes")
     names = ("fig4a_rotational", "fig4b_translational", "fig4c_planet")
     print(f"Fig. 4 modes at speed {speed} (truncation {n}):")
     for k, (cat, i, d, ref) in enumerate(FIG4["modes"]):

@@ -5,7 +5,8 @@ dimensionless ring speed -0.05 (six planets, Table 3): (a) omega21 (type 0 -> ro
     python studies/wang_parker_2021_fig6.py --out DIR [--quick] [--truncation N]
 
 Writes ``DIR/fig6.png`` (zero-speed mode solid, real part of the spinning mode dashed, discrete deflections x20 as
-in the paper) and ``DIR/fig6.csv`` (mode_index, speed, omega, category, phase_index, discrete_fraction).
+in the paper) and ``DIR/fig6.csv`` (mode, ring_speed, frequency, category, phase_index, discrete_fraction;
+speed and frequency in units of sqrt(k_zeta/m_p), self-describing, :mod:`instab.io.csvfile`).
 Default truncation 60 (the model default); ``--quick`` 20.
 """
 
@@ -17,7 +18,6 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -26,8 +26,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from instab.catalog.elastic import UNIT
 from instab.gears.elastic.loci import curve_modes
 from instab.gears.elastic.modelfile import load_builtin
+from instab.io.csvfile import column, frequency_meta, write_csv
 from instab.plot.elastic_ring import plot_mode_shape
 
 SPEED = -0.05
@@ -62,12 +64,15 @@ def main(argv=None) -> int:
     fig.tight_layout()
     fig.savefig(args.out / "fig6.png", dpi=130)
     plt.close(fig)
-    with (args.out / "fig6.csv").open("w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["mode_index", "speed", "omega", "category", "phase_index", "discrete_fraction"])
-        for r in rows:
-            wr.writerow([r[0], r[1], f"{r[2]:.6f}", r[3], r[4], f"{r[5]:.3e}"])
-            print(f"  omega{r[0]} at speed {r[1]:+.2f}: {r[2]:.4f} {r[3]} d={r[4]} discrete fraction {r[5]:.2e}")
+    titles = ("mode", column("ring_speed", UNIT), column("frequency", UNIT), "category", "phase_index",
+              column("discrete_fraction", "1"))
+    write_csv(args.out / "fig6.csv", dict(zip(titles, zip(*([f"w{r[0]}"] + r[1:] for r in rows)))),
+              {"model": f"Wang & Parker 2021 Table 3, N = 6, truncation {n}, carrier fixed",
+               **frequency_meta(UNIT, model.omega_scale),
+               "method": "modes of the gyroscopic mean system, curves followed from zero speed "
+                         "(instab.gears.elastic.loci.curve_modes)"}, "natural frequencies")
+    for r in rows:
+        print(f"  omega{r[0]} at speed {r[1]:+.2f}: {r[2]:.4f} {r[3]} d={r[4]} discrete fraction {r[5]:.2e}")
     return 0
 
 

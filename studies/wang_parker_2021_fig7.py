@@ -3,13 +3,13 @@
 Carrier fixed, five planets, Table 3 model (the two cases have the same modes). The paper's names follow each
 curve from zero speed (docs/theory/derivations.md §9; :func:`instab.gears.elastic.loci.speed_loci`, the numbering
 of every other output), each curve keeping its phase index d. Writes ``fig7.png`` and ``fig7.csv``
-(``ring_speed,mode,category,d,omega``, speed and frequency in units of sqrt(k_zeta/m_p)).
+(mode, ring_speed, frequency, category, phase_index; speed and frequency in units of sqrt(k_zeta/m_p),
+self-describing, :mod:`instab.io.csvfile`).
 
 Usage: python studies/wang_parker_2021_fig7.py --out DIR [--quick]
 """
 
 import argparse
-import csv
 import os
 from pathlib import Path
 
@@ -28,9 +28,11 @@ def main(argv=None) -> int:
     import matplotlib.pyplot as plt
     import numpy as np
 
+    from instab.catalog.elastic import UNIT
     from instab.gears.elastic.loci import speed_loci
     from instab.gears.elastic.modelfile import load_builtin
     from instab.gears.parametric.cases import PAPER_MODES
+    from instab.io.csvfile import column, frequency_meta, write_csv
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -45,17 +47,19 @@ def main(argv=None) -> int:
         d, w, cats = int(loci.phase_index[curve]), loci.omega[:, curve], loci.category[:, curve]
         style = {"rotational": "--", "translational": ":", "planet": "-"}[cats[0]]
         ax.plot(speeds, w, style, lw=1.6, label=f"{name} ({cats[0]}, d={d})")
-        rows += [(repr(float(s)), name, cat, d, repr(float(y))) for s, cat, y in zip(speeds, cats, w)]
+        rows += [(name, float(s), float(y), cat, d) for s, cat, y in zip(speeds, cats, w)]
         print(f"{name}: {cats[0]}, d = {d}; omega {w[0]:.4f} at speed {speeds[0]:g} .. {w[-1]:.4f} at {speeds[-1]:g}")
     ax.set_xlabel("ring speed Ω_r / √(kζ/mp)  (carrier fixed)")
     ax.set_ylabel("ω / √(kζ/mp)")
     ax.set_title("Wang & Parker 2021 Fig. 7: Cases I and II, five planets")
     ax.legend(fontsize=8)
     fig.savefig(out / "fig7.png", dpi=130)
-    with open(out / "fig7.csv", "w", newline="", encoding="utf-8") as f:
-        wr = csv.writer(f)
-        wr.writerow(["ring_speed", "mode", "category", "d", "omega"])
-        wr.writerows(rows)
+    titles = ("mode", column("ring_speed", UNIT), column("frequency", UNIT), "category", "phase_index")
+    write_csv(out / "fig7.csv", dict(zip(titles, zip(*rows))),
+              {"model": "Wang & Parker 2021 Cases I/II (Table 3 model, five planets), carrier fixed",
+               **frequency_meta(UNIT, model.omega_scale),
+               "method": "modes of the gyroscopic mean system, curves followed from zero speed "
+                         "(instab.gears.elastic.loci.speed_loci)"}, "eigenvalue loci")
     print(f"wrote {out / 'fig7.png'} and {out / 'fig7.csv'}")
     return 0
 

@@ -6,13 +6,13 @@ the operating mesh frequency w_m = Z_r |Omega_r - Omega_c| (docs/theory/derivati
 eps_0, undamped and with modal damping ratio zeta (instab.gears.parametric.speed).
 
 Writes ``speed_diagram_case<C>.png`` (tongue bands and the operating line vs speed, unstable speeds marked) and
-``speed_diagram_case<C>.csv`` (speed_dimless, speed_rpm, omega_m_dimless, inside_undamped, inside_damped).
+``speed_diagram_case<C>.csv`` (ring_speed and omega_m in units of sqrt(k_zeta/m_p), ring_speed_rpm [rpm],
+inside_undamped, inside_damped; self-describing, :mod:`instab.io.csvfile`).
 
 Usage: python studies/wang_parker_2021_speed_diagram.py --out DIR [--case I|II] [--zeta 0.02] [--quick]
 """
 
 import argparse
-import csv
 import os
 from pathlib import Path
 
@@ -36,8 +36,10 @@ def main(argv=None) -> int:
     import matplotlib.pyplot as plt
     import numpy as np
 
+    from instab.catalog.elastic import UNIT
     from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case
     from instab.gears.parametric.speed import damped_bounds, speed_sweep, with_damping
+    from instab.io.csvfile import EPS_CONVENTION, column, frequency_meta, write_csv
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -75,12 +77,15 @@ def main(argv=None) -> int:
     fig.savefig(png, dpi=130)
     plt.close(fig)
     path = out / f"speed_diagram_case{args.case}.csv"
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["speed_dimless", "speed_rpm", "omega_m_dimless", "inside_undamped", "inside_damped"])
-        for s in range(speeds.size):
-            w.writerow([repr(float(speeds[s])), f"{rpm[s]:.1f}", repr(float(sweep.omega_m[s] / u)),
-                        "; ".join(sweep.inside[s]), "; ".join(damped.inside[s])])
+    write_csv(path, {
+        column("ring_speed", UNIT): speeds, column("ring_speed_rpm", "rpm"): rpm,
+        column("omega_m", UNIT): sweep.omega_m / u, "inside_undamped": ["; ".join(x) for x in sweep.inside],
+        "inside_damped": ["; ".join(x) for x in damped.inside]},
+        {"model": f"Wang & Parker 2021 Case {args.case}, carrier fixed", **frequency_meta(UNIT, u),
+         "eps_convention": EPS_CONVENTION, "nominal_eps": sweep.eps, "modal_damping_ratio": args.zeta,
+         "method": "first-order tongues of w29..w33 (L = 1, 2) recomputed at every speed "
+                   "(instab.gears.parametric.speed.speed_sweep); damped bounds by instab.gears.parametric.speed",
+         "accuracy": "first order in eps"}, "operating-speed diagram")
     for s in np.flatnonzero(bad):
         print(f"ring speed {speeds[s]:+.4f} ({rpm[s]:.0f} rpm): w_m = {sweep.omega_m[s] / u:.4f} inside "
               f"{', '.join(sweep.inside[s])}" + ("" if bad_d[s] else f"; stable with zeta={args.zeta:g}"))

@@ -2,8 +2,8 @@
 
     python studies/wang_parker_2021_table2.py --out DIR [--quick] [--truncation N]
 
-Writes ``DIR/table2.csv`` (index,category,multiplicity,frequency_hz,paper_analytical_hz,paper_fecm_hz,
-m1_extension_fraction) and
+Writes ``DIR/table2.csv`` (index, category, multiplicity, frequency, paper_analytical_frequency,
+paper_fecm_frequency [Hz], m1_extension_fraction [1]; self-describing, :mod:`instab.io.csvfile`) and
 ``DIR/table2.png``, and prints the RMS and worst deviation from the paper's analytical column and, per mode, the
 share of its potential energy in the ring's harmonic-1 extension (where the absolute ring-inertia reading missed). Model:
 ``instab/data/elastic/wang_parker_2021_table1.toml`` (FE/CM mode: Eq. 7 tie, no foundation; see
@@ -13,7 +13,6 @@ docs/theory/elastic_ring.md). ``--quick`` uses truncation 20 instead of the file
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -23,6 +22,7 @@ import matplotlib.pyplot as plt
 
 from instab.gears.elastic.compare import table2_comparison
 from instab.gears.elastic.modelfile import load_builtin
+from instab.io.csvfile import column, frequency_meta, write_csv
 
 
 def main(argv=None) -> int:
@@ -37,13 +37,17 @@ def main(argv=None) -> int:
         model = model.with_(truncation=n)
     res = table2_comparison(model)
     args.out.mkdir(parents=True, exist_ok=True)
-    with (args.out / "table2.csv").open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["index", "category", "multiplicity", "frequency_hz", "paper_analytical_hz", "paper_fecm_hz",
-                    "m1_extension_fraction"])
-        for k in range(res.index.size):
-            w.writerow([res.index[k], res.category[k], res.multiplicity[k], f"{res.frequency_hz[k]:.2f}",
-                        res.paper_analytical_hz[k], res.paper_fecm_hz[k], f"{res.m1_extension_fraction[k]:.4f}"])
+    write_csv(args.out / "table2.csv", {
+        "index": res.index, "category": res.category, "multiplicity": res.multiplicity,
+        column("frequency", "Hz"): res.frequency_hz,
+        column("paper_analytical_frequency", "Hz"): res.paper_analytical_hz,
+        column("paper_fecm_frequency", "Hz"): res.paper_fecm_hz,
+        column("m1_extension_fraction", "1"): res.m1_extension_fraction},
+        {"model": f"Wang & Parker 2021 Table 1 system (three planets, FE/CM mode), truncation "
+                  f"{model.truncation.n_u}",
+         **frequency_meta("Hz"), "method": "modes of the mean system at rest (instab.gears.elastic.compare."
+                                           "table2_comparison); paper values from its Table 2"},
+        "natural frequencies")
     fig, ax = plt.subplots(figsize=(7, 3.5))
     for cat, mk in (("R", "o"), ("T", "s")):
         sel = res.category == cat
