@@ -24,13 +24,12 @@ them, named by the model and carrying the phase-index rule verdict.
 
 from __future__ import annotations
 
-import csv
 import os
 from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .io.csvfile import EPS_CONVENTION, write_csv
+from .io.csvfile import EPS_CONVENTION, append_csv, write_csv
 from .modal import Modes
 from .modal import modes as compute_modes
 from .resonance import CLUSTER_RTOL, ClusterResonance, cluster_groups
@@ -285,12 +284,11 @@ class TongueTable:
         (column title -> one value per tongue) adds a model's own columns after the common ones."""
         extra = extra or {}
         rows = [r + tuple(col[i] for col in extra.values()) for i, r in enumerate(self.rows(case, frequency_unit))]
-        if append and os.path.exists(path):
-            with open(path, "a", newline="", encoding="utf-8") as f:
-                csv.writer(f).writerows(rows)
-            return
         titles = tongue_csv_columns(unit) + list(extra)
         cols = {title: [r[i] for r in rows] for i, title in enumerate(titles)}
+        if append and os.path.exists(path):
+            append_csv(path, cols)
+            return
         head = {"frequency_scale_rad_s": float(frequency_unit), "frequency_unit": unit,
                 "eps_convention": EPS_CONVENTION, **(meta or {})}
         write_csv(path, cols, head, "tongues")

@@ -4,12 +4,12 @@ instab/data/rotor/seed004_helical.toml.
 
     python studies/geared_rotor_campbell.py --out DIR [--quick]
 
-Writes ``DIR/campbell_{A,B,C}.png`` and ``.csv`` (case,speed_rpm,curve,frequency_hz,type,whirl,mac) and
-``DIR/critical_speeds.csv`` (case,curve,type,whirl,order,speed_rpm,frequency_hz; orders 1 x input, 1 x output and
-the mesh order 46 x input with the assumed sun tooth count). Prints, per lateral pair, the forward-backward
-split at the top speed in each case: the seed finds the planets' gyroscopics dominating the pair whose gearbox
-energy is 94 % and the shafts' dominating the others. Speeds 0-8000 rpm (the seed's maximum input speed);
-``--quick`` uses 9 speeds and 16 curves instead of 33 and 30.
+Writes ``DIR/campbell_{A,B,C}.png`` and ``.csv`` (case, speed [rpm], curve, frequency [Hz], type, whirl, mac) and
+``DIR/critical_speeds.csv`` (case, curve, type, whirl, order, speed [rpm], frequency [Hz]; orders 1 x input, 1 x
+output and the mesh order 46 x input with the assumed sun tooth count). Prints, per lateral pair, the
+forward-backward split at the top speed in each case: the seed finds the planets' gyroscopics dominating the pair
+whose gearbox energy is 94 % and the shafts' dominating the others. Speeds 0-8000 rpm (the seed's maximum input
+speed); ``--quick`` uses 9 speeds and 16 curves instead of 33 and 30.
 """
 
 from __future__ import annotations
@@ -66,11 +66,11 @@ def main(argv=None) -> int:
     for case in GYRO_CASES:
         res = campbell(rotor, speeds, case, n_curves)
         results[case] = res
-        write_campbell_csv(res, args.out / f"campbell_{case}.csv")
+        write_campbell_csv(res, args.out / f"campbell_{case}.csv", rotor.spec.name)
         ax = plot_campbell(res, f_max=1.1 * res.frequency_hz[0, -1])
         ax.figure.savefig(args.out / f"campbell_{case}.png", dpi=120)
         plt.close(ax.figure)
-    write_critical_csv(results.values(), args.out / "critical_speeds.csv")
+    write_critical_csv(results.values(), args.out / "critical_speeds.csv", rotor.spec.name)
 
     print(f"{rotor.spec.name}: {rotor.model.n_dof} DOF, speeds {speeds[0]:g}-{speeds[-1]:g} rpm (input shaft); "
           f"output {rotor.output_speed_ratio:+.4f} x input, planets {rotor.gearbox.speed_ratios['planet1']:+.4f} x")

@@ -3,12 +3,13 @@ Sec. 3.2 mistuning), with the assumed topology of instab/data/rotor/seed004_*.to
 
     python studies/geared_rotor_modes.py --out DIR [--quick]
 
-Writes ``DIR/modes.csv`` (variant,planets,index,frequency_hz,type,gearbox_energy_pct,paper_hz,paper_type,
-paper_energy_pct; first 30 modes of helical N = 3, 4, 5 and spur N = 4; index = the seed's 1-based numbering,
-paper values by index) and ``DIR/sensitivity.csv`` (variant,parameter,index,baseline_hz,changed_hz,shift_pct,mac,
-type; N = 4, modes paired by identity). Prints how far the frequencies are from the seed's and the seed's
-qualitative findings with the numbers behind them. ``--quick`` runs the seed's three sensitivity cases only
-(mesh stiffness, planet density, planet position), not the mass and mesh-stiffness mistuning of one planet.
+Writes ``DIR/modes.csv`` (variant, planets, index, frequency [Hz], type, gearbox_energy [%], paper_frequency [Hz],
+paper_type, paper_energy [%]; first 30 modes of helical N = 3, 4, 5 and spur N = 4; index = the seed's 1-based
+numbering, paper values by index, NaN where the seed gives none) and ``DIR/sensitivity.csv`` (variant, parameter,
+index, baseline_frequency [Hz], changed_frequency [Hz], shift [%], mac [1], type; N = 4, modes paired by identity),
+both self-describing (:mod:`instab.io.csvfile`). Prints how far the frequencies are from the seed's and the seed's
+qualitative findings with the numbers behind them. ``--quick`` runs the seed's three sensitivity cases only (mesh
+stiffness, planet density, planet position), not the mass and mesh-stiffness mistuning of one planet.
 """
 
 from __future__ import annotations
@@ -19,20 +20,25 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")  # many mid-size eigenproblems: threads only compete (see instab.cli.main)
 
 import argparse
-import csv
 from pathlib import Path
 
 import numpy as np
 
+from instab.io.csvfile import column, frequency_meta, write_csv
 from instab.rotor.seed004 import mode_rows, variant_spec
 from instab.rotor.sensitivity import CASES, modal_state, sensitivity
 
 CONFIGS = (("helical", 3), ("helical", 4), ("helical", 5), ("spur", 4))
 SEED_CASES = ("mesh_stiffness_1e9", "planet_density_1150", "planet2_position_14deg")
+MODES_COLUMNS = ("variant", "planets", "index", column("frequency", "Hz"), "type", column("gearbox_energy", "%"),
+                 column("paper_frequency", "Hz"), "paper_type", column("paper_energy", "%"))
+SENSITIVITY_COLUMNS = ("variant", "parameter", "index", column("baseline_frequency", "Hz"),
+                       column("changed_frequency", "Hz"), column("shift", "%"), column("mac", "1"), "type")
+MODEL = "seed 004 planetary geared rotor (instab/data/rotor/seed004_*.toml, assumed topology)"
 
 
-def _fmt(v: float) -> str:
-    return "" if np.isnan(v) else f"{v:.4f}"
+def _write(path, titles, rows, method: str, kind: str) -> None:
+    write_csv(path, dict(zip(titles, zip(*rows))), {"model": MODEL, **frequency_meta("Hz"), "method": method}, kind)
 
 
 def _deviation(rows) -> str:
@@ -53,14 +59,11 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
 
     all_rows = {cfg: mode_rows(*cfg) for cfg in CONFIGS}
-    with (args.out / "modes.csv").open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["variant", "planets", "index", "frequency_hz", "type", "gearbox_energy_pct", "paper_hz",
-                    "paper_type", "paper_energy_pct"])
-        for rows in all_rows.values():
-            for r in rows:
-                w.writerow([r.variant, r.planets, r.index, f"{r.frequency_hz:.4f}", r.type,
-                            f"{r.gearbox_energy_pct:.2f}", _fmt(r.paper_hz), r.paper_type, _fmt(r.paper_energy_pct)])
+    _write(args.out / "modes.csv", MODES_COLUMNS,
+           [(r.variant, r.planets, r.index, r.frequency_hz, r.type, r.gearbox_energy_pct, r.paper_hz, r.paper_type,
+             r.paper_energy_pct) for rows in all_rows.values() for r in rows],
+           "modes of the mean system at rest (instab.rotor.seed004.mode_rows); paper values from seed 004 Table 2",
+           "natural frequencies")
     print("modes at rest vs the seed (index by index; the topology is assumed, see the model files):")
     for (variant, n), rows in all_rows.items():
         print(f"  {variant:<7} N={n}: {_deviation(rows)}")
@@ -72,13 +75,11 @@ def main(argv=None) -> int:
         base = modal_state(spec, 30)
         for case in cases:
             sens[variant, case] = sensitivity(spec, case, 30, base)
-    with (args.out / "sensitivity.csv").open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["variant", "parameter", "index", "baseline_hz", "changed_hz", "shift_pct", "mac", "type"])
-        for (variant, case), rows in sens.items():
-            for r in rows:
-                w.writerow([variant, case, r.index + 1, f"{r.baseline_hz:.4f}", f"{r.changed_hz:.4f}",
-                            f"{r.shift_pct:.3f}", f"{r.mac:.4f}", r.type])
+    _write(args.out / "sensitivity.csv", SENSITIVITY_COLUMNS,
+           [(variant, case, r.index + 1, r.baseline_hz, r.changed_hz, r.shift_pct, r.mac, r.type)
+            for (variant, case), rows in sens.items() for r in rows],
+           "modes of the changed model paired with the baseline by identity (instab.rotor.sensitivity)",
+           "frequency sensitivity")
     print("largest frequency shift per mode type (elastic modes, N = 4):")
     for (variant, case), rows in sens.items():
         by_type = {}

@@ -53,8 +53,8 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     stem = f"campbell_{args.case}"
-    write_campbell_csv(res, out / f"{stem}.csv")
-    write_critical_csv([res], out / f"{stem}_critical.csv")
+    write_campbell_csv(res, out / f"{stem}.csv", rotor.spec.name)
+    write_critical_csv([res], out / f"{stem}_critical.csv", rotor.spec.name)
     ax = plot_campbell(res, title=f"{rotor.spec.name}: case {args.case}")
     ax.figure.savefig(out / f"{stem}.png", dpi=120)
     plt.close(ax.figure)

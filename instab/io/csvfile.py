@@ -27,7 +27,7 @@ import numpy as np
 
 from .atomic import atomic_path
 
-__all__ = ["EPS_CONVENTION", "CsvTable", "column", "frequency_meta", "read_csv", "write_csv"]
+__all__ = ["EPS_CONVENTION", "CsvTable", "append_csv", "column", "frequency_meta", "read_csv", "write_csv"]
 
 #: The ε convention every instab result uses (docs/conventions.md, "The system and the ε convention").
 EPS_CONVENTION = ("K(t) = K0 + eps * sum_L (K_L exp(j L omega_m t) + c.c.); K_L stored per unit eps, so a model "
@@ -76,6 +76,22 @@ class CsvTable:
         """A numeric metadata entry (e.g. ``frequency_scale_rad_s``)."""
         return float(self.meta[key].split()[0])
 
+    def problems(self) -> list[str]:
+        """What keeps the file from describing itself: no ``model`` or no positive ``frequency_scale_rad_s`` and
+        ``frequency_unit`` in the header, or a column of non-integer numbers without a unit (flags, counts and
+        indices need none). Empty for a self-describing file."""
+        out = [f"no {key!r} in the header" for key in ("model", "frequency_unit") if not self.meta.get(key)]
+        try:
+            if not self.number("frequency_scale_rad_s") > 0:
+                out.append(f"frequency_scale_rad_s = {self.meta['frequency_scale_rad_s']!r} is not positive")
+        except (KeyError, ValueError, IndexError):
+            out.append("no numeric 'frequency_scale_rad_s' in the header")
+        for name, values in self.columns.items():
+            finite = values[np.isfinite(values)] if values.dtype.kind == "f" else None
+            if finite is not None and self.units[name] is None and np.any(finite != np.round(finite)):
+                out.append(f"column {name!r} holds non-integer numbers without a unit")
+        return out
+
 
 def _cell(v) -> str:
     if isinstance(v, (bool, np.bool_)):
@@ -85,6 +101,20 @@ def _cell(v) -> str:
     if isinstance(v, (int, np.integer)):
         return str(int(v))
     return str(v)
+
+
+def _columns(columns: dict) -> dict:
+    cols = {k: list(np.asarray(v, dtype=object).ravel()) for k, v in columns.items()}
+    lengths = {len(v) for v in cols.values()}
+    if len(lengths) > 1:
+        raise ValueError(f"write_csv: columns have different lengths {sorted(lengths)}")
+    return cols
+
+
+def _rows(f, cols: dict) -> None:
+    w = csv.writer(f)
+    for row in zip(*cols.values()):
+        w.writerow([_cell(v) for v in row])
 
 
 def write_csv(path, columns: dict, meta: dict, kind: str) -> None:
@@ -101,10 +131,7 @@ def write_csv(path, columns: dict, meta: dict, kind: str) -> None:
     kind : str
         What the file holds (``"chart"``, ``"tongues"``, ``"sweep ranking"``), the first header line.
     """
-    cols = {k: list(np.asarray(v, dtype=object).ravel()) for k, v in columns.items()}
-    lengths = {len(v) for v in cols.values()}
-    if len(lengths) > 1:
-        raise ValueError(f"write_csv: columns have different lengths {sorted(lengths)}")
+    cols = _columns(columns)
     for key, value in meta.items():
         if "\n" in str(value) or ":" in key:
             raise ValueError(f"write_csv: metadata {key!r} must be one line with a key without ':'")
@@ -113,10 +140,23 @@ def write_csv(path, columns: dict, meta: dict, kind: str) -> None:
         f.write("# encoding: utf-8\n")
         for key, value in meta.items():
             f.write(f"# {key}: {value}\n")
-        w = csv.writer(f)
-        w.writerow(list(cols))
-        for row in zip(*cols.values()):
-            w.writerow([_cell(v) for v in row])
+        csv.writer(f).writerow(list(cols))
+        _rows(f, cols)
+
+
+def append_csv(path, columns: dict) -> None:
+    """Add rows to a :func:`write_csv` file (atomically: the file is rewritten whole). The column titles, units
+    included, must be the file's; its header block is kept."""
+    with open(path, newline="", encoding="utf-8") as f:
+        text = f.read()
+    body = [line for line in text.splitlines() if not line.startswith("#")]
+    titles = next(csv.reader(body[:1]), [])
+    cols = _columns(columns)
+    if titles != list(cols):
+        raise ValueError(f"append_csv: {path} has the columns {titles}, the rows to add {list(cols)}")
+    with atomic_path(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as f:
+        f.write(text)
+        _rows(f, cols)
 
 
 def read_csv(path) -> CsvTable:

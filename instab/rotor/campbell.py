@@ -11,12 +11,12 @@ excitation line ``f = order * n / 60`` (n in rpm): orders 1 x input shaft, 1 x o
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import ModelError
+from ..io.csvfile import column, frequency_meta, write_csv
 from ..modal import modes, track_modes
 from .classify import classify_modes
 from .geared import GearedRotor
@@ -141,23 +141,29 @@ def campbell(rotor: GearedRotor, speeds_rpm, case: str = "A", n_modes: int = 30)
     return CampbellResult(case, speeds, freq, whirl, types, track.mac[:, :r], orders, tuple(crit))
 
 
-def write_campbell_csv(result: CampbellResult, path) -> None:
-    """One row per (speed, curve): ``case,speed_rpm,curve,frequency_hz,type,whirl,mac``."""
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["case", "speed_rpm", "curve", "frequency_hz", "type", "whirl", "mac"])
-        for s, n in enumerate(result.speeds_rpm):
-            for i in range(result.frequency_hz.shape[1]):
-                w.writerow([result.case, f"{n:.6g}", i + 1, f"{result.frequency_hz[s, i]:.6f}", result.types[i],
-                            result.whirl[s, i], f"{result.mac[s, i]:.4f}"])
+def _meta(model: str, method: str) -> dict:
+    return {"model": model, **frequency_meta("Hz"), "speed_unit": "rpm of the input shaft", "method": method}
 
 
-def write_critical_csv(results, path) -> None:
-    """Critical speeds of one or more results: ``case,curve,type,whirl,order,speed_rpm,frequency_hz``."""
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["case", "curve", "type", "whirl", "order", "speed_rpm", "frequency_hz"])
-        for res in results:
-            for c in res.critical:
-                w.writerow([res.case, c.curve + 1, c.type, c.whirl, c.order, f"{c.speed_rpm:.2f}",
-                            f"{c.frequency_hz:.4f}"])
+def write_campbell_csv(result: CampbellResult, path, model: str = "") -> None:
+    """One row per (speed, curve): case, speed [rpm], curve (1-based), frequency [Hz], type, whirl, mac [1];
+    self-describing (:mod:`instab.io.csvfile`), ``model`` in the header."""
+    s, i = np.meshgrid(np.arange(result.speeds_rpm.size), np.arange(result.frequency_hz.shape[1]), indexing="ij")
+    s, i = s.ravel(), i.ravel()
+    write_csv(path, {"case": [result.case] * s.size, column("speed", "rpm"): result.speeds_rpm[s], "curve": i + 1,
+                     column("frequency", "Hz"): result.frequency_hz[s, i], "type": np.asarray(result.types)[i],
+                     "whirl": result.whirl[s, i], column("mac", "1"): result.mac[s, i]},
+              _meta(model, f"modes over speed, gyroscopic case {result.case} ({GYRO_CASES[result.case]}), curves "
+                           "followed by MAC (instab.modal.track_modes); mac: between consecutive speeds"),
+              "Campbell diagram")
+
+
+def write_critical_csv(results, path, model: str = "") -> None:
+    """Critical speeds of one or more results: case, curve (1-based), type, whirl, order, speed [rpm],
+    frequency [Hz]; self-describing (:mod:`instab.io.csvfile`), ``model`` in the header."""
+    rows = [(res.case, c.curve + 1, c.type, c.whirl, c.order, c.speed_rpm, c.frequency_hz)
+            for res in results for c in res.critical]
+    titles = ("case", "curve", "type", "whirl", "order", column("speed", "rpm"), column("frequency", "Hz"))
+    write_csv(path, {t: [r[k] for r in rows] for k, t in enumerate(titles)},
+              _meta(model, "crossings of the mode curves with the excitation lines f = order * n / 60, linear "
+                           "interpolation between the speeds of the grid"), "critical speeds")

@@ -1,6 +1,5 @@
 """Campbell diagrams of the seed-004 helical geared rotor, the ``instab campbell`` command and the studies."""
 
-import csv
 import importlib.util
 from dataclasses import replace
 from pathlib import Path
@@ -10,6 +9,7 @@ import pytest
 
 from instab.cli.main import main as cli_main
 from instab.errors import ModelError
+from instab.io.csvfile import read_csv
 from instab.modal import modes
 from instab.rotor.campbell import campbell, excitation_orders, spin_groups
 from instab.rotor.classify import classify_modes
@@ -117,9 +117,11 @@ def test_cli_campbell_writes_png_and_csv(tmp_path, capsys):
     assert cli_main(["campbell", "seed004_spur", "--speeds", "0,8000", "--modes", "6", "--out", str(tmp_path)]) == 0
     for name in ("campbell_A.png", "campbell_A.csv", "campbell_A_critical.csv"):
         assert (tmp_path / name).stat().st_size > 0
-    with open(tmp_path / "campbell_A.csv") as f:
-        rows = list(csv.DictReader(f))
-    assert len(rows) == 2 * 6 and set(rows[0]) == {"case", "speed_rpm", "curve", "frequency_hz", "type", "whirl", "mac"}
+    table = read_csv(tmp_path / "campbell_A.csv")
+    assert len(table["case"]) == 2 * 6
+    assert set(table.columns) == {"case", "speed", "curve", "frequency", "type", "whirl", "mac"}
+    assert table.units["speed"] == "rpm" and table.units["frequency"] == "Hz" and table.meta["model"]
+    assert table.number("frequency_scale_rad_s") == pytest.approx(2 * np.pi)
     assert "critical speeds" in capsys.readouterr().out
     assert cli_main(["campbell", "seed004_spur", "--speeds", "8000,0"]) == 2
     assert "--speeds" in capsys.readouterr().err
@@ -135,17 +137,19 @@ def _study(name):
 @pytest.mark.slow  # a minute of eigen-solves; the same code paths run in test_geared_rotor.py
 def test_modes_study_quick_writes_the_tables(tmp_path):
     assert _study("geared_rotor_modes").main(["--out", str(tmp_path), "--quick"]) == 0
-    with open(tmp_path / "modes.csv") as f:
-        rows = list(csv.DictReader(f))
-    assert list(rows[0]) == ["variant", "planets", "index", "frequency_hz", "type", "gearbox_energy_pct", "paper_hz",
-                             "paper_type", "paper_energy_pct"]
-    assert len(rows) == 4 * 30
-    assert {(r["variant"], r["planets"]) for r in rows} == {("helical", "3"), ("helical", "4"), ("helical", "5"),
-                                                            ("spur", "4")}
-    with open(tmp_path / "sensitivity.csv") as f:
-        sens = list(csv.DictReader(f))
-    assert list(sens[0]) == ["variant", "parameter", "index", "baseline_hz", "changed_hz", "shift_pct", "mac", "type"]
-    assert len(sens) == 2 * 3 * 30
+    table = read_csv(tmp_path / "modes.csv")
+    assert list(table.columns) == ["variant", "planets", "index", "frequency", "type", "gearbox_energy",
+                                   "paper_frequency", "paper_type", "paper_energy"]
+    assert table.units["frequency"] == table.units["paper_frequency"] == "Hz" and table.units["paper_energy"] == "%"
+    assert table.number("frequency_scale_rad_s") == pytest.approx(2 * np.pi)
+    assert len(table["variant"]) == 4 * 30
+    assert set(zip(table["variant"], table["planets"])) == {("helical", 3), ("helical", 4), ("helical", 5),
+                                                            ("spur", 4)}
+    sens = read_csv(tmp_path / "sensitivity.csv")
+    assert list(sens.columns) == ["variant", "parameter", "index", "baseline_frequency", "changed_frequency",
+                                  "shift", "mac", "type"]
+    assert sens.units["shift"] == "%" and sens.units["changed_frequency"] == "Hz"
+    assert len(sens["variant"]) == 2 * 3 * 30
 
 
 @pytest.mark.slow  # 27 eigen-solves; campbell() itself runs in the tests above
@@ -153,6 +157,6 @@ def test_campbell_study_quick_writes_three_cases(tmp_path):
     assert _study("geared_rotor_campbell").main(["--out", str(tmp_path), "--quick"]) == 0
     for case in "ABC":
         assert (tmp_path / f"campbell_{case}.png").stat().st_size > 0
-    with open(tmp_path / "critical_speeds.csv") as f:
-        crit = list(csv.DictReader(f))
-    assert {r["case"] for r in crit} == {"A", "B", "C"}
+    crit = read_csv(tmp_path / "critical_speeds.csv")
+    assert crit.units["speed"] == "rpm" and crit.units["frequency"] == "Hz"
+    assert set(crit["case"]) == {"A", "B", "C"}
