@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from instab.catalog.elastic import UNIT
 from instab.chart import stability_chart
 from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case
 from instab.io.csvfile import EPS_CONVENTION, column, read_csv, write_csv
@@ -36,9 +37,6 @@ from instab.refine import refine_boundaries
 
 #: omega_m windows (units of sqrt(k_zeta/m_p)) of the paper's L = 1 and L = 2 panels.
 WINDOWS = {1: (4.45, 5.55), 2: (2.22, 2.78)}
-
-#: Display unit of the frequencies.
-UNIT = "ω/√(kζ/mp)"
 
 #: Columns of ``boundaries.csv`` (frequencies in :data:`UNIT`, as in ``tongues.csv``).
 BOUNDARY_COLUMNS = ("case", "harmonic", "mode_l", "mode_k", "excitation", column("eps", "1"), column("lower", UNIT),
@@ -71,7 +69,14 @@ def case_boundaries(case, table, eps, rtol: float) -> list:
     return sorted(out, key=lambda r: (r[0].harmonic, r[0].center, r[1]))
 
 
-def write_boundaries(path, case_name: str, results, frequency_unit: float, rtol: float) -> None:
+def case_meta(case) -> dict:
+    """Header entries of the files both cases write to (``tongues.csv``, ``boundaries.csv``; rows by their case
+    column): the model and the nominal eps (Table 7, the same in both cases)."""
+    return {"model": "Wang & Parker 2021 Case I / Case II (the case column), ring speed -0.05, carrier fixed",
+            "nominal_eps": case.eps0}
+
+
+def write_boundaries(path, case_name: str, results, frequency_unit: float, rtol: float, meta: dict) -> None:
     """``boundaries.csv`` (:data:`BOUNDARY_COLUMNS`) with the rows of ``case_name`` replaced, other cases kept."""
     rows = [(case_name, t.harmonic, t.mode_l, t.mode_k, excitation, float(e), b.lower[i, j] / frequency_unit,
              b.upper[i, j] / frequency_unit, b.status(i, j))
@@ -84,7 +89,8 @@ def write_boundaries(path, case_name: str, results, frequency_unit: float, rtol:
         rows = [tuple(f(old[n][r]) for f, n in zip(kinds, names)) for r in np.flatnonzero(old["case"] != case_name)
                 ] + rows
     cols = {title: [r[i] for r in rows] for i, title in enumerate(BOUNDARY_COLUMNS)}
-    head = {"frequency_scale_rad_s": float(frequency_unit), "frequency_unit": UNIT, "eps_convention": EPS_CONVENTION,
+    head = {**meta, "frequency_scale_rad_s": float(frequency_unit), "frequency_unit": UNIT,
+            "eps_convention": EPS_CONVENTION,
             "rtol": rtol, "method": "refine_boundaries on the tongue's own Floquet branch, cyclic-symmetry method on "
                                     "the tongue's phase-index block of the modes <= 6 sqrt(k_zeta/m_p)",
             "status": "found | merged with <tongue> (no separate boundary) | closed | not_found; "
@@ -123,7 +129,9 @@ def paper_figure(case_name: str, out, quick: bool = False, progress: bool = Fals
     u = case.model.omega_scale
     table = case.tongues(PAPER_MODES, harmonics=(1, 2))
     csv_path = out / "tongues.csv"
-    table.to_csv(csv_path, case=case_name, frequency_unit=u, unit=UNIT, append=csv_path.exists())
+    meta = case_meta(case)
+    table.to_csv(csv_path, case=case_name, frequency_unit=u, unit=UNIT, append=csv_path.exists(),
+                 meta={**meta, "method": "first-order multiple scales, Wang & Parker 2021 Eq. (36)"})
     panels = list(_panels(case, quick))
     charts = {}
     fig, axes = plt.subplots(len(panels), 1, figsize=(9, 3.6 * len(panels)), layout="constrained")
@@ -131,7 +139,8 @@ def paper_figure(case_name: str, out, quick: bool = False, progress: bool = Fals
         ch = stability_chart(system, w, eps, method=case.floquet_method(cols), names=case.names_of(cols),
                              progress=progress)
         charts[key] = ch
-        ch.to_csv(out / f"chart_case{case_name}_{key}.csv")
+        ch.to_csv(out / f"chart_case{case_name}_{key}.csv",
+                  meta={**meta, "model": f"Wang & Parker 2021 Case {case_name}, ring speed -0.05, panel {key}"})
         overlay = [t for t in table if t.harmonic == L and t.exists] if key.endswith("paper") else _used_tongues(ch)
         plot_chart(ch, ax=ax, tongues=overlay, omega_scale=u, omega_unit=UNIT, colorbar=False)
         what = {"full": "all modes to 6, Table 7 harmonics 1-5", "alone": f"all modes to 6, harmonic {L} alone",
@@ -143,7 +152,7 @@ def paper_figure(case_name: str, out, quick: bool = False, progress: bool = Fals
     plt.close(fig)
     rtol = BOUNDARY_RTOL[quick]
     write_boundaries(out / "boundaries.csv", case_name, case_boundaries(case, table, boundary_levels(case), rtol), u,
-                     rtol)
+                     rtol, meta)
     return charts
 
 

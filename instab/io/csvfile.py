@@ -33,6 +33,9 @@ __all__ = ["EPS_CONVENTION", "CsvTable", "append_csv", "column", "frequency_meta
 EPS_CONVENTION = ("K(t) = K0 + eps * sum_L (K_L exp(j L omega_m t) + c.c.); K_L stored per unit eps, so a model "
                   "built from coefficients measured at a nominal eps0 stores K_L,measured / eps0")
 
+#: Units that make a column a frequency (or a speed), whose file must state its frequency scale.
+FREQUENCY_UNITS = frozenset({"Hz", "rad/s", "1/s", "rpm"})
+
 _HEADER = re.compile(r"^(?P<name>.*?)\s*\[(?P<unit>[^\]]*)\]\s*$")
 
 
@@ -77,15 +80,20 @@ class CsvTable:
         return float(self.meta[key].split()[0])
 
     def problems(self) -> list[str]:
-        """What keeps the file from describing itself: no ``model`` or no positive ``frequency_scale_rad_s`` and
-        ``frequency_unit`` in the header, or a column of non-integer numbers without a unit (flags, counts and
-        indices need none). Empty for a self-describing file."""
-        out = [f"no {key!r} in the header" for key in ("model", "frequency_unit") if not self.meta.get(key)]
-        try:
-            if not self.number("frequency_scale_rad_s") > 0:
-                out.append(f"frequency_scale_rad_s = {self.meta['frequency_scale_rad_s']!r} is not positive")
-        except (KeyError, ValueError, IndexError):
-            out.append("no numeric 'frequency_scale_rad_s' in the header")
+        """What keeps the file from describing itself: no ``model`` in the header; a file with frequencies (a
+        column in :data:`FREQUENCY_UNITS` or in the header's ``frequency_unit``) without a positive
+        ``frequency_scale_rad_s`` and a ``frequency_unit``; a column of non-integer numbers without a unit (flags,
+        counts and indices need none). Empty for a self-describing file."""
+        out = [] if self.meta.get("model") else ["no 'model' in the header"]
+        units = set(self.units.values())
+        if units & FREQUENCY_UNITS or "frequency_unit" in self.meta or "frequency_scale_rad_s" in self.meta:
+            if not self.meta.get("frequency_unit"):
+                out.append("no 'frequency_unit' in the header")
+            try:
+                if not self.number("frequency_scale_rad_s") > 0:
+                    out.append(f"frequency_scale_rad_s = {self.meta['frequency_scale_rad_s']!r} is not positive")
+            except (KeyError, ValueError, IndexError):
+                out.append("no numeric 'frequency_scale_rad_s' in the header")
         for name, values in self.columns.items():
             finite = values[np.isfinite(values)] if values.dtype.kind == "f" else None
             if finite is not None and self.units[name] is None and np.any(finite != np.round(finite)):

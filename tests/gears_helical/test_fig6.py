@@ -16,6 +16,7 @@ def fig6(tmp_path_factory, run_study):
     run_study("eritenel_parker_fig6.py", out, "--quick")
     assert (out / "fig6.png").stat().st_size > 0
     table = read_csv(out / "fig6.csv")
+    assert not table.problems(), table.problems()
     assert table.units["planet_bearing_b"] == "mm" and table.units["frequency"] == "Hz"
     assert table.number("frequency_scale_rad_s") == pytest.approx(2 * np.pi)
     return table

@@ -29,7 +29,7 @@ def _read(path):
     """Rows of a self-describing CSV (:func:`instab.io.csvfile.read_csv`) as dicts keyed by column name without
     its unit; numbers as floats."""
     table = read_csv(path)
-    assert table.meta["encoding"] == "utf-8" and "model" in table.meta and "nominal_eps" in table.meta
+    assert table.meta["encoding"] == "utf-8" and "nominal_eps" in table.meta and not table.problems(), path
     return [dict(zip(table.columns, row)) for row in zip(*table.columns.values())]
 
 

@@ -81,6 +81,7 @@ def test_speed_loci_study_quick(tmp_path, run_study):
     """The loci study: d at +Omega is N - d at -Omega in its CSV; the T-T pair splits with speed."""
     run_study("eritenel_parker_speed_loci.py", tmp_path, "--quick")
     loci = read_csv(tmp_path / "loci.csv")
+    assert not loci.problems(), loci.problems()
     assert loci.units["carrier_speed"] == "rad/s" and loci.units["frequency"] == "Hz"
     assert loci.number("frequency_scale_rad_s") == pytest.approx(2 * np.pi)
     assert (tmp_path / "loci.png").stat().st_size > 0

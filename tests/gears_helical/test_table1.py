@@ -17,7 +17,9 @@ from instab.io.csvfile import read_csv
 def table(tmp_path_factory, run_study):
     out = tmp_path_factory.mktemp("table1")
     run_study("eritenel_parker_table1.py", out)
-    return read_csv(out / "table1.csv")
+    table = read_csv(out / "table1.csv")
+    assert not table.problems(), table.problems()
+    return table
 
 
 def test_columns_and_all_22_values(table):

@@ -59,10 +59,12 @@ def test_frequency_meta_and_problems(tmp_path):
     with pytest.raises(ValueError, match="needs scale_rad_s"):
         frequency_meta("ω/√(kζ/mp)")
     path = tmp_path / "t.csv"
-    write_csv(path, {"speed": [0.5, 1.0], "index": [1, 2], column("f", "Hz"): [1.25, 2.0]}, {"model": "m"}, "test")
-    assert read_csv(path).problems() == ["no 'frequency_unit' in the header",
+    write_csv(path, {"speed": [0.5, 1.0], "index": [1, 2], column("f", "Hz"): [1.25, 2.0]}, {}, "test")
+    assert read_csv(path).problems() == ["no 'model' in the header", "no 'frequency_unit' in the header",
                                          "no numeric 'frequency_scale_rad_s' in the header",
                                          "column 'speed' holds non-integer numbers without a unit"]
+    write_csv(path, {column("rho_minus_1", "1"): [0.5]}, {"model": "m"}, "test")  # no frequencies: no scale needed
+    assert read_csv(path).problems() == []
 
 
 def test_every_csv_of_the_cli_describes_itself(tmp_path):

@@ -2,7 +2,6 @@
 whose rule verdicts state the paper's Sec. 3.3 findings for Case I (fig8) and Case II (fig9), and boundaries.csv
 (each existing tongue's own Floquet boundaries, full excitation and harmonic alone, at 0.01, 0.05, eps0, 2 eps0)."""
 
-import csv
 import re
 import subprocess
 import sys
@@ -11,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from instab.io.csvfile import read_csv
+from instab.io.csvfile import column, read_csv
 from instab.perturbation import tongue_csv_columns
 
 STUDIES = Path(__file__).resolve().parents[2] / "studies"
@@ -26,6 +25,7 @@ def _check_boundaries(path, case, n_tongues):
     """boundaries.csv: the nine columns (units on eps and the frequencies), one row per tongue, excitation and
     eps level, statuses from the vocabulary, a number exactly where a side is found."""
     table = read_csv(path)
+    assert not table.problems(), table.problems()
     assert list(table.columns) == BOUNDARY_NAMES
     assert table.units["eps"] == "1" and table.units["lower"] == UNIT and table.units["upper"] == UNIT
     assert table.meta["frequency_unit"] == UNIT and float(table.meta["frequency_scale_rad_s"]) > 0
@@ -61,23 +61,23 @@ def test_quick_study(tmp_path, fig, exists, suppressed):
                    check=True, capture_output=True, text=True, timeout=900)
     assert (tmp_path / f"fig{fig}.png").stat().st_size > 0
     assert list(tmp_path.glob("chart_case*_L1_full.csv")) and list(tmp_path.glob("chart_case*_L2_paper.csv"))
-    with open(tmp_path / "tongues.csv", newline="", encoding="utf-8") as f:
-        reader = csv.DictReader(line for line in f if not line.startswith("#"))  # after the header block
-        assert reader.fieldnames == COLUMNS
-        tongues = list(reader)
-        verdict = {(r["mode_l"], r["mode_k"], r["harmonic"]): r["rule_exists"] for r in tongues}
+    table = read_csv(tmp_path / "tongues.csv")
+    assert [column(name, unit) for name, unit in table.units.items()] == COLUMNS
+    assert not table.problems(), table.problems()
+    tongues = [dict(zip(table.columns, r)) for r in zip(*table.columns.values())]
+    verdict = {(r["mode_l"], r["mode_k"], str(int(r["harmonic"]))): r["rule_exists"] for r in tongues}
     for key in exists:
-        assert verdict[key] == "1", key
+        assert verdict[key] == 1, key
     for key in suppressed:
-        assert verdict[key] == "0", key
+        assert verdict[key] == 0, key
     case = "I" if fig == "8" else "II"
-    b = _check_boundaries(tmp_path / "boundaries.csv", case, sum(r["exists"] == "1" for r in tongues))
+    b = _check_boundaries(tmp_path / "boundaries.csv", case, sum(r["exists"] == 1 for r in tongues))
     found = np.char.startswith(b["status"].astype(str), "found")
     assert found[b["eps"] == 0.01].all()  # small eps: every tongue has both boundaries of its own
     if case == "I":
         # 2w33, L = 2 at eps0: the 2nd harmonic alone follows Eq. (36) (width ratio 1.003 at rtol 1e-9); with the
         # whole excitation the tongue's own branch is far narrower (0.384), docs/theory/parametric_elastic.md §5
-        hw = {r["mode_l"]: float(r[f"half_width_per_eps [{UNIT}]"]) for r in tongues if r["harmonic"] == "2"}
+        hw = {r["mode_l"]: r["half_width_per_eps"] for r in tongues if r["harmonic"] == 2}
         for excitation, lo, hi in (("harmonic_only", 0.97, 1.03), ("full", 0.30, 0.47)):
             r = _row(b, "w33", "w33", 2, excitation, 2)
             ratio = (b["upper"][r] - b["lower"][r]) / (2 * b["eps"][r] * hw["w33"])

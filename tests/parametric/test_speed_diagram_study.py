@@ -17,7 +17,7 @@ def test_quick_speed_diagram(tmp_path):
     assert (tmp_path / "speed_diagram_caseI.png").stat().st_size > 0
     table = read_csv(tmp_path / "speed_diagram_caseI.csv")
     assert table.units["ring_speed"] == table.units["omega_m"] == table.meta["frequency_unit"] == UNIT
-    assert table.number("frequency_scale_rad_s") > 0 and table.number("nominal_eps") > 0
+    assert not table.problems() and table.number("nominal_eps") > 0
     rows = [dict(zip(table.columns, r)) for r in zip(*table.columns.values())]
     by_speed = {round(float(r["ring_speed"]), 4): r for r in rows}
     # w_m = Z_r |Omega_r| = 100 x speed: 4.7 lies below every L = 1 tongue of w29..w33 (lowest: w29+w30 from ~4.72

@@ -138,6 +138,7 @@ def _study(name):
 def test_modes_study_quick_writes_the_tables(tmp_path):
     assert _study("geared_rotor_modes").main(["--out", str(tmp_path), "--quick"]) == 0
     table = read_csv(tmp_path / "modes.csv")
+    assert not table.problems(), table.problems()
     assert list(table.columns) == ["variant", "planets", "index", "frequency", "type", "gearbox_energy",
                                    "paper_frequency", "paper_type", "paper_energy"]
     assert table.units["frequency"] == table.units["paper_frequency"] == "Hz" and table.units["paper_energy"] == "%"
@@ -146,6 +147,7 @@ def test_modes_study_quick_writes_the_tables(tmp_path):
     assert set(zip(table["variant"], table["planets"])) == {("helical", 3), ("helical", 4), ("helical", 5),
                                                             ("spur", 4)}
     sens = read_csv(tmp_path / "sensitivity.csv")
+    assert not sens.problems(), sens.problems()
     assert list(sens.columns) == ["variant", "parameter", "index", "baseline_frequency", "changed_frequency",
                                   "shift", "mac", "type"]
     assert sens.units["shift"] == "%" and sens.units["changed_frequency"] == "Hz"
@@ -158,5 +160,6 @@ def test_campbell_study_quick_writes_three_cases(tmp_path):
     for case in "ABC":
         assert (tmp_path / f"campbell_{case}.png").stat().st_size > 0
     crit = read_csv(tmp_path / "critical_speeds.csv")
+    assert not crit.problems(), crit.problems()
     assert crit.units["speed"] == "rpm" and crit.units["frequency"] == "Hz"
     assert set(crit["case"]) == {"A", "B", "C"}
