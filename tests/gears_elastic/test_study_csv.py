@@ -2,10 +2,6 @@
 themselves: read back with :func:`instab.io.csvfile.read_csv`, each gives its model, frequency scale and units,
 and the frequencies in units of sqrt(k_zeta/m_p) times the scale in the header are the model's rad/s."""
 
-import runpy
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -14,27 +10,15 @@ from instab.gears.elastic.modelfile import load_builtin
 from instab.gears.elastic.paper import FIG4
 from instab.io.csvfile import read_csv
 
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
 #: Loci files: one schema (mode, ring_speed, frequency, category, phase_index).
 LOCI = ["mode", "ring_speed", "frequency", "category", "phase_index"]
 
 
-def _run(script: str, out) -> None:
-    argv = sys.argv
-    sys.argv = [script, "--out", str(out), "--quick"]
-    try:
-        with pytest.raises(SystemExit) as exc:
-            runpy.run_path(str(STUDIES / script), run_name="__main__")
-    finally:
-        sys.argv = argv
-    assert exc.value.code == 0
-
-
 @pytest.fixture(scope="module")
-def out(tmp_path_factory):
+def out(tmp_path_factory, run_study):
     root = tmp_path_factory.mktemp("elastic_studies")
     for fig in ("fig3", "fig4", "fig6", "fig7", "table2"):
-        _run(f"wang_parker_2021_{fig}.py", root / fig)
+        run_study(f"wang_parker_2021_{fig}.py", root / fig, "--quick")
     return root
 
 
