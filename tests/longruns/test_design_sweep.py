@@ -200,7 +200,9 @@ def test_cli_writes_self_describing_ranking(tmp_path):
     # sun input: carrier speed = sun speed / ratio (ring at rest)
     np.testing.assert_allclose(table["carrier_speed_min"], 2400 * np.pi / 30 / table["ratio"], rtol=1e-12)
     assert (tmp_path / "out" / "ranking.png").stat().st_size > 0
-    assert read_csv(tmp_path / "out" / "confirm.csv").units["floquet_growth_rate"] == "1/s"
+    confirm = read_csv(tmp_path / "out" / "confirm.csv")
+    assert confirm.units["floquet_growth_rate"] == "1/s"
+    assert not table.problems() and not confirm.problems(), (table.problems(), confirm.problems())
 
 
 def _mutated(table, key, value):
