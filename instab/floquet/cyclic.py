@@ -13,6 +13,22 @@ conjugates (Wang & Parker 2021 Eqs. 31-34; ``(phi_l, A phi_k) = delta_lk``, ``(p
 
 exact when every mode is kept, a Galerkin truncation otherwise (the retained band; check it by widening).
 
+**Damping.** With a viscous damping matrix C (``M q'' + (G + C) q' + K q = 0``) Eq. (31) reads
+``A x' + B x = -[C q' + eps dK q; 0]`` for ``x = [q'; q]``, ``A = diag(M, K0)``, ``B = [[G, K0], [-K0, 0]]``.
+Projecting on ``conj(v_a)`` (``(v_a, A v_b) = delta_ab``, ``(v_a, B v_b) = -j W_a delta_ab``) with
+``conj(v_a)^T [f; 0] = conj(j W_a z_a)^T f = -j W_a conj(z_a)^T f`` and ``q' = sum_b j W_b z_b y_b`` adds
+
+    y_a' += j W_a conj(z_a)^T C (j W_b z_b) y_b = -W_a W_b conj(z_a)^T C z_b y_b,
+
+the stiffness coupling's ``j W_a conj(z_a)^T (.) z_b`` with ``C`` times the velocity factor ``j W_b`` of column b.
+The diagonal is the decay rate of each mode, ``W_a^2 conj(z_a)^T C z_a``: ``zeta_k w_k`` for modal damping of a
+non-gyroscopic mode (``u^T M u = 1 / (2 w^2)``, ``C u = 2 zeta w M u``). The block is in general not diagonal
+(Rayleigh ``alpha M + beta K0`` on gyroscopic modes, whose A-orthogonality ``W_a W_b conj(z_a)^T M z_b +
+conj(z_a)^T K0 z_b = delta_ab`` does not make either term diagonal alone). When ``C R = R C`` (``R`` orthogonal),
+``conj(z_a)^T C z_b = e^{j 2 pi (delta_b - delta_a) / N} conj(z_a)^T C z_b``, so C couples equal phase indices
+only, like a harmonic L = 0: the phase-index structure below holds unchanged. The trace of the modal system is
+``-sum_a W_a^2 conj(z_a)^T C z_a`` (``-tr(M^-1 C)`` when every mode is kept), the Liouville check's rate.
+
 **Phase-index structure.** Column ``a`` has phase index ``delta_a`` (d of u_k, N - d of conj u_k; Eq. 39). With
 the mesh phases of Eqs. (25)-(26) the L-th harmonic couples ``delta_b`` only to ``delta_a = delta_b + s L (mod N)``
 with ``s = rotation * Z_r (mod N)`` (the planet sum of Eq. 42). So:
@@ -48,8 +64,8 @@ from ..modal import Modes
 from .methods import Magnus
 from .result import FloquetResult
 
-__all__ = ["CyclicModalFloquet", "CyclicSymmetryMethod", "PhaseBlock", "cyclic_modal_floquet", "cyclic_modes",
-           "phase_index_blocks"]
+__all__ = ["CyclicModalFloquet", "CyclicSymmetryMethod", "PhaseBlock", "check_damping_matrix", "cyclic_modal_floquet",
+           "cyclic_modes", "phase_index_blocks"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -161,7 +177,7 @@ def _make_block(cols, J0, coeffs, nu, phase_factor, r):
     """A block on modal columns ``cols``; real coordinates when ``cols`` holds every column's conjugate."""
     cols = np.asarray(cols)
     norm = float(sum(np.linalg.norm(C, 2) for C in coeffs.values()))
-    rho0 = float(np.max(np.abs(np.diag(J0))))
+    rho0 = float(np.linalg.norm(J0, 2))  # |jW - decay| for a diagonal J0; bounds the damping block's spectrum too
     mode_cols = cols[cols < r]
     if not np.array_equal(np.sort(cols), np.sort(np.concatenate([mode_cols, mode_cols + r]))):
         return _Block(cols, J0, coeffs, int(nu), np.asarray(phase_factor), rho0, norm)
@@ -320,7 +336,7 @@ def _group_blocks(delta, N, strategy):
 
 
 def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, method: Magnus | None = None,
-                         structure_tol: float = 1e-8, decay=None) -> CyclicModalFloquet:
+                         structure_tol: float = 1e-8, decay=None, damping=None) -> CyclicModalFloquet:
     """Build the engine from a system's retained modes.
 
     Parameters
@@ -340,6 +356,11 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
     decay : (r,) float, optional
         Modal damping: decay rate ``zeta_k w_k`` (1/s) of each retained mode, ``y_k' = (j w_k - zeta_k w_k) y_k``
         (:mod:`instab.damping`).
+    damping : (n_dof, n_dof) real array, optional
+        Viscous damping matrix C (e.g. Rayleigh ``alpha M + beta K0``, :func:`instab.damping.rayleigh_damping_matrix`)
+        commuting with the symmetry operator; it enters as the block ``-W_a W_b conj(z_a)^T C z_b`` (module
+        docstring), on top of ``decay``. Couplings of different phase indices above ``structure_tol`` raise
+        ``ValueError`` (C does not commute with R).
 
     Examples
     --------
@@ -387,7 +408,7 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                          "this system (mesh phases, rotation direction?)")
     strategy = "blocks" if s == 0 else "shifted" if math.gcd(s, N) == 1 else "full"
     mu = np.zeros(r) if decay is None else np.broadcast_to(np.asarray(decay, float), (r,))
-    J0 = np.diag(1j * W - np.concatenate([mu, mu]))
+    J0 = np.diag(1j * W - np.concatenate([mu, mu])) + _damping_block(damping, Z, W, delta, structure_tol)
     blocks = []
     if strategy == "shifted":
         dp = np.mod(pow(s, -1, N) * delta, N)  # delta' of each column
@@ -402,7 +423,40 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                 coeffs[float(L)] = Cp[L - 1][np.ix_(cols, cols)]
                 coeffs[-float(L)] = Cm[L - 1][np.ix_(cols, cols)]
             blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size), r))
-    return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H, float(mu.sum()))
+    return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H,
+                              float(-0.5 * np.trace(J0).real))
+
+
+def check_damping_matrix(C, n_dof: int, R=None, tol: float = 1e-8, name: str = "damping") -> np.ndarray:
+    """``C`` as a real ``(n_dof, n_dof)`` float array; with ``R``, ``|C R - R C| <= tol |C|`` (else ValueError)."""
+    C = np.asarray(C)
+    if C.shape != (n_dof, n_dof):
+        raise ValueError(f"{name} must be a ({n_dof}, {n_dof}) matrix (one row and column per DOF); got shape "
+                         f"{C.shape}")
+    if np.iscomplexobj(C) or not np.all(np.isfinite(C)):
+        raise ValueError(f"{name} must be a real, finite matrix (a viscous damping matrix C)")
+    C = C.astype(float)
+    if R is not None:
+        defect = np.abs(C @ R - R @ C).max() / max(np.abs(C).max(), np.finfo(float).tiny)
+        if defect > tol:
+            raise ValueError(f"{name} does not commute with the symmetry operator R (|C R - R C| / |C| = "
+                             f"{defect:.3g} > {tol:g}): its modal block would couple phase indices, which the "
+                             "cyclic-symmetry split cannot represent")
+    return C
+
+
+def _damping_block(C, Z, W, delta, structure_tol):
+    """``D[a, b] = -W_a W_b conj(z_a)^T C z_b`` (module docstring), zero without C; refuses phase-index mixing."""
+    if C is None:
+        return 0.0
+    C = check_damping_matrix(C, Z.shape[0])
+    D = -(W[:, None] * W[None, :]) * (Z.conj().T @ C @ Z)
+    mixed = np.abs(np.where(delta[:, None] == delta[None, :], 0, D)).max(initial=0.0)
+    defect = mixed / max(np.abs(D).max(initial=0.0), np.finfo(float).tiny)
+    if defect > structure_tol:
+        raise ValueError(f"damping couples different phase indices (relative size {defect:.3g} > structure_tol="
+                         f"{structure_tol:g}): the damping matrix does not commute with the symmetry operator R")
+    return D
 
 
 @dataclass(frozen=True, eq=False)
@@ -432,6 +486,10 @@ class CyclicSymmetryMethod:
         Phase indices of ``modes``.
     decay : (r,) float, optional
         Modal damping of the retained ``modes``: decay rate ``zeta_k w_k`` (1/s) of each (:func:`cyclic_modal_floquet`).
+    damping : (n_dof, n_dof) array, optional
+        Viscous damping matrix commuting with R (Rayleigh ``alpha M + beta K0``...), added to each system's own
+        ``C``; both enter the modal form as its damping block (:func:`cyclic_modal_floquet`), so a damped system
+        (:func:`instab.damping.with_damping`) is integrated with its damping.
     """
 
     R: np.ndarray | None
@@ -442,12 +500,19 @@ class CyclicSymmetryMethod:
     modes: Modes | None = None
     d: np.ndarray | None = None
     decay: np.ndarray | None = None
+    damping: np.ndarray | None = None
 
     def __post_init__(self):
         if (self.R is None) == (self.modes is None):
             raise ValueError("CyclicSymmetryMethod needs exactly one of R (all modes) and modes (retained ones)")
         if self.modes is not None and (self.d is None or np.shape(self.d) != (self.modes.n_modes,)):
             raise ValueError(f"d must give the phase index of each of the {self.modes.n_modes} retained modes")
+        if self.decay is not None and self.modes is None:
+            raise ValueError("decay is one rate per retained mode: give the modes (modes=, d=), or a damping matrix "
+                             "(damping=) with R")
+        if self.damping is not None:
+            n = self.R.shape[0] if self.modes is None else self.modes.shapes.shape[0]
+            object.__setattr__(self, "damping", check_damping_matrix(self.damping, n, self.R))
 
     @property
     def name(self) -> str:
@@ -462,7 +527,8 @@ class CyclicSymmetryMethod:
     def _engine(self, system):
         """The engine and the modal-to-state map of ``system``, built once per system (cached)."""
         cache = self.__dict__.setdefault("_cache", {})
-        key = hash((system.K0.tobytes(), system.G.tobytes(), *(h.tobytes() for h in system.harmonics)))
+        key = hash((system.K0.tobytes(), system.G.tobytes(), system.C.tobytes(),
+                    *(h.tobytes() for h in system.harmonics)))
         if key not in cache:
             if self.modes is None:
                 omega, U, d = cyclic_modes(system, self.R, self.n_planets)
@@ -471,8 +537,11 @@ class CyclicSymmetryMethod:
                     raise ValueError(f"the retained modes have {self.modes.shapes.shape[0]} DOF, the system "
                                      f"{system.n_dof}")
                 omega, U, d = self.modes.omega, self.modes.shapes, np.asarray(self.d)
+            C = system.C if self.damping is None else system.C + self.damping
+            if self.R is not None and np.any(system.C):
+                check_damping_matrix(system.C, system.n_dof, self.R, name="the system's damping C")
             eng = cyclic_modal_floquet(system, omega, U, d, self.n_planets, self.shift, self.magnus,
-                                       self.structure_tol, decay=self.decay if self.modes is not None else None)
+                                       self.structure_tol, decay=self.decay, damping=C if np.any(C) else None)
             X = None
             if self.full_state:
                 Z = np.concatenate([U, U.conj()], axis=1)

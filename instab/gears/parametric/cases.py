@@ -14,9 +14,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ...damping import validate_zeta
+from ...damping import rayleigh_damping_matrix, validate_zeta
 from ...errors import ModelError
 from ...floquet import CyclicSymmetryMethod, Magnus
+from ...floquet.cyclic import check_damping_matrix
 from ...perturbation import TongueTable
 from ...resonance import CLUSTER_RTOL
 from ..elastic.loci import NamedModes, named_modes
@@ -118,17 +119,31 @@ class ParametricCase:
         dd = self.named.d[cols]
         return cols[(dd == d % N) | (dd == (N - d) % N)]
 
-    def floquet_method(self, cols, magnus: Magnus | None = None, zeta=0.0) -> CyclicSymmetryMethod:
+    def floquet_method(self, cols, magnus: Magnus | None = None, zeta=0.0, rayleigh: tuple | None = None,
+                       damping=None) -> CyclicSymmetryMethod:
         """The cyclic-symmetry monodromy method on the modes ``cols`` (indices into ``named.modes``): their
         first-order modal Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any
-        excitation of :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``),
-        ``zeta`` the modal damping ratio (one value or one per mode of ``cols``, ``0 <= zeta < 1``)."""
+        excitation of :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``).
+
+        Damping (any combination): ``zeta`` the modal damping ratio of the retained gyroscopic modes (one value or
+        one per mode of ``cols``, ``0 <= zeta < 1``); ``rayleigh = (alpha, beta)`` the matrix
+        ``alpha M + beta K0`` of :attr:`system` (alpha in 1/s, beta in s, both >= 0); ``damping`` any damping
+        matrix of the system's DOF that commutes with the symmetry operator. The matrices enter the modal form
+        as its damping block (not diagonal on gyroscopic modes; :func:`instab.floquet.cyclic_modal_floquet`).
+        """
         cols = np.asarray(cols)
         kw = {} if magnus is None else {"magnus": magnus}
         decay = validate_zeta(zeta, len(cols)) * self.named.modes.omega[cols]
+        C = np.zeros_like(self.system.M)
+        if rayleigh is not None:
+            C = C + rayleigh_damping_matrix(self.system, *rayleigh)
+        if damping is not None:
+            C = C + check_damping_matrix(damping, self.system.n_dof)
+        if np.any(C):
+            check_damping_matrix(C, self.system.n_dof, self.model.symmetry_operator(), name="the damping matrix")
         return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring,
                                     modes=self.named.modes.subset(cols), d=self.named.d[cols], structure_tol=1e-8,
-                                    decay=decay if np.any(decay) else None, **kw)
+                                    decay=decay if np.any(decay) else None, damping=C if np.any(C) else None, **kw)
 
     def names_of(self, cols) -> list[str]:
         """Paper names of the modes ``cols``."""
