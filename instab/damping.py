@@ -27,7 +27,7 @@ import scipy.linalg as sla
 
 from .system import PeriodicSystem, PiecewiseSystem
 
-__all__ = ["damped_bounds", "damped_center_growth", "modal_damping_matrix", "rayleigh_damping_matrix",
+__all__ = ["damped_bounds", "damped_center_growth", "effective_zeta", "modal_damping_matrix", "rayleigh_damping_matrix",
            "validate_zeta", "with_damping"]
 
 
@@ -75,6 +75,19 @@ def with_damping(system, zeta=None, rayleigh: tuple | None = None):
     if isinstance(system, PiecewiseSystem):
         return PiecewiseSystem(**common, durations=system.durations, deviations=system.deviations)
     raise TypeError(f"with_damping needs a PeriodicSystem or PiecewiseSystem; got {type(system).__name__}")
+
+
+def effective_zeta(C, omega, shapes) -> np.ndarray:
+    """Damping ratio of each (gyroscopic) mode under a damping matrix: ``w_k conj(u_k)^T C u_k``.
+
+    With A-normalized shapes ``u_k`` (:class:`instab.modal.Modes`) the modal form's damping block has the decay
+    rate ``w_k^2 conj(u_k)^T C u_k`` on its diagonal (:mod:`instab.floquet.cyclic`); divided by ``w_k`` it is the
+    ratio that :func:`damped_bounds` takes (``alpha / (2 w) + beta w / 2`` for Rayleigh on a non-gyroscopic mode).
+    The block's off-diagonal part acts at second order between modes that are not resonant together.
+    """
+    w = np.asarray(omega, float)
+    U = np.asarray(shapes)
+    return w * np.einsum("ik,ij,jk->k", U.conj(), np.asarray(C, float), U).real
 
 
 def _rates(tongue, eps, zeta_l, zeta_k):
