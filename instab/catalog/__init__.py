@@ -71,10 +71,11 @@ class ChartSpec:
         into every output file's header and the amplitude at which ``instab chart --zeta`` reports the
         tongues that survive damping; None when the model has none (``eps_max`` is used there).
     chart : callable or None
-        ``f(omega_m, eps, harmonics=None, executor=None, zeta=0.0, progress=, store=, pilot=) -> StabilityChart``: the
+        ``f(omega_m, eps, harmonics=None, executor=None, zeta=0.0, progress=, store=, pilot=) -> StabilityChart``
+        (``rayleigh=(alpha, beta)`` too where the model supports it): the
         model's own chart (e.g. the elastic-ring cases' first-order modal engine on exactly the retained modes
         of the full model, :mod:`instab.catalog.elastic`); ``harmonics`` keeps only those
-        stiffness harmonics, ``zeta`` is a modal damping ratio. None: ``instab chart`` runs
+        stiffness harmonics, ``zeta`` is a modal damping ratio, ``rayleigh`` the matrix ``alpha M + beta K0``. None: ``instab chart`` runs
         :func:`instab.chart.stability_chart` on ``system``.
     """
 

@@ -65,18 +65,18 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
     band = c.band(band_dimless * u)
     checks = {}  # widening tests already run, by window, eps_max, damping and harmonics
 
-    def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, **run):
+    def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, rayleigh=None, **run):
         # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction), modes named
         # as in the paper; the band is the narrowest that a widening test on the chart's own window confirms
         system = c.system if harmonics is None else c.excited(c.fourier.only(harmonics))
-        key = (min(omega_m), max(omega_m), max(eps), tuple(np.ravel(zeta)), tuple(harmonics or ()))
+        key = (min(omega_m), max(omega_m), max(eps), tuple(np.ravel(zeta)), rayleigh, tuple(harmonics or ()))
         if key not in checks:
-            checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless, band_max_dimless)
+            checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless, band_max_dimless, rayleigh)
         check = checks[key]
         if not check.converged:
             warnings.warn(check.summary(u, UNIT), AccuracyWarning, stacklevel=2)
         cols = c.band(check.band)
-        result = stability_chart(system, omega_m, eps, method=c.floquet_method(cols, zeta=zeta),
+        result = stability_chart(system, omega_m, eps, method=c.floquet_method(cols, zeta=zeta, rayleigh=rayleigh),
                                  names=c.names_of(cols), executor=executor, **run)
         return replace(result, tongues=c.named_table(result.tongues, cols),
                        truncation=f"{cols.size} modes; " + check.summary(u, UNIT))
@@ -104,7 +104,7 @@ TRIAL_BANDS = (3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 16.0, 20.0, 25.0, 30.0)
 STRONG = 0.1
 
 def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: float,
-                max_dimless: float = 12.0) -> BandConvergence:
+                max_dimless: float = 12.0, rayleigh=None) -> BandConvergence:
     """The retained band a chart of ``system`` needs in its own window (:func:`instab.reduction.converge_band`).
 
     Growth rates at every mesh frequency of the chart at its largest eps (where tongues are widest) are computed
@@ -123,7 +123,7 @@ def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: fl
 
     def growth(band):
         cols = c.band(band)
-        return c.floquet_method(cols, zeta=zeta).modal_floquet(system, w, e).growth_rate
+        return c.floquet_method(cols, zeta=zeta, rayleigh=rayleigh).modal_floquet(system, w, e).growth_rate
 
     if len(bands) < 3:
         raise ModelError(f"the widening test needs three of the trial bands {TRIAL_BANDS} between band_dimless="

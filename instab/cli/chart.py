@@ -44,6 +44,9 @@ def register(subparsers) -> None:
                    help="keep only these stiffness harmonics (the others set to zero)")
     p.add_argument("--zeta", type=float, default=0.0,
                    help="modal viscous damping ratio of every mode, 0 <= zeta < 1 (default: %(default)s, undamped)")
+    p.add_argument("--rayleigh", type=float, nargs=2, metavar=("ALPHA", "BETA"),
+                   help="Rayleigh damping C = ALPHA M + BETA K0 of the model's mean system (SI, whatever --unit): "
+                        "ALPHA in 1/s, BETA in s, both >= 0; adds to --zeta")
     p.add_argument("--quick", action="store_true",
                    help=f"coarse grid ({_QUICK['n_omega']} x {_QUICK['n_eps']}) for a fast look")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
@@ -82,14 +85,17 @@ def run(args: argparse.Namespace) -> int:
     _check("--n-eps", n_eps, n_eps >= 2, "needs at least 2 grid points")
     _check("--workers", args.workers, args.workers >= 1, "must be at least 1")
     _check("--zeta", args.zeta, 0 <= args.zeta < 1, "a modal damping ratio must satisfy 0 <= zeta < 1")
+    if args.rayleigh is not None:
+        _check("--rayleigh", args.rayleigh, all(math.isfinite(v) and v >= 0 for v in args.rayleigh),
+               "ALPHA (1/s) and BETA (s) must be finite and >= 0")
     if args.harmonics:
         n_h = getattr(system, "n_harmonics", 0)
         bad = [L for L in args.harmonics if not 1 <= L <= n_h]
         _check("--harmonics", bad, not bad, f"harmonics must lie in 1..{n_h} for model {spec.name!r}")
         system = system.with_harmonics([KL if L in args.harmonics else np.zeros_like(KL)
                                         for L, KL in enumerate(system.harmonics, start=1)])
-    if args.zeta > 0 and spec.chart is None:
-        system = with_damping(system, zeta=args.zeta)
+    if (args.zeta > 0 or args.rayleigh) and spec.chart is None:
+        system = with_damping(system, zeta=args.zeta or None, rayleigh=args.rayleigh)
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
@@ -98,7 +104,8 @@ def run(args: argparse.Namespace) -> int:
 
     def run_chart(executor):
         if spec.chart is not None:  # the model's own engine
-            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, zeta=args.zeta, **run)
+            damp = {} if args.rayleigh is None else {"rayleigh": tuple(args.rayleigh)}
+            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, zeta=args.zeta, **damp, **run)
         return stability_chart(system, omega, eps, executor=executor, method=spec.method, **run)
 
     try:
@@ -124,8 +131,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"first-order tongues in [{lo / spec.freq_scale:g}, {hi / spec.freq_scale:g}] {spec.freq_unit} "
               f"(bounds at eps={eps_max:g}):")
         print(table.summary(eps=eps_max, frequency_unit=spec.freq_scale, unit=spec.freq_unit))
-    if args.zeta > 0:
-        print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta))
+    if args.zeta > 0 or args.rayleigh:
+        print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta,
+                                args.rayleigh))
     found = chart.labels_present()
     more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
     print(f"unstable regions found ({len(found)} tongues, each named by the modes that carry its growing Floquet "
@@ -141,21 +149,31 @@ def _file_meta(spec) -> dict:
             "nominal_eps": "none" if spec.nominal_eps is None else float(spec.nominal_eps)}
 
 
-def _damped_survivors(tongues, spec, zeta: float) -> str:
-    """Which first-order tongues (of the table or the overlay) survive modal damping zeta at the spec's reference
-    amplitude, by the damped bounds of Nayfeh & Mook Sec. 5.4 (:func:`instab.damping.damped_bounds`)."""
+def _damped_survivors(tongues, spec, zeta: float, rayleigh=None) -> str:
+    """Which first-order tongues (of the table or the overlay) survive modal damping zeta (plus Rayleigh
+    ``(alpha, beta)``, ratio ``alpha / (2 w) + beta w / 2`` per mode, exact for non-gyroscopic modes; Craig &
+    Kurdila Sec. 10.5) at the spec's reference amplitude, by the damped bounds of Nayfeh & Mook Sec. 5.4
+    (:func:`instab.damping.damped_bounds`)."""
     eps0 = spec.nominal_eps or spec.eps_max
+    alpha, beta = (0.0, 0.0) if rayleigh is None else rayleigh
+
+    def ratio(w):
+        return zeta + alpha / (2 * w) + beta * w / 2
+
     alive, closed = [], []
     for named in tongues:
         t = getattr(named, "tongue", named)  # an overlay entry renames a tongue
         if not t.exists or getattr(t, "kind", "sum") != "sum":
             continue
-        lo, hi = damped_bounds(t, eps0, zeta)
+        lo, hi = damped_bounds(t, eps0, ratio(t.omega_l), ratio(t.omega_k))
         if not math.isnan(float(lo)):
             alive.append(f"{named.label} [{lo / spec.freq_scale:.4g}, {hi / spec.freq_scale:.4g}]")
         else:
             closed.append(named.label)
-    return (f"with modal damping zeta={zeta:g} at eps={eps0:.4g}: {len(alive)} first-order tongues survive "
+    what = f"modal damping zeta={zeta:g}" + ("" if rayleigh is None else
+                                             f" and Rayleigh alpha={alpha:g} 1/s, beta={beta:g} s (modal ratio "
+                                             "alpha/(2w) + beta w/2)")
+    return (f"with {what} at eps={eps0:.4g}: {len(alive)} first-order tongues survive "
             f"(damped bounds in {spec.freq_unit})"
             + (": " + ", ".join(alive) if alive else "") + f"; {len(closed)} closed by damping"
             + (": " + ", ".join(closed) if closed else ""))
