@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, minimize_scalar
 
+from instab.catalog.elastic import case_chart_spec
 from instab.damping import damped_bounds, effective_zeta, rayleigh_damping_matrix
 from instab.gears.parametric.cases import wang_parker_case
 
@@ -83,3 +84,25 @@ def test_tongue_closes_where_the_closed_form_says(ring):
         assert peak(0.98 * predicted) > 0 > peak(1.02 * predicted)
         rel.append(brentq(peak, 0.9 * predicted, 1.1 * predicted, xtol=1e-9) / predicted - 1)
     assert abs(rel[0]) < 3e-3 and 1.7 < rel[0] / rel[1] < 2.3, rel  # O(eps): 1.4e-3, 7.1e-4 measured
+
+
+def test_floquet_method_refuses_bad_damping(ring):
+    c, cols, *_ = ring
+    n = c.system.n_dof
+    with pytest.raises(ValueError, match="Rayleigh beta=-1"):
+        c.floquet_method(cols, rayleigh=(0.0, -1.0))
+    with pytest.raises(ValueError, match=rf"\({n}, {n}\) matrix"):
+        c.floquet_method(cols, damping=np.eye(3))
+    lopsided = np.diag(np.linspace(1.0, 2.0, n))
+    with pytest.raises(ValueError, match="does not commute with the symmetry operator"):
+        c.floquet_method(cols, damping=lopsided)
+
+
+def test_catalog_chart_takes_rayleigh(ring):
+    """The catalog's chart (``instab chart --rayleigh``) passes the damping to its engine."""
+    c, _, _, t, rayleigh = ring
+    spec = case_chart_spec("I")
+    w, eps = np.array([t.center]), np.array([0.0, 0.1])
+    free = spec.chart(w, eps, progress=False)
+    damped = spec.chart(w, eps, rayleigh=rayleigh, progress=False)
+    assert damped.growth_rate[0, 0] < 0 and damped.growth_rate[1, 0] < free.growth_rate[1, 0]
