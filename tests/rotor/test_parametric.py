@@ -1,11 +1,15 @@
 """Beyond seed 004: the gearbox's time-varying mesh stiffness in the geared rotor -- closed-form tongues, the
 phase-index rule across the whole line, and a Floquet check on a modal reduction."""
 
+import importlib.util
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from instab.errors import ModelError
 from instab.floquet.monodromy import monodromy
+from instab.io.csvfile import read_csv
 from instab.reduction import reduce_to_modes
 from instab.rotor.geared import build_geared_rotor
 from instab.rotor.parametric import input_rpm, mesh_tongues, rotor_symmetry_operator
@@ -70,17 +74,13 @@ def test_time_varying_mesh_needs_teeth_that_assemble():
 
 @pytest.mark.slow  # a Floquet chart on the 17-DOF reduction
 def test_floquet_study_quick_writes_chart_and_tongues(tmp_path):
-    import csv
-    import importlib.util
-    from pathlib import Path
-
     path = Path(__file__).resolve().parents[2] / "studies" / "geared_rotor_floquet.py"
     spec = importlib.util.spec_from_file_location("geared_rotor_floquet", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     assert mod.main(["--out", str(tmp_path), "--quick"]) == 0
     assert (tmp_path / "floquet_chart.png").stat().st_size > 0
-    with open(tmp_path / "tongues.csv", encoding="utf-8") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    assert rows and all(r["exists"] == r["rule_exists"] for r in rows)
-    assert "input_speed [rpm]" in rows[0] and "center [Hz]" in rows[0]
+    table = read_csv(tmp_path / "tongues.csv")
+    assert not table.problems(), table.problems()
+    assert table["exists"].size and np.array_equal(table["exists"], table["rule_exists"])
+    assert table.units["input_speed"] == "rpm" and table.units["center"] == "Hz"
