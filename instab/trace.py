@@ -33,7 +33,10 @@ at the bracket's unstable end, on either side of it). So ``g = (log rho)^2`` at 
 square-root corner. For a damped system ``g = log rho`` (a simple zero). ``g`` only places the probes; the
 verdicts (``rho > 1 + tol``, ``tol`` as in :func:`instab.chart.stability_chart`) decide the bracket.
 
-Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy.monodromy`).
+Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy.monodromy`), and with a
+band-truncated :class:`~instab.floquet.ModalMethod` (``full_state`` False, e.g. the cyclic-symmetry method on
+retained modes), whose modal multipliers (``modal_floquet``) take the place of the monodromy's; its tongue
+seeds are those of its retained modes, and a modal decay makes it damped.
 """
 
 from __future__ import annotations
@@ -45,7 +48,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .chart import UNSTABLE_TOL
+from .chart import UNSTABLE_TOL, truncated
 from .errors import AccuracyWarning
 from .floquet import monodromy
 from .perturbation import tongues as compute_tongues
@@ -65,8 +68,12 @@ _MAX_EVALUATIONS = 80
 
 
 def _floquet_kernel(system, omega_m, eps, method):
-    """Sweep kernel: multipliers and the larger self-check defect of each point."""
-    res = monodromy(system, omega_m, eps, method=method)
+    """Sweep kernel: multipliers and the larger self-check defect of each point (the state monodromy's, or the
+    retained modes' of a truncated modal method)."""
+    if truncated(method):
+        res = method.modal_floquet(system, omega_m, eps)
+    else:
+        res = monodromy(system, omega_m, eps, method=method)
     symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
     return {"multipliers": res.multipliers, "defect": np.fmax(res.liouville_defect, symp)}
 
@@ -417,7 +424,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     eps : 1-D array, ascending
         Amplitude levels (>= 0).
     method : monodromy method, optional
-        Any method of :func:`instab.floquet.monodromy.monodromy` (default: the core's fast one).
+        Any method of :func:`instab.floquet.monodromy.monodromy` (default: the core's fast one), or a
+        band-truncated :class:`~instab.floquet.ModalMethod` (its modal multipliers).
     rtol : float
         Boundary tolerance relative to omega_m (> 0).
     seed_stride : int
@@ -430,7 +438,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         Also seed the centres ``(w_l + w_k) / n`` of the higher-order sum tongues up to ``n = seed_order H``
         (``H`` harmonics; products of harmonics open them with widths ~ eps^(n/H)); 1: the first-order table only.
     modes : Modes, optional
-        Mean-system modes for the default tongue table.
+        Mean-system modes for the default tongue table (default: computed, or a truncated method's retained
+        modes).
     executor, chunk_size
         As in :func:`instab.sweep.run_points` (each round of probes is one sweep).
     unstable_tol : float
@@ -453,8 +462,10 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     window = (float(w_grid[0]), float(w_grid[-1]))
     if int(seed_order) != seed_order or seed_order < 1:
         raise ValueError(f"seed_order must be a positive integer; got {seed_order!r}")
-    seeds = _seeds(system, window, tongues, modes, int(seed_order))
-    damped = bool(system.is_damped)
+    modal = truncated(method)
+    md = method.modes if modal and modes is None else modes
+    seeds = _seeds(system, window, tongues, md, int(seed_order))
+    damped = bool(system.is_damped) or (modal and bool(np.any(getattr(method, "decay", None))))
     evaluate = _Evaluator(system, method, executor, chunk_size, unstable_tol)
     coarse_step = float(np.max(np.diff(w_grid)))
     seed_levels = set(range(0, e_levels.size, int(seed_stride))) | {e_levels.size - 1}

@@ -12,6 +12,7 @@ from scipy.optimize import brentq
 from scipy.special import mathieu_a, mathieu_b
 
 from instab import (
+    PeriodicSystem,
     PiecewiseSystem,
     mathieu_system,
     modes,
@@ -19,6 +20,8 @@ from instab import (
     random_gyroscopic_system,
     stability_chart,
 )
+from instab.floquet import CyclicSymmetryMethod, cyclic_modes
+from instab.modal import Modes
 from instab.trace import _seeds, trace_chart
 
 RTOL = 1e-6
@@ -76,22 +79,51 @@ def test_mathieu_trace_cost(mathieu_trace):
     assert tc.cost["evaluations"] == tc.cost["coarse"] + tc.cost["seeds"] + tc.cost["trace"]
 
 
-def reference_boundaries(system, w_fine, e):
-    """Fine-grid verdicts and bisection (to 1e-11 relative) of every cell that changes verdict."""
-    rho = monodromy(system, w_fine, e).spectral_radius
-    unstable = rho > 1 + 1e-7
+def reference_boundaries(system, w_fine, e, radius=None):
+    """Fine-grid verdicts and bisection (to 1e-11 relative) of every cell that changes verdict; ``radius(w, e)``
+    gives the spectral radius (default: of the core's monodromy)."""
+    radius = radius or (lambda w, e: monodromy(system, w, e).spectral_radius)
+    unstable = radius(w_fine, e) > 1 + 1e-7
     out = []
     for j in np.flatnonzero(unstable[:-1] != unstable[1:]):
         lo, hi = w_fine[j], w_fine[j + 1]
         ulo = unstable[j]
         while hi - lo > 1e-11 * hi:
             mid = 0.5 * (lo + hi)
-            if (monodromy(system, mid, e).spectral_radius > 1 + 1e-7) == ulo:
+            if (radius(mid, e) > 1 + 1e-7) == ulo:
                 lo = mid
             else:
                 hi = mid
         out.append(0.5 * (lo + hi))
     return np.array(out), unstable
+
+
+def check_against_fine_grid(tc, system, w_fine, levels, seed_step, centres, radius=None):
+    """Every traced boundary of the ``levels`` is a fine-grid bisection boundary to rtol, every fine-grid unstable
+    interval wider than ``seed_step`` or holding a seed centre is traced, and the traced verdicts equal the fine
+    grid's outside the missed intervals. Returns the numbers of reference intervals and of missed ones."""
+    lo, hi = tc.window
+    n_ref = n_missed = 0
+    for i in levels:
+        ref, verdict = reference_boundaries(system, w_fine, tc.eps[i], radius)
+        found = tc.boundaries_at(i)
+        for w in found:
+            assert np.min(np.abs(ref - w)) <= RTOL * w, (tc.eps[i], w, ref)
+        edges = np.concatenate([[lo] if verdict[0] else [], ref, [hi] if verdict[-1] else []]).reshape(-1, 2)
+        missed = np.zeros(w_fine.size, dtype=bool)
+        for a, b in edges:
+            n_ref += 1
+            must = b - a >= seed_step or np.any((centres > a) & (centres < b))
+            hit = [np.min(np.abs(found - x)) <= RTOL * x if found.size else False for x in (a, b)
+                   if x not in (lo, hi)]
+            if must:
+                assert all(hit), (tc.eps[i], a, b, found)
+            n_missed += not all(hit)
+            if not all(hit):
+                missed |= (w_fine >= a) & (w_fine <= b)
+        wrong = tc.unstable(w_fine)[i] != verdict
+        assert not np.any(wrong & ~missed), (tc.eps[i], w_fine[wrong & ~missed])
+    return n_ref, n_missed
 
 
 @pytest.mark.parametrize("damping", [0.0, 0.002])
@@ -107,28 +139,8 @@ def test_random_gyroscopic_against_fine_grid_bisection(damping):
     tc = trace_chart(system, seed_grid, eps, rtol=RTOL, seed_order=2)
     assert tc.inconsistent_levels == ()
     centres = np.array([c for c, _ in _seeds(system, tc.window, None, None, 2)])
-    w_fine = np.linspace(lo, hi, 4001)
-    n_ref = n_missed = 0
-    for i in (10, 20, 30):
-        ref, verdict = reference_boundaries(system, w_fine, eps[i])
-        found = tc.boundaries_at(i)
-        for w in found:
-            assert np.min(np.abs(ref - w)) <= RTOL * w, (eps[i], w, ref)
-        edges = np.concatenate([[lo] if verdict[0] else [], ref, [hi] if verdict[-1] else []]).reshape(-1, 2)
-        missed = np.zeros(w_fine.size, dtype=bool)
-        for a, b in edges:
-            n_ref += 1
-            must = b - a >= np.diff(seed_grid)[0] or np.any((centres > a) & (centres < b))
-            hit = [np.min(np.abs(found - x)) <= RTOL * x if found.size else False for x in (a, b)
-                   if x not in (lo, hi)]
-            if must:
-                assert all(hit), (eps[i], a, b, found)
-            n_missed += not all(hit)
-            if not all(hit):
-                missed |= (w_fine >= a) & (w_fine <= b)
-        # the traced unstable set agrees with the fine grid's verdicts outside the missed intervals
-        wrong = tc.unstable(w_fine)[i] != verdict
-        assert not np.any(wrong & ~missed), (eps[i], w_fine[wrong & ~missed])
+    n_ref, n_missed = check_against_fine_grid(tc, system, np.linspace(lo, hi, 4001), (10, 20, 30),
+                                              np.diff(seed_grid)[0], centres)
     assert n_ref - n_missed >= 20, (n_ref, n_missed)  # 21 of 29 (undamped): the misses are as documented above
     assert tc.cost["trace_per_point"] <= 5.0, tc.cost
 
@@ -171,3 +183,52 @@ def test_meissner_piecewise_exact_boundaries():
         root = brentq(excess, w * (1 - 3 * RTOL), w * (1 + 3 * RTOL), args=(e,), xtol=1e-14)
         assert abs(root - w) <= RTOL * w
     assert tc.cost["trace_per_point"] <= 5.0, tc.cost
+
+
+def cyclic_ring(n_sectors: int, shift: int):
+    """``n_sectors`` identical sectors of two unit masses: mass a grounded (1.0), tied to b (2.0) and to the next
+    sector's a (0.3), mass b grounded (0.5); a's grounding modulated by 0.4 eps with sector n lagging by
+    ``2 pi shift n / N`` (in phase for shift 0). Returns the system and its symmetry operator (sector n -> n + 1)."""
+    N, n = n_sectors, 2 * n_sectors
+    K = np.zeros((n, n))
+    K1 = np.zeros((n, n), dtype=complex)
+    for i in range(N):
+        a, b, a_next = 2 * i, 2 * i + 1, 2 * ((i + 1) % N)
+        K[a, a] += 1.0
+        K[b, b] += 0.5
+        for p, q, k in ((a, b, 2.0), (a, a_next, 0.3)):
+            K[np.ix_((p, q), (p, q))] += k * np.array([[1.0, -1.0], [-1.0, 1.0]])
+        K1[a, a] = 0.4 * np.exp(-2j * np.pi * shift * i / N)
+    R = np.kron(np.roll(np.eye(N), 1, 0), np.eye(2))
+    return PeriodicSystem(M=np.eye(n), K0=K, harmonics=(K1,)), R
+
+
+@pytest.mark.parametrize("shift, zeta", [(0, 0.0), (1, 0.0), (1, 0.002)])
+def test_truncated_modal_method_against_fine_grid_bisection(shift, zeta):
+    """A band-truncated cyclic-symmetry method (3 of 6 modes, so no state monodromy: ``full_state`` False) is
+    traced through its modal multipliers; the boundaries agree to rtol with a fine-grid bisection of the same
+    method's ``modal_floquet`` (in-phase blocks, sequential phasing, and with modal damping). The intervals not
+    traced are the documented blind spot: the second-order tongue near (w_1 + w_2) / 2, narrower than the seed
+    step (``check_against_fine_grid`` asserts every wider one, and every one holding a seed, is traced)."""
+    system, R = cyclic_ring(3, shift)
+    w, U, d = cyclic_modes(system, R, 3)
+    keep = w < 1.9  # the three lower modes (d = 0, 1, 2); the upper three are dropped
+    one = np.ones(int(keep.sum()))
+    band = Modes(w[keep], U[:, keep], one.astype(int), 0 * one, one < 0, 0 * one, "hermitian", system.labels)
+    decay = zeta * w[keep] if zeta else None
+    method = CyclicSymmetryMethod(None, 3, shift, modes=band, d=d[keep], decay=decay)
+    assert not method.full_state
+    seed_grid = np.linspace(1.0, 4.0, 25)
+    tc = trace_chart(system, seed_grid, np.linspace(0.0, 0.3, 13), method=method, rtol=RTOL)
+    assert tc.inconsistent_levels == () and tc.method == method.name
+    centres = np.array([c for c, _ in _seeds(system, tc.window, None, band, 1)])
+
+    def radius(w, e):
+        return method.modal_floquet(system, w, e).spectral_radius
+
+    n_ref, n_missed = check_against_fine_grid(tc, system, np.linspace(1.0, 4.0, 3001), (4, 8, 12),
+                                              np.diff(seed_grid)[0], centres, radius)
+    assert n_ref - n_missed >= 6, (n_ref, n_missed)
+    assert np.all(tc.boundary_error <= RTOL * tc.boundary_omega * (1 + 1e-9))
+    if not zeta:  # damped, the tongue tips closing at the critical eps cost 6.5 per point here (not asserted)
+        assert tc.cost["trace_per_point"] <= 5.0, tc.cost
