@@ -1,32 +1,44 @@
 """Benchmark: the main job's chart (Wang & Parker 2021 Case I / II) against the FLOP floor, the starting commit,
 the traced mode and the naive per-point solve_ivp monodromy -- every ratio from this one run.
 
-* matmul rate: batched complex ``matmul`` at the engine's block sizes (the engine's kernel).
-* FLOP floor of a point: for each phase-index block of size m, ``steps x 15`` products of ``8 m^3`` real FLOPs
-  (an order-6 Magnus step is ~15 matrix products); ``floor_fraction`` = floor time / engine time per point,
-  the engine timed serially (one process, one BLAS thread) on a subsample of the grid.
-* ``speedup``: the same serial subsample with the code of the starting commit ``BASE_COMMIT`` (extracted by
-  ``git archive`` into a temporary directory and run in a subprocess), over the current code.
-* ``case2_over_case1``: chart time of Case II over Case I on the same grid and band (process pool).
-* traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6) on the chart's eps levels: ``traced_eval_ratio`` =
-  monodromies of a grid that locates boundaries to the same tolerance (spacing 2 rtol omega_m on every level)
-  over the traced mode's; its boundary error against 3x the Magnus steps (bisection to 1e-8, top level).
-* ``naive_ratio``: naive ``solve_ivp`` (DOP853, rtol 1e-9) of the full-state monodromy, timed on
-  ``--naive-points`` points, times the grid that reaches the traced accuracy, over the traced run's time.
+The engine is the main job's: the cyclic-symmetry method on the first-order modal Galerkin truncation of the
+full model on its modes up to a band (``ParametricCase.floquet_method(c.band(B u))``, ``--band B`` in units of
+sqrt(k_zeta/m_p)), the same band for both cases.
 
-Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2]
-The machine-readable last line: ``floor_fraction=F case2_over_case1=R speedup=S traced_eval_ratio=E naive_ratio=N``.
+* matmul rate: batched ``matmul`` at the engine's block sizes and dtypes (real for self-conjugate blocks).
+* FLOP floor of a point: for each block of size m, ``steps x 15`` products (an order-6 Magnus step is ~15 matrix
+  products) of ``8 m^3`` real FLOPs (complex block) or ``2 m^3`` (real block); ``floor_fraction`` = floor time /
+  engine time per point, the engine (``modal_floquet`` with the dominant vector's shares, as the chart runs it)
+  timed serially (one process, one BLAS thread) on a subsample of the grid at the largest eps.
+* ``speedup``: chart seconds per point on that serial subsample with the code of the starting commit
+  ``BASE_COMMIT`` (extracted by ``git archive`` into a temporary directory and run in a subprocess; its engine is
+  the full-state cyclic-symmetry method, run on the Galerkin projection on the same band's modes) over the
+  current main-job chart, both at the same fixed number of Magnus steps (the most the current engine picks there).
+* ``case2_over_case1``: chart time of Case II over Case I on the same grid and band (process pool).
+* traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6, on the main-job engine; ``--quick``: fewer eps levels
+  and a sub-window): ``traced_eval_ratio`` = monodromies of a grid that locates boundaries to the same accuracy
+  (spacing ``2 rtol omega_m``, whose midpoints are within ``rtol omega_m``, on every level: counted, not run)
+  over the traced mode's; its boundary error against three times the Magnus steps (bisection to 1e-8, top level).
+* ``naive_ratio``: naive ``solve_ivp`` (DOP853, rtol 1e-9) of the full-state monodromy of the band's Galerkin
+  projection, timed on ``--naive-points`` points, times the grid that reaches the traced accuracy, over the
+  traced run's time.
+
+Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2] [--band 6]
+The machine-readable last line: ``floor_fraction=F case2_over_case1=R speedup=S traced_eval_ratio=E naive_ratio=N``
+(NaN, with the reason printed above it, for a part that could not run).
 Nothing is asserted; timings on a loaded machine are noisy, ratios within the run are what to read.
 """
 
 import argparse
 import dataclasses
+import functools
 import json
 import os
 import subprocess
 import sys
 import tempfile
 import time
+import traceback
 from pathlib import Path
 
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -34,22 +46,18 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np
 
-from instab import (
-    Magnus,
-    Reference,
-    catalog,
-    monodromy,
-    stability_chart,
-)
+from instab import Magnus, Reference, catalog, monodromy, stability_chart
+from instab.catalog.elastic import case_chart_spec
+from instab.gears.parametric.cases import wang_parker_case
 from instab.sweep import process_pool
-from instab.trace import trace_chart
+from instab.trace import floquet_points, trace_chart
 
 #: The commit issue 10 started from (its engine is the "before" of ``speedup``).
 BASE_COMMIT = "48bff71"
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: Serial timing of the engine on ``n`` points of a saved system, with the package found on PYTHONPATH: the code
+#: Serial timing of a chart on ``n`` points of a saved system, with the package found on PYTHONPATH: the code
 #: of the starting commit (its cyclic-symmetry method lives in instab.gears.parametric.method).
 _SERIAL_BASE = """
 import json, sys, time
@@ -67,26 +75,32 @@ print(json.dumps({"seconds_per_point": (time.perf_counter() - t0) / w.size}))
 """
 
 
-def serial_seconds(spec, omega, eps: float) -> float:
-    """Seconds per point of the current code's chart of ``spec`` on the points ``omega`` at ``eps`` (serial)."""
-    stability_chart(spec.system, omega[:2], [eps], method=spec.method, progress=False)
+@functools.cache
+def projection(case: str, band: float):
+    """Catalog spec whose system is the Galerkin projection on the modes up to ``band`` (its method full-state)."""
+    return case_chart_spec(case, band_dimless=band)
+
+
+def chart_seconds(system, method, omega, eps: float) -> float:
+    """Seconds per point of the current code's chart of ``system`` on the points ``omega`` at ``eps`` (serial)."""
+    stability_chart(system, omega[:2], [eps], method=method, progress=False)
     t0 = time.perf_counter()
-    stability_chart(spec.system, omega, [eps], method=spec.method, progress=False)
+    stability_chart(system, omega, [eps], method=method, progress=False)
     return (time.perf_counter() - t0) / omega.size
 
 
-def base_seconds(spec, omega, eps: float) -> float:
-    """The same with the starting commit's code (``git archive`` into a temporary directory, a subprocess)."""
-    sysm, m = spec.system, spec.method
-    if sysm.is_damped:
+def base_seconds(system, method, omega, eps: float, steps: int) -> float:
+    """The same with the starting commit's code (``git archive`` into a temporary directory, a subprocess), its
+    full-state cyclic-symmetry method (``method.R``) at ``steps`` Magnus steps."""
+    if system.is_damped:
         raise ValueError("the base-commit timing passes an undamped system")
     with tempfile.TemporaryDirectory() as tmp:
         archive = subprocess.run(["git", "-C", str(ROOT), "archive", BASE_COMMIT, "instab"], capture_output=True,
                                  check=True).stdout
         subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
         data = Path(tmp) / "system.npz"
-        np.savez(data, M=sysm.M, K0=sysm.K0, G=sysm.G, harmonics=np.array(sysm.harmonics), R=m.R,
-                 n_planets=m.n_planets, shift=m.shift, steps=m.magnus.steps, omega=omega, eps=eps)
+        np.savez(data, M=system.M, K0=system.K0, G=system.G, harmonics=np.array(system.harmonics), R=method.R,
+                 n_planets=method.n_planets, shift=method.shift, steps=steps, omega=omega, eps=eps)
         out = subprocess.run([sys.executable, "-c", _SERIAL_BASE, str(data)], capture_output=True, text=True,
                              check=True, cwd=tmp, env=dict(os.environ, PYTHONPATH=tmp))
     return json.loads(out.stdout.strip().splitlines()[-1])["seconds_per_point"]
@@ -101,20 +115,22 @@ def boundary_error(system, tc, method, rtol: float, n_max: int = 4):
     a, b = w0 * (1 - 20 * rtol * side), w0 * (1 + 20 * rtol * side)  # unstable end, stable end
 
     def unstable(w):
-        return monodromy(system, w, tc.eps[i], method=method).spectral_radius > 1 + 1e-7
+        return floquet_points(system, w, np.full(w.shape, tc.eps[i]), method).spectral_radius > 1 + 1e-7
 
     ok = unstable(a) & ~unstable(b)
-    while np.max(np.abs(b - a) / w0) > 1e-8:
+    while np.max(np.abs(b - a) / w0, initial=0.0) > 1e-8:
         m = 0.5 * (a + b)
         u = unstable(m)
         a, b = np.where(u, m, a), np.where(u, b, m)
     return np.where(ok, np.abs(0.5 * (a + b) - w0) / w0, np.inf)
 
 
-def matmul_seconds(m: int, batch: int, reps: int = 20) -> float:
-    """Seconds per complex m x m product, batched like the engine."""
+def matmul_seconds(m: int, dtype, batch: int, reps: int = 20) -> float:
+    """Seconds per m x m product of ``dtype``, batched like the engine."""
     rng = np.random.default_rng(0)
-    a = rng.standard_normal((batch, m, m)) + 1j * rng.standard_normal((batch, m, m))
+    a = rng.standard_normal((batch, m, m)).astype(dtype)
+    if np.dtype(dtype).kind == "c":
+        a = a + 1j * rng.standard_normal((batch, m, m))
     b = a.copy()
     a @ b
     t0 = time.perf_counter()
@@ -123,80 +139,156 @@ def matmul_seconds(m: int, batch: int, reps: int = 20) -> float:
     return (time.perf_counter() - t0) / (reps * batch)
 
 
+def engine_steps(method, system, omega, eps: float):
+    """The engine and the Magnus steps per period it takes on each of its blocks at the points, (blocks, P)."""
+    eng = method._engine(system)[0]
+    e = np.full(omega.shape, eps)
+    return eng, np.array([eng.method.n_steps(blk, blk.nu * omega, max(1, eng.n_harmonics // blk.nu), e)
+                          for blk in eng.blocks])
+
+
+def run_part(name: str, fn):
+    """``fn()``, or None (printed as NaN) with the reason when it raises."""
+    try:
+        return fn()
+    except Exception as exc:  # noqa: BLE001 - the last line must print whatever failed
+        traceback.print_exc()
+        print(f"{name}: not measured ({type(exc).__name__}: {exc})")
+        return None
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--case", choices=("I", "II"), default="I", help="case of the floor, speedup and traced parts")
-    p.add_argument("--quick", action="store_true", help="coarse grid and subsamples (under 10 minutes)")
+    p.add_argument("--quick", action="store_true", help="coarse grid, subsamples, traced sub-window (< 10 minutes)")
     p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--naive-points", type=int, default=None)
+    p.add_argument("--band", type=float, default=6.0, help="retained band, units of sqrt(k_zeta/m_p)")
+    p.add_argument("--naive-points", type=int, default=1)
     args = p.parse_args(argv)
     n_serial = 16 if args.quick else 64
-    naive_points = args.naive_points or 1
-    specs = {c: catalog.get(f"wang_parker_2021_case_{c}") for c in ("I", "II")}
-    spec = specs[args.case]
+    cases = {c: wang_parker_case(c) for c in ("I", "II")}
+    c = cases[args.case]
+    u = c.model.omega_scale
+    spec = catalog.get(f"wang_parker_2021_case_{args.case}")  # the main job's window, eps range and grid
     n_omega, n_eps = (24, 4) if args.quick else spec.grid
-    n_trace = 6 if args.quick else n_eps
     lo, hi = spec.omega_window
     omega, eps = np.linspace(lo, hi, n_omega), np.linspace(0.0, spec.eps_max, n_eps)
-    print(f"{spec.name}: {spec.system.n_dof} DOF; grid {n_eps} x {n_omega}; {args.workers} workers; "
-          f"machine shared with other jobs (timings noisy)")
+    methods = {k: cc.floquet_method(cc.band(args.band * u)) for k, cc in cases.items()}
+    method = methods[args.case]
+    band_text = (f"band {args.band:g} sqrt(k_zeta/m_p): " +
+                 ", ".join(f"Case {k} {m.modes.n_modes} modes" for k, m in methods.items()))
+    print(f"Wang & Parker 2021 Case {args.case}: {c.system.n_dof}-DOF model, main-job engine on the {band_text}; "
+          f"grid {n_eps} x {n_omega}; {args.workers} workers; machine shared with other jobs (timings noisy)")
 
     # --- charts of both cases on the same grid and band
-    t_chart = {}
-    with process_pool(args.workers) as ex:
-        ex.submit(int, 0).result()
-        for c, sp in specs.items():
-            ch = stability_chart(sp.system, omega, eps, method=sp.method, executor=ex, progress=False)
-            t_chart[c] = ch.cost["seconds"]
-            print(f"Case {c}: chart {t_chart[c]:.1f} s, {ch.cost['points'] / t_chart[c]:.1f} points/s, "
-                  f"{len(ch.labels_present())} labelled regions; {ch.method}")
-    ratio21 = t_chart["II"] / t_chart["I"]
+    def charts():
+        t = {}
+        with process_pool(args.workers) as ex:
+            ex.submit(int, 0).result()
+            for k, cc in cases.items():
+                ch = stability_chart(cc.system, omega, eps, method=methods[k], executor=ex, progress=False)
+                t[k] = ch.cost["seconds"]
+                print(f"Case {k}: chart {t[k]:.1f} s, {ch.cost['points'] / t[k]:.1f} points/s, "
+                      f"{len(ch.labels_present())} labelled regions; {ch.method}")
+        return t["II"] / t["I"]
 
-    # --- the FLOP floor of the engine on this machine
-    eng = spec.method._engine(spec.system)[0]
-    steps = spec.method.magnus.steps
-    sizes = [blk.J0.shape[0] for blk in eng.blocks]
-    batch = n_serial
-    flops = sum(steps * 15 * 8 * m**3 for m in sizes)
-    floor = sum(steps * 15 * matmul_seconds(m, batch) for m in sizes)
+    ratio21 = run_part("case2_over_case1", charts)
+
+    # --- the FLOP floor of the engine on this machine (serial, the largest eps)
     w_serial = np.linspace(lo, hi, n_serial)
-    t_now = serial_seconds(spec, w_serial, spec.eps_max)
-    print(f"engine blocks {sizes} ({eng.strategy}), {steps} Magnus-6 steps: {flops / 1e6:.1f} MFLOP per point; "
-          f"matmul floor {1e3 * floor:.2f} ms, engine {1e3 * t_now:.2f} ms per point (serial)")
-    floor_fraction = floor / t_now
-    t_base = base_seconds(spec, w_serial, spec.eps_max)
-    speedup = t_base / t_now
-    print(f"starting commit {BASE_COMMIT}: {1e3 * t_base:.2f} ms per point -> speedup {speedup:.2f}x")
+    e_top = spec.eps_max
 
-    # --- traced mode on the chart's levels, and its boundary error against 3x the steps at rtol 1e-8
+    def floor_part():
+        eng, per_point = engine_steps(method, c.system, w_serial, e_top)
+        steps = per_point.mean(axis=1)
+        sizes = [blk.J0.shape[0] for blk in eng.blocks]
+        real = [blk.J0.dtype.kind == "f" for blk in eng.blocks]
+        flops = sum(s * 15 * (2 if r else 8) * m**3 for s, m, r in zip(steps, sizes, real))
+        floor = sum(s * 15 * matmul_seconds(m, blk.J0.dtype, n_serial) for s, m, blk in zip(steps, sizes, eng.blocks))
+        method.modal_floquet(c.system, w_serial[:2], np.full(2, e_top), participation=True)
+        t0 = time.perf_counter()
+        method.modal_floquet(c.system, w_serial, np.full(n_serial, e_top), participation=True)
+        t_eng = (time.perf_counter() - t0) / n_serial
+        kinds = ", ".join(f"{m}{'r' if r else 'c'}" for m, r in zip(sizes, real))
+        print(f"engine blocks [{kinds}] ({eng.strategy}; r real, c complex), Magnus-6 steps per block "
+              f"{[round(float(s), 1) for s in steps]}: {flops / 1e6:.1f} MFLOP per point; matmul floor {1e3 * floor:.2f} ms, "
+              f"engine {1e3 * t_eng:.2f} ms per point (serial)")
+        return floor / t_eng
+
+    floor_fraction = run_part("floor_fraction", floor_part)
+
+    # --- the starting commit on the same band, subsample and steps
+    def speedup_part():
+        fixed = int(engine_steps(method, c.system, w_serial, e_top)[1].max())
+        now = chart_seconds(c.system, dataclasses.replace(method, magnus=Magnus(order=6, steps=fixed)), w_serial,
+                            e_top)
+        red = projection(args.case, args.band)
+        t_base = base_seconds(red.system, red.method, w_serial, e_top, fixed)
+        full_now = chart_seconds(red.system, dataclasses.replace(red.method, magnus=Magnus(order=6, steps=fixed)),
+                                 w_serial, e_top)
+        print(f"chart per point at {fixed} Magnus steps, serial: main job (modal truncation, {method.modes.n_modes} "
+              f"modes) {1e3 * now:.2f} ms; starting commit {BASE_COMMIT} (full-state cyclic method on the "
+              f"{red.system.n_dof}-DOF projection) {1e3 * t_base:.2f} ms; current code on that projection "
+              f"{1e3 * full_now:.2f} ms -> speedup {t_base / now:.2f}x")
+        return t_base / now
+
+    speedup = run_part("speedup", speedup_part)
+
+    # --- traced mode on the main-job engine, and its boundary error against 3x the steps at rtol 1e-8
     rtol = 1e-6
-    coarse = np.linspace(lo, hi, 13 if args.quick else 25)
-    e_trace = np.linspace(0.0, spec.eps_max, n_trace)
-    with process_pool(args.workers) as ex:  # each round of probes split over the workers
-        ex.submit(int, 0).result()
-        tc = trace_chart(spec.system, coarse, e_trace, method=spec.method, rtol=rtol, executor=ex, chunk_size=4)
-    grid_equiv = e_trace.size * np.log(hi / lo) / (2 * rtol)
-    traced_ratio = grid_equiv / tc.cost["evaluations"]
-    print(f"traced: {tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
-          f"(coarse {tc.cost['coarse']}, seeds {tc.cost['seeds']}, trace {tc.cost['trace']}: "
-          f"{tc.cost['trace_per_point']:.2f} per point), {tc.cost['seconds']:.1f} s; a grid at the same accuracy: "
-          f"{grid_equiv:.3g} monodromies -> {traced_ratio:.3g}x fewer")
-    fine = dataclasses.replace(spec.method, magnus=Magnus(order=6, steps=3 * steps))
-    berr = boundary_error(spec.system, tc, fine, rtol)
-    print(f"traced boundary error vs {3 * steps} steps, bisection to 1e-8 (top level, {berr.size} boundaries): "
-          f"max {np.max(berr) if berr.size else np.nan:.1e} (relative)")
+    t_lo, t_hi = (4.6 * u, 5.4 * u) if args.quick else (lo, hi)
+    e_trace = np.linspace(0.0, spec.eps_max, 10 if args.quick else n_eps)
 
-    # --- naive per-point solve_ivp of the full state, timed on a subsample
-    w_naive = tc.boundary_omega[-naive_points:]
-    t1 = time.perf_counter()
-    monodromy(spec.system, w_naive, spec.eps_max, method=Reference(integrator="DOP853", rtol=1e-9, atol=1e-12))
-    t_naive = (time.perf_counter() - t1) / w_naive.size
-    naive_ratio = t_naive * grid_equiv / tc.cost["seconds"]
-    print(f"naive solve_ivp (DOP853, rtol 1e-9), full state: {t_naive:.1f} s per point; on the grid of the traced "
-          f"accuracy {t_naive * grid_equiv / 3600:.3g} h -> {naive_ratio:.3g}x the traced run "
-          f"(on the chart grid itself: {t_naive * omega.size * eps.size / t_chart[args.case]:.3g}x the chart)")
-    print(f"floor_fraction={floor_fraction:.3f} case2_over_case1={ratio21:.2f} speedup={speedup:.2f} "
-          f"traced_eval_ratio={traced_ratio:.3g} naive_ratio={naive_ratio:.3g}")
+    def traced():
+        with process_pool(args.workers) as ex:  # each round of probes split over the workers
+            ex.submit(int, 0).result()
+            tc = trace_chart(c.system, np.linspace(t_lo, t_hi, 13 if args.quick else 25), e_trace, method=method,
+                             rtol=rtol, executor=ex, chunk_size=4)
+        grid_equiv = e_trace.size * np.log(t_hi / t_lo) / (2 * rtol)
+        print(f"traced on [{t_lo / u:g}, {t_hi / u:g}] sqrt(k_zeta/m_p), {e_trace.size} eps levels: "
+              f"{tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
+              f"(coarse {tc.cost['coarse']}, seeds {tc.cost['seeds']}, trace {tc.cost['trace']}: "
+              f"{tc.cost['trace_per_point']:.2f} per point), {tc.cost['seconds']:.1f} s, inconsistent levels "
+              f"{len(tc.inconsistent_levels)}; a grid at the same accuracy: {grid_equiv:.3g} monodromies -> "
+              f"{grid_equiv / tc.cost['evaluations']:.3g}x fewer")
+        return tc, grid_equiv
+
+    trace_out = run_part("traced_eval_ratio", traced)
+    traced_ratio = trace_out[1] / trace_out[0].cost["evaluations"] if trace_out else None
+
+    def trace_error():
+        tc = trace_out[0]
+        fine = dataclasses.replace(method, magnus=Magnus(order=6, min_steps=8, h_rho=method.magnus.h_rho / 3))
+        berr = boundary_error(c.system, tc, fine, rtol)
+        print(f"traced boundary error vs 3x the Magnus steps, bisection to 1e-8 (top level, {berr.size} "
+              f"boundaries): max {np.max(berr, initial=np.nan) if berr.size else np.nan:.1e} (relative)")
+
+    if trace_out:
+        run_part("traced boundary error", trace_error)
+
+    # --- naive per-point solve_ivp of the full state (the band's Galerkin projection), timed on a subsample
+    def naive():
+        tc, grid_equiv = trace_out
+        red = projection(args.case, args.band)
+        w_naive = np.linspace(t_lo, t_hi, args.naive_points + 2)[1:-1]
+        t1 = time.perf_counter()
+        monodromy(red.system, w_naive, spec.eps_max, method=Reference(integrator="DOP853", rtol=1e-9, atol=1e-12))
+        t_naive = (time.perf_counter() - t1) / w_naive.size
+        print(f"naive solve_ivp (DOP853, rtol 1e-9), full state of the {red.system.n_dof}-DOF projection: "
+              f"{t_naive:.2f} s per point; on the grid of the traced accuracy {t_naive * grid_equiv / 3600:.3g} h "
+              f"-> {t_naive * grid_equiv / tc.cost['seconds']:.3g}x the traced run")
+        return t_naive * grid_equiv / tc.cost["seconds"]
+
+    naive_ratio = run_part("naive_ratio", naive) if trace_out else None
+    if not trace_out:
+        print("naive_ratio: not measured (it compares with the traced run, which did not finish)")
+
+    def fmt(x, spec_):
+        return "nan" if x is None else format(x, spec_)
+
+    print(f"floor_fraction={fmt(floor_fraction, '.3f')} case2_over_case1={fmt(ratio21, '.2f')} "
+          f"speedup={fmt(speedup, '.2f')} traced_eval_ratio={fmt(traced_ratio, '.3g')} "
+          f"naive_ratio={fmt(naive_ratio, '.3g')}")
     return 0
 
 

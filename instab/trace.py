@@ -55,7 +55,7 @@ from .perturbation import tongues as compute_tongues
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PeriodicSystem
 
-__all__ = ["TracedChart", "trace_chart"]
+__all__ = ["TracedChart", "floquet_points", "trace_chart"]
 
 #: Widening factor of a continuation bracket whose two probes agree, and the most widenings.
 _GROW, _MAX_GROW = 4.0, 8
@@ -67,13 +67,18 @@ _SEED_PROBE = 1e-3
 _MAX_EVALUATIONS = 80
 
 
-def _floquet_kernel(system, omega_m, eps, method):
-    """Sweep kernel: multipliers and the larger self-check defect of each point (the state monodromy's, or the
-    retained modes' of a truncated modal method)."""
+def floquet_points(system, omega_m, eps, method=None):
+    """Floquet multipliers of the points: of the state monodromy
+    (:func:`instab.floquet.monodromy.monodromy`), or of the retained modes for a band-truncated
+    :class:`~instab.floquet.ModalMethod` (its ``modal_floquet``). Returns a FloquetResult."""
     if truncated(method):
-        res = method.modal_floquet(system, omega_m, eps)
-    else:
-        res = monodromy(system, omega_m, eps, method=method)
+        return method.modal_floquet(system, omega_m, eps)
+    return monodromy(system, omega_m, eps, method=method)
+
+
+def _floquet_kernel(system, omega_m, eps, method):
+    """Sweep kernel: multipliers and the larger self-check defect of each point (:func:`floquet_points`)."""
+    res = floquet_points(system, omega_m, eps, method)
     symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
     return {"multipliers": res.multipliers, "defect": np.fmax(res.liouville_defect, symp)}
 

@@ -22,7 +22,7 @@ from instab import (
 )
 from instab.floquet import CyclicSymmetryMethod, cyclic_modes
 from instab.modal import Modes
-from instab.trace import _seeds, trace_chart
+from instab.trace import _seeds, floquet_points, trace_chart
 
 RTOL = 1e-6
 
@@ -224,7 +224,7 @@ def test_truncated_modal_method_against_fine_grid_bisection(shift, zeta):
     centres = np.array([c for c, _ in _seeds(system, tc.window, None, band, 1)])
 
     def radius(w, e):
-        return method.modal_floquet(system, w, e).spectral_radius
+        return floquet_points(system, w, e, method).spectral_radius
 
     n_ref, n_missed = check_against_fine_grid(tc, system, np.linspace(1.0, 4.0, 3001), (4, 8, 12),
                                               np.diff(seed_grid)[0], centres, radius)
