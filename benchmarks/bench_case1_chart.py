@@ -18,7 +18,7 @@ sqrt(k_zeta/m_p)), the same band for both cases.
 * traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6, on the main-job engine; ``--quick``: fewer eps levels
   and a sub-window): ``traced_eval_ratio`` = monodromies of a grid that locates boundaries to the same accuracy
   (spacing ``2 rtol omega_m``, whose midpoints are within ``rtol omega_m``, on every level: counted, not run)
-  over the traced mode's; its boundary error against three times the Magnus steps (bisection to 1e-8, top level).
+  over the traced mode's; its boundary error against three times the Magnus steps (bisection to 1e-8, middle and top levels).
 * ``naive_ratio``: naive ``solve_ivp`` (DOP853, rtol 1e-9) of the full-state monodromy of the band's Galerkin
   projection, timed on ``--naive-points`` points, times the grid that reaches the traced accuracy, over the
   traced run's time.
@@ -106,23 +106,24 @@ def base_seconds(system, method, omega, eps: float, steps: int) -> float:
     return json.loads(out.stdout.strip().splitlines()[-1])["seconds_per_point"]
 
 
-def boundary_error(system, tc, method, rtol: float, n_max: int = 4):
-    """Relative distance of the traced boundaries of the top level to those of ``method``, found by batched
-    bisection from brackets of +-20 rtol around them (verdict: spectral radius > 1 + 1e-7)."""
-    i = tc.eps.size - 1
-    sel = np.flatnonzero(tc.boundary_eps == tc.eps[i])[:n_max]
-    w0, side = tc.boundary_omega[sel], tc.stable_side[sel]
+def boundary_error(system, tc, method, rtol: float, n_max: int = 6):
+    """Relative distance of up to ``n_max`` traced boundaries of each of the middle and top levels to those of
+    ``method``, found by batched bisection from brackets of +-20 rtol around them (verdict: spectral radius
+    > 1 + 1e-7; inf where the bracket does not hold a change of verdict)."""
+    levels = sorted({tc.eps.size // 2, tc.eps.size - 1})
+    sel = np.concatenate([np.flatnonzero(tc.boundary_eps == tc.eps[i])[:n_max] for i in levels])
+    w0, side, e = tc.boundary_omega[sel], tc.stable_side[sel], tc.boundary_eps[sel]
     a, b = w0 * (1 - 20 * rtol * side), w0 * (1 + 20 * rtol * side)  # unstable end, stable end
 
     def unstable(w):
-        return floquet_points(system, w, np.full(w.shape, tc.eps[i]), method).spectral_radius > 1 + 1e-7
+        return floquet_points(system, w, e, method).spectral_radius > 1 + 1e-7
 
     ok = unstable(a) & ~unstable(b)
-    while np.max(np.abs(b - a) / w0, initial=0.0) > 1e-8:
+    while sel.size and np.max(np.abs(b - a) / w0) > 1e-8:
         m = 0.5 * (a + b)
         u = unstable(m)
         a, b = np.where(u, m, a), np.where(u, b, m)
-    return np.where(ok, np.abs(0.5 * (a + b) - w0) / w0, np.inf)
+    return np.where(ok, np.abs(0.5 * (a + b) - w0) / w0, np.inf), tc.eps[levels]
 
 
 def matmul_seconds(m: int, dtype, batch: int, reps: int = 20) -> float:
@@ -240,10 +241,9 @@ def main(argv=None) -> int:
     e_trace = np.linspace(0.0, spec.eps_max, 10 if args.quick else n_eps)
 
     def traced():
-        with process_pool(args.workers) as ex:  # each round of probes split over the workers
-            ex.submit(int, 0).result()
-            tc = trace_chart(c.system, np.linspace(t_lo, t_hi, 13 if args.quick else 25), e_trace, method=method,
-                             rtol=rtol, executor=ex, chunk_size=4)
+        # serial: its rounds of probes are a few points each, which a process pool slows down
+        tc = trace_chart(c.system, np.linspace(t_lo, t_hi, 13 if args.quick else 25), e_trace, method=method,
+                         rtol=rtol)
         grid_equiv = e_trace.size * np.log(t_hi / t_lo) / (2 * rtol)
         print(f"traced on [{t_lo / u:g}, {t_hi / u:g}] sqrt(k_zeta/m_p), {e_trace.size} eps levels: "
               f"{tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
@@ -258,10 +258,13 @@ def main(argv=None) -> int:
 
     def trace_error():
         tc = trace_out[0]
-        fine = dataclasses.replace(method, magnus=Magnus(order=6, min_steps=8, h_rho=method.magnus.h_rho / 3))
-        berr = boundary_error(c.system, tc, fine, rtol)
-        print(f"traced boundary error vs 3x the Magnus steps, bisection to 1e-8 (top level, {berr.size} "
-              f"boundaries): max {np.max(berr, initial=np.nan) if berr.size else np.nan:.1e} (relative)")
+        steps = 3 * int(engine_steps(method, c.system, np.array([t_lo, t_hi]), e_top)[1].max())
+        fine = dataclasses.replace(method, magnus=Magnus(order=6, steps=steps))
+        berr, levels = boundary_error(c.system, tc, fine, rtol)
+        worst = f"{np.max(berr):.1e}" if berr.size else "nan (no boundary on these levels)"
+        at = ", ".join(f"{x:.4g}" for x in levels)
+        print(f"traced boundary error vs {steps} Magnus steps (3x the most the engine takes), bisection to 1e-8 "
+              f"(eps {at}; {berr.size} boundaries): max {worst} (relative; rtol {rtol:g})")
 
     if trace_out:
         run_part("traced boundary error", trace_error)
