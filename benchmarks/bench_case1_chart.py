@@ -18,7 +18,8 @@ sqrt(k_zeta/m_p)), the same band for both cases.
 * traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6, on the main-job engine; ``--quick``: fewer eps levels
   and a sub-window): ``traced_eval_ratio`` = monodromies of a grid that locates boundaries to the same accuracy
   (spacing ``2 rtol omega_m``, whose midpoints are within ``rtol omega_m``, on every level: counted, not run)
-  over the traced mode's; its boundary error against three times the Magnus steps (bisection to 1e-8, middle and top levels).
+  over the traced mode's; its boundary error against three times the Magnus steps (bisection to 1e-8, middle
+  and top levels).
 * ``naive_ratio``: naive ``solve_ivp`` (DOP853, rtol 1e-9) of the full-state monodromy of the band's Galerkin
   projection, timed on ``--naive-points`` points, times the grid that reaches the traced accuracy, over the
   traced run's time.
