@@ -36,7 +36,7 @@ verdicts (``rho > 1 + tol``, ``tol`` as in :func:`instab.chart.stability_chart`)
 Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy.monodromy`), and with a
 band-truncated :class:`~instab.floquet.ModalMethod` (``full_state`` False, e.g. the cyclic-symmetry method on
 retained modes), whose modal multipliers (``modal_floquet``) take the place of the monodromy's; its tongue
-seeds are those of its retained modes, and a modal decay makes it damped.
+seeds are those of its retained modes, and its modal ``decay`` or ``damping`` matrix makes it damped.
 """
 
 from __future__ import annotations
@@ -470,7 +470,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     modal = truncated(method)
     md = method.modes if modal and modes is None else modes
     seeds = _seeds(system, window, tongues, md, int(seed_order))
-    damped = bool(system.is_damped) or (modal and bool(np.any(getattr(method, "decay", None))))
+    damped = bool(system.is_damped) or (modal and any(np.any(getattr(method, name, None))
+                                                      for name in ("decay", "damping")))
     evaluate = _Evaluator(system, method, executor, chunk_size, unstable_tol)
     coarse_step = float(np.max(np.diff(w_grid)))
     seed_levels = set(range(0, e_levels.size, int(seed_stride))) | {e_levels.size - 1}

@@ -203,11 +203,12 @@ def cyclic_ring(n_sectors: int, shift: int):
     return PeriodicSystem(M=np.eye(n), K0=K, harmonics=(K1,)), R
 
 
-@pytest.mark.parametrize("shift, zeta", [(0, 0.0), (1, 0.0), (1, 0.002)])
-def test_truncated_modal_method_against_fine_grid_bisection(shift, zeta):
+@pytest.mark.parametrize("shift, zeta, beta", [(0, 0.0, 0.0), (1, 0.0, 0.0), (1, 0.002, 0.0), (1, 0.0, 0.002)])
+def test_truncated_modal_method_against_fine_grid_bisection(shift, zeta, beta):
     """A band-truncated cyclic-symmetry method (3 of 6 modes, so no state monodromy: ``full_state`` False) is
     traced through its modal multipliers; the boundaries agree to rtol with a fine-grid bisection of the same
-    method's ``modal_floquet`` (in-phase blocks, sequential phasing, and with modal damping). The intervals not
+    method's ``modal_floquet`` (in-phase blocks, sequential phasing, with modal damping and with a damping matrix
+    ``beta K0``). The intervals not
     traced are the documented blind spot: the second-order tongue near (w_1 + w_2) / 2, narrower than the seed
     step (``check_against_fine_grid`` asserts every wider one, and every one holding a seed, is traced)."""
     system, R = cyclic_ring(3, shift)
@@ -216,7 +217,8 @@ def test_truncated_modal_method_against_fine_grid_bisection(shift, zeta):
     one = np.ones(int(keep.sum()))
     band = Modes(w[keep], U[:, keep], one.astype(int), 0 * one, one < 0, 0 * one, "hermitian", system.labels)
     decay = zeta * w[keep] if zeta else None
-    method = CyclicSymmetryMethod(None, 3, shift, modes=band, d=d[keep], decay=decay)
+    method = CyclicSymmetryMethod(None, 3, shift, modes=band, d=d[keep], decay=decay,
+                                  damping=beta * system.K0 if beta else None)
     assert not method.full_state
     seed_grid = np.linspace(1.0, 4.0, 25)
     tc = trace_chart(system, seed_grid, np.linspace(0.0, 0.3, 13), method=method, rtol=RTOL)
@@ -230,5 +232,5 @@ def test_truncated_modal_method_against_fine_grid_bisection(shift, zeta):
                                               np.diff(seed_grid)[0], centres, radius)
     assert n_ref - n_missed >= 6, (n_ref, n_missed)
     assert np.all(tc.boundary_error <= RTOL * tc.boundary_omega * (1 + 1e-9))
-    if not zeta:  # damped, the tongue tips closing at the critical eps cost 6.5 per point here (not asserted)
+    if not (zeta or beta):  # damped, the tongue tips closing at the critical eps cost ~6.5 per point (not asserted)
         assert tc.cost["trace_per_point"] <= 5.0, tc.cost
