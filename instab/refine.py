@@ -14,18 +14,27 @@ otherwise a ``2 w_l`` tongue overlapping the ``w_l + w_k`` one would count as th
 
 Procedure for each (tongue, eps), all of them batched together:
 
-1. inside point: the tongue centre and four points at +-0.4, +-0.8 of the first-order half-width
-   (docs/theory/multiple_scales.md); the unstable one nearest the centre. None unstable: status ``"merged"`` if
-   at one of them the tongue's modes hold at least :data:`MERGE_SHARE` of an unstable Floquet vector of another
-   branch (its region has swallowed the tongue), else ``"closed"``.
-2. outside point, per side: probes at the first-order bound and 0.5, 1, 2, 4, 8 half-widths beyond it;
-   the first one off the branch going outward. None: status ``"not_found"``.
+1. inside point, per side: the middle of the first-order unstable interval next to that side and four points at
+   +-0.4, +-0.8 of its half-length (:meth:`instab.perturbation.Tongue.intervals`; docs/theory/multiple_scales.md);
+   the unstable one nearest the middle. A single-mode tongue has one interval, ``centre -+ eps * half_width_per_eps``;
+   a split cluster's (:mod:`instab.resonance`) is not symmetric about the centre and may have stable gaps inside,
+   so each side starts in its own outermost interval and its section finds the outer boundary. None unstable:
+   status ``"merged"`` if at one of them the tongue's modes hold at least :data:`MERGE_SHARE` of an unstable Floquet
+   vector of another branch (its region has swallowed the tongue), else ``"closed"``.
+2. outside point, per side: probes at the first-order bound (:meth:`instab.perturbation.Tongue.bounds`) and 0.5, 1,
+   2, 4, 8 first-order half-widths (half the bounds' distance) beyond it; the first one off the branch going
+   outward. None: status ``"not_found"``.
 3. sectioning of [inside, outside] until the bracket is shorter than ``rtol * centre``. The 7 points of a round
    cluster around the root of the quadratic (or, with two samples, linear) interpolant of ``g`` through the
    unstable samples nearest the boundary, plus the bracket midpoint; ``g`` is
    ``log|mu|^2`` for an undamped system (the first-order growth rate, ``s^2 = eps^2 w_l w_k |chi|^2
    - delta^2/4``, is quadratic in omega_m and vanishes linearly at a boundary) and ``log|mu|`` for a
-   damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section).
+   damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section). The new
+   bracket is the one after the outermost unstable sample, so a narrow stable gap inside the tongue (two multiplier
+   pairs of a split cluster trading places, a few 1e-5 wide on the split shaft of tests/chart/test_refine_cluster.py)
+   is stepped over rather than reported as its edge; after convergence 8 points between the bracket and the first
+   stable probe are checked the same way (up to :data:`_GAP_SCANS` times), and sectioning resumes past any
+   unstable one.
 4. branch check: at a boundary the branch's multiplier returns to the unit circle, so fewer multipliers are
    unstable at the stable end of the final bracket than at its unstable end: status ``"found"``, the boundary
    the bracket midpoint, the bracket length recorded. If as many stay unstable, the growing solution only moved
@@ -112,6 +121,11 @@ def _modal_pair_kernel(system, omega_m, eps, method, ti, sides, ratio, unstable_
     return {**out, "defect": defect, "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
 
 
+#: Rescans of the part beyond a converged bracket (fractions ``_SCAN`` of the way to the first stable probe) for
+#: on-branch unstable points past a stable gap.
+_GAP_SCANS = 3
+_SCAN = np.arange(1, 9) / 9
+
 #: Offsets of the section points around the secant estimate, in units of its distance to the bracket ends.
 _STENCIL = np.array([-1.0, -0.1, -0.01, 0.01, 0.1, 1.0])
 
@@ -163,7 +177,8 @@ class TongueBoundaries:
     lower, upper : (n_tongues, n_eps) float
         Numerical boundaries (rad/s): the midpoint of the final bracket; NaN unless the status is ``"found"``.
     predicted_lower, predicted_upper : (n_tongues, n_eps) float
-        First-order multiple-scales bounds ``centre -+ eps * half_width_per_eps``.
+        First-order multiple-scales bounds (:meth:`instab.perturbation.Tongue.bounds`: ``centre -+ eps *
+        half_width_per_eps`` for a single-mode tongue, the asymmetric ends of a split cluster's amplitude equations).
     status_lower, status_upper : (n_tongues, n_eps) str
         ``"found"``: the tongue's multiplier returns to the unit circle there (the number of unstable multipliers
         drops across the final bracket); ``"merged"``: its branch joins another tongue's unstable region, so no
@@ -290,6 +305,13 @@ def _side_modes(t, members: tuple, w: float, md: Modes) -> list:
     return idx.tolist()
 
 
+def _outer_intervals(t, eps: float) -> tuple:
+    """The first and the last first-order unstable ``omega_m`` interval of tongue ``t`` at ``eps`` (the same one
+    for a single-mode tongue; ``(centre, centre)`` twice where nothing is unstable at first order)."""
+    iv = t.intervals(eps) or [(t.center, t.center)]
+    return iv[0], iv[-1]
+
+
 def _check_tongues(tongues, md: Modes) -> tuple:
     """The tongues as a tuple and each one's l and k side as lists of indices in ``md``."""
     ts = tuple(tongues)
@@ -404,7 +426,11 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
                       for i, t in enumerate(ts)])
     extra = (*extra, sides, ratio, unstable_tol)
     centre = np.array([[t.center] * ne for t in ts])
-    hw = np.array([t.half_width_per_eps for t in ts])[:, None] * eps[None, :]
+    ends = np.array([[_outer_intervals(t, e) for e in eps] for t in ts])  # (nt, ne, 2 sides, (lower, upper))
+    pred = np.stack([ends[..., 0, 0], ends[..., 1, 1]])  # (2, nt, ne): first-order lower and upper bounds
+    hw = 0.5 * (pred[1] - pred[0])
+    mid = np.moveaxis(ends.mean(axis=-1), -1, 0)  # (2, nt, ne) middle of each side's outermost interval
+    half = np.moveaxis(0.5 * (ends[..., 1] - ends[..., 0]), -1, 0)
     TI = np.arange(nt)[:, None] * np.ones(ne, dtype=int)
     E = np.broadcast_to(eps, (nt, ne))
     cost = {"evaluations": 0, "rounds": 0, "expm": 0}
@@ -433,8 +459,8 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
             tables.append(compute_tongues(mean, modes=md, names=names))
         return _partners(tables[0], own, omega_m, e, ti, sub)
 
-    # 1. inside points
-    w_in = centre[..., None] + hw[..., None] * _INSIDE
+    # 1. inside points, per side (leading axis: lower, upper)
+    w_in = mid[..., None] + half[..., None] * _INSIDE
     o_in, pts_in = evaluate(w_in, E[..., None], TI[..., None])
     u_in, g_in = o_in["flag"].reshape(w_in.shape), o_in["g"].reshape(w_in.shape)
     has_in = u_in.any(axis=-1)
@@ -451,44 +477,60 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
         partner_in[merged_in] = partners(pts_in[0][sel], pts_in[1][sel], pts_in[2][sel], sub)
     # 2. outside probes, lower side (sign -1) and upper side (sign +1), stacked on a leading side axis
     sign = np.array([-1.0, 1.0])[:, None, None]
-    w_out = centre + sign * hw
-    probes = w_out[..., None] + sign[..., None] * hw[..., None] * _OUTSIDE
+    probes = pred[..., None] + sign[..., None] * hw[..., None] * _OUTSIDE
     probes = np.maximum(probes, 1e-3 * centre[..., None])  # omega_m stays positive
     s_out = ~evaluate(probes, E[..., None], TI[..., None])[0]["flag"].reshape(probes.shape)
     has_out = s_out.any(axis=-1)
     outside = np.take_along_axis(probes, np.argmax(s_out, axis=-1)[..., None], axis=-1)[..., 0]
     # 3. sectioning of [unstable end a, stable end b], points placed around the secant root of g
-    a = np.broadcast_to(inside, outside.shape).copy()
-    ga = np.broadcast_to(g_inside, outside.shape).copy()
+    a, ga = inside.copy(), g_inside.copy()
     b = outside.copy()
     # the two unstable samples before a (nearest first) and their g
     p1, g1, p2, g2 = (np.full(a.shape, np.nan) for _ in range(4))
     active = has_in & has_out
     E2, T2 = np.broadcast_to(E, a.shape), np.broadcast_to(TI, a.shape)
-    for _ in range(max_rounds):
-        live = active & (np.abs(b - a) > rtol * centre)
-        if not np.any(live):
+    for _ in range(_GAP_SCANS + 1):
+        for _ in range(max_rounds):
+            live = active & (np.abs(b - a) > rtol * centre)
+            if not np.any(live):
+                break
+            al, bl, gal = a[live], b[live], ga[live]
+            t = _section_points(al, bl, _root_estimate(al, gal, p1[live], g1[live], p2[live], g2[live]))
+            x = al[:, None] + (bl - al)[:, None] * t  # ordered from the unstable end outward
+            o = evaluate(x, E2[live][:, None], T2[live][:, None])[0]
+            u, g = o["flag"].reshape(x.shape), o["g"].reshape(x.shape)
+            n = t.shape[1]
+            last_unstable = np.where(u.any(axis=-1), n - 1 - np.argmax(u[:, ::-1], axis=-1), -1)
+            # history: p2, p1, a, section points, b; the new a is the outermost unstable point, b the next one out
+            hist = np.concatenate([p2[live][:, None], p1[live][:, None], al[:, None], x, bl[:, None]], axis=1)
+            ghist = np.concatenate([g2[live][:, None], g1[live][:, None], gal[:, None], g,
+                                    np.full((al.size, 1), np.nan)], axis=1)
+            rows, ia = np.arange(al.size), last_unstable + 3
+            p2[live], g2[live] = hist[rows, ia - 2], ghist[rows, ia - 2]
+            p1[live], g1[live] = hist[rows, ia - 1], ghist[rows, ia - 1]
+            a[live], ga[live] = hist[rows, ia], ghist[rows, ia]
+            b[live] = hist[rows, ia + 1]
+        # scan between the bracket and the first stable probe: an unstable point there is the tongue continuing
+        # beyond a stable gap, and the section restarts from the outermost one
+        scan = active & (np.abs(outside - b) > rtol * centre)
+        if not np.any(scan):
             break
-        al, bl, gal = a[live], b[live], ga[live]
-        t = _section_points(al, bl, _root_estimate(al, gal, p1[live], g1[live], p2[live], g2[live]))
-        x = al[:, None] + (bl - al)[:, None] * t  # ordered from the unstable end outward
-        o = evaluate(x, E2[live][:, None], T2[live][:, None])[0]
+        x = b[scan][:, None] + (outside - b)[scan][:, None] * _SCAN
+        o = evaluate(x, E2[scan][:, None], T2[scan][:, None])[0]
         u, g = o["flag"].reshape(x.shape), o["g"].reshape(x.shape)
-        n = t.shape[1]
-        first_stable = np.where((~u).any(axis=-1), np.argmax(~u, axis=-1), n)
-        # history: p2, p1, a, section points, b; the new a is the last unstable point before first_stable
-        hist = np.concatenate([p2[live][:, None], p1[live][:, None], al[:, None], x, bl[:, None]], axis=1)
-        ghist = np.concatenate([g2[live][:, None], g1[live][:, None], gal[:, None], g,
-                                np.full((al.size, 1), np.nan)], axis=1)
-        rows, ia = np.arange(al.size), first_stable + 2
-        p2[live], g2[live] = hist[rows, ia - 2], ghist[rows, ia - 2]
-        p1[live], g1[live] = hist[rows, ia - 1], ghist[rows, ia - 1]
-        a[live], ga[live] = hist[rows, ia], ghist[rows, ia]
-        b[live] = hist[rows, ia + 1]
+        if not u.any():
+            break
+        hit = u.any(axis=-1)
+        last = _SCAN.size - 1 - np.argmax(u[:, ::-1], axis=-1)
+        nxt = np.concatenate([x, outside[scan][:, None]], axis=1)
+        rows = np.flatnonzero(hit)
+        where = tuple(ix[rows] for ix in np.nonzero(scan))
+        a[where], ga[where], b[where] = x[rows, last[rows]], g[rows, last[rows]], nxt[rows, last[rows] + 1]
+        for arr in (p1, g1, p2, g2):
+            arr[where] = np.nan
     # 4. the branch's multiplier must leave across the final bracket; if as many stay unstable, it changed modes
     joined = np.zeros(a.shape, dtype=bool)
     partner = np.where(merged_in, partner_in, "").astype(object)
-    partner = np.broadcast_to(partner, a.shape).copy()
     if np.any(active):
         ends, pts = evaluate(np.stack([a[active], b[active]], axis=-1), E2[active][:, None], T2[active][:, None])
         n_end = ends["n_unstable"].reshape(-1, 2)
@@ -502,7 +544,6 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     status = np.where(found, FOUND, np.where(joined, MERGED, np.where(has_in, NOT_FOUND, inner)))
     bound = np.where(found, 0.5 * (a + b), np.nan)
     bracket = np.where(found, np.abs(b - a), np.nan)
-    pred = centre + sign * hw
     return TongueBoundaries(tongues=ts, eps=eps, lower=bound[0], upper=bound[1], predicted_lower=pred[0],
                             predicted_upper=pred[1], status_lower=status[0].astype(str),
                             status_upper=status[1].astype(str), bracket_lower=bracket[0], bracket_upper=bracket[1],
