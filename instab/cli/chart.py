@@ -17,12 +17,14 @@ from instab.chart import stability_chart
 from instab.cli import _longrun, _units
 from instab.damping import damped_bounds, with_damping
 from instab.io.atomic import atomic_path, check_output_dir
-from instab.plot import plot_chart
+from instab.plot import chart_caption, plot_chart
+from instab.regions import unstable_regions
 from instab.sweep import process_pool
 
 _QUICK = {"n_omega": 80, "n_eps": 12}
 _GRID = (300, 60)
 _MAX_LABELS = 12
+_N_REGIONS = 8  # largest connected unstable regions labelled on chart.png and listed
 
 
 def register(subparsers) -> None:
@@ -110,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
     except _longrun.RunDeclined as exc:
         print(f"instab chart: {exc}")
         return 1
-    written = _write(chart, spec, out)
+    written = _write(chart, spec, out, _damping_text(args.zeta, system))
     table = chart.tongues.in_window(lo, hi).existing()
     print(f"{spec.name}: {spec.description}")
     print(f"chart {n_eps} x {n_omega} (eps x omega_m), {chart.cost['seconds']:.1f} s, method {chart.method}, "
@@ -126,13 +128,52 @@ def run(args: argparse.Namespace) -> int:
         print(table.summary(eps=eps_max, frequency_unit=spec.freq_scale, unit=spec.freq_unit))
     if args.zeta > 0:
         print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta))
-    found = chart.labels_present()
+    found = _by_centre(chart)
     more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
-    print(f"unstable regions found ({len(found)} tongues, each named by the modes that carry its growing Floquet "
-          "solution): " + (", ".join(found[:_MAX_LABELS]) + more if found else "none"))
+    print(f"unstable regions found ({len(found)} tongues by centre, each named by the modes that carry its growing "
+          "Floquet solution): " + (", ".join(found[:_MAX_LABELS]) + more if found else "none"))
+    largest = unstable_regions(chart, _N_REGIONS, distinct=True)
+    if largest:
+        print(f"largest connected unstable regions (labelled on chart.png; growth rate in {_growth_unit(spec)}):")
+        for r in largest:
+            print(f"  {r.label}: {r.n_points} grid points, peak growth {r.peak_growth / spec.freq_scale:.4g}, "
+                  f"near omega_m = {r.omega_m / spec.freq_scale:.4g}, eps = {r.eps:.3g}")
+    print(SUFFIX_KEY)
     for path in written:
         print(f"wrote {path}")
     return 0
+
+
+#: What the suffixes of the printed tongue lists mean (chart labels: :func:`instab.chart.label_points`; clusters:
+#: :func:`instab.perturbation.cluster_note`; rule verdicts: the model's phase-index rule).
+SUFFIX_KEY = ("label suffixes: '(off first-order bounds)' = the nearest tongue of the point's dominant modes, but "
+              "more than 3 first-order half-widths from its centre; '(order >= 2)' = no first-order tongue of those "
+              "modes holds the point (products of harmonics or a suppressed tongue); '(pair, d = ±1)' and the like = "
+              "a cluster of equal or close modes with their phase indices; '2(ωa,ωb)' = a cluster named by its "
+              "members; 'suppr.' (tongue table) = removed by the phase-index rule")
+
+
+def _by_centre(chart) -> list[str]:
+    """The chart's labels sorted by their tongue's centre (labels without a first-order tongue by their lowest
+    unstable omega_m)."""
+    first = dict.fromkeys(chart.labels_present())
+    w = np.broadcast_to(chart.omega_m, chart.shape)
+    for lab in first:
+        at = chart.unstable & (chart.label == lab)
+        ti = chart.tongue_index[at]
+        first[lab] = chart.tongues[int(ti[0])].center if ti.size and ti[0] >= 0 else float(w[at].min())
+    return sorted(first, key=first.get)
+
+
+def _growth_unit(spec) -> str:
+    return "1/s" if spec.freq_scale == 1.0 and spec.freq_unit == "rad/s" else f"{spec.freq_unit}, as the omega_m axis"
+
+
+def _damping_text(zeta: float, system) -> str:
+    """The damping the chart ran with, for the figure's caption."""
+    if zeta > 0:
+        return f"modal ζ = {zeta:g} on every mode"
+    return "the model's own damping matrix" if getattr(system, "is_damped", False) else "none (undamped)"
 
 
 def _file_meta(spec) -> dict:
@@ -161,7 +202,7 @@ def _damped_survivors(tongues, spec, zeta: float) -> str:
             + (": " + ", ".join(closed) if closed else ""))
 
 
-def _write(chart, spec, out: Path) -> list[Path]:
+def _write(chart, spec, out: Path, damping: str) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")  # a command-line run draws to files only
@@ -170,7 +211,8 @@ def _write(chart, spec, out: Path) -> list[Path]:
     paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv"]
     fig, ax = plt.subplots(figsize=(10, 6), layout="constrained")
     overlay = None if spec.overlay is None else spec.overlay(chart)
-    plot_chart(chart, ax=ax, tongues=overlay, omega_scale=spec.freq_scale, omega_unit=spec.freq_unit)
+    plot_chart(chart, ax=ax, tongues=overlay, omega_scale=spec.freq_scale, omega_unit=spec.freq_unit,
+               regions=_N_REGIONS, nominal_eps=spec.nominal_eps, caption=chart_caption(chart, damping))
     ax.set_title(textwrap.fill(chart.system_name, 110), fontsize="small")
     with atomic_path(paths[0]) as tmp:
         fig.savefig(tmp, dpi=130)

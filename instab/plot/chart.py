@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import textwrap
+
 import numpy as np
 
+from ..regions import unstable_regions
 from ._axes import get_axes
 
-__all__ = ["plot_boundaries", "plot_chart"]
+__all__ = ["chart_caption", "plot_boundaries", "plot_chart"]
 
 
 #: Above this many first-order tongues in the window, only those labelling some unstable point are drawn.
@@ -23,8 +26,26 @@ def _default_tongues(chart):
     return [chart.tongues[int(i)] for i in used]
 
 
+def chart_caption(chart, damping: str = "none (undamped)", width: int = 150) -> str:
+    """Caption of a chart figure: the monodromy method, the retained band (``chart.truncation``, or the system as
+    given) and the damping (a text, e.g. ``"modal ζ = 0.02"``), wrapped to ``width`` characters."""
+    band = chart.truncation or "the system as given (no modal truncation)"
+    return textwrap.fill(f"method: {chart.method}; band: {band}; damping: {damping}", width)
+
+
+def _region_texts(ax, chart, n, omega_scale, fontsize):
+    """Boxed labels of the ``n`` largest connected unstable regions (by area, one per label), at a point inside each."""
+    texts = []
+    for r in unstable_regions(chart, n, distinct=True):
+        texts.append(ax.text(r.omega_m / omega_scale, r.eps, r.label, ha="center", va="center", fontsize=fontsize,
+                             color="k", bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "0.3", "lw": 0.6,
+                                              "alpha": 0.85}, zorder=5))
+    return texts
+
+
 def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: float = 1.0,
-               omega_unit: str = "rad/s", cmap: str = "magma_r", colorbar: bool = True, fontsize: float = 7.0):
+               omega_unit: str = "rad/s", cmap: str = "magma_r", colorbar: bool = True, fontsize: float = 7.0,
+               regions: int = 8, nominal_eps: float | None = None, legend: bool = True, caption: str | None = None):
     """Shade the unstable region of a :class:`~instab.chart.StabilityChart` by growth rate.
 
     Parameters
@@ -48,11 +69,24 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
         (``growth_rate / omega_scale``: 1/s on a rad/s axis, dimensionless on a dimensionless one).
     fontsize : float
         Size of the tongue labels.
+    regions : int
+        Label this many of the largest connected unstable regions (by area, the largest one per label;
+        :func:`instab.regions.unstable_regions`)
+        with their chart label, the tongue of the modes that carry the growing Floquet solution, in a box inside
+        each region; 0 for none.
+    nominal_eps : float, optional
+        The model's nominal eps_0: a labelled horizontal line.
+    legend : bool
+        A legend of the overlays (first-order bounds, eps_0, region labels).
+    caption : str, optional
+        Text under the axes (e.g. :func:`chart_caption`: method, band, damping).
 
     Returns
     -------
     dict
-        ``mesh`` (QuadMesh), ``lines`` (list of Line2D), ``texts`` (list of Text), ``colorbar`` (or None).
+        ``mesh`` (QuadMesh), ``lines`` (list of Line2D, the first-order bounds), ``texts`` (list of Text, the
+        overlaid tongues' names), ``region_texts`` (list of Text), ``eps0_line`` (Line2D or None), ``legend``
+        (Legend or None), ``caption`` (Text or None), ``colorbar`` (or None).
     """
     ax = get_axes(ax)
     x = chart.omega_m / omega_scale
@@ -73,8 +107,19 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
             texts.append(ax.text(t.center / omega_scale, 0.98 * e_top, t.label, rotation=90, ha="center", va="top",
                                  fontsize=fontsize, color=colour,
                                  bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7}))
+    region_texts = _region_texts(ax, chart, regions, omega_scale, fontsize) if regions else []
+    eps0_line = None
+    if nominal_eps is not None:
+        eps0_line = ax.axhline(nominal_eps, color="k", lw=1.0, ls=":", label=f"ε₀ = {nominal_eps:.4g} (nominal)")
+        ax.text(x.max(), nominal_eps, " ε₀", ha="left", va="center", fontsize=fontsize + 1, clip_on=False)
     ax.set_xlim(x.min(), x.max())
     ax.set_ylim(chart.eps.min(), e_top)
+    leg = _legend(ax, lines, eps0_line, region_texts) if legend else None
+    cap = None
+    if caption:
+        # below the tick labels and the x label (offset in points, so it does not depend on the figure size)
+        cap = ax.annotate(caption, xy=(0.0, 0.0), xycoords="axes fraction", xytext=(0, -34),
+                          textcoords="offset points", ha="left", va="top", fontsize="small")
     ax.set_xlabel(f"mesh frequency ω_m [{omega_unit}]")
     ax.set_ylabel("ε")
     ax.set_title(chart.system_name, fontsize="medium")
@@ -83,7 +128,25 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
         cb = ax.figure.colorbar(mesh, ax=ax)
         unit = "1/s" if omega_scale == 1.0 and omega_unit == "rad/s" else f"{omega_unit}, as the ω_m axis"
         cb.set_label(f"growth rate Re λ [{unit}]")
-    return {"mesh": mesh, "lines": lines, "texts": texts, "colorbar": cb}
+    return {"mesh": mesh, "lines": lines, "texts": texts, "region_texts": region_texts, "eps0_line": eps0_line,
+            "legend": leg, "caption": cap, "colorbar": cb}
+
+
+def _legend(ax, lines, eps0_line, region_texts):
+    """Legend entries of the overlays: one for the first-order bounds (dashed, a colour per tongue named at the
+    top), the eps_0 line, one for the boxed region labels."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = []
+    if lines:
+        handles.append(Line2D([], [], color="0.3", ls="--", lw=0.9,
+                              label="first-order tongue bounds (multiple scales), named at the top"))
+    if eps0_line is not None:
+        handles.append(eps0_line)
+    if region_texts:
+        handles.append(Patch(fc="white", ec="0.3", label="largest unstable regions (Floquet), by tongue"))
+    return ax.legend(handles=handles, loc="lower right", fontsize="x-small", framealpha=0.85) if handles else None
 
 
 def plot_boundaries(boundaries, ax=None, omega_scale: float = 1.0, omega_unit: str = "rad/s"):

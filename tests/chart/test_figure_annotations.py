@@ -1,0 +1,94 @@
+"""The chart figure reads on its own: labelled largest unstable regions, an eps_0 line, a legend of the overlays and a
+caption with band, damping and method; ``instab chart`` lists tongues by centre and says what the suffixes mean."""
+
+import csv
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+import instab
+from instab.chart import stability_chart
+from instab.cli.main import main
+from instab.plot import chart_caption, plot_chart
+from instab.regions import unstable_regions
+
+
+@pytest.fixture(scope="module")
+def chart():
+    s = instab.random_gyroscopic_system(3, n_harmonics=1, seed=3)  # the gyro3 catalog system with one harmonic
+    return stability_chart(s, np.linspace(3.0, 8.0, 60), np.linspace(0, 0.25, 8), progress=False)
+
+
+def test_regions_are_connected_same_label_sets_largest_first(chart):
+    regs = unstable_regions(chart)
+    assert sum(r.n_points for r in regs) == int(chart.unstable.sum())  # a partition of the unstable points
+    assert [r.n_points for r in regs] == sorted((r.n_points for r in regs), reverse=True)
+    for r in regs:  # the anchor is a point of the region, with its label
+        i, j = int(np.flatnonzero(chart.eps == r.eps)[0]), int(np.flatnonzero(chart.omega_m == r.omega_m)[0])
+        assert chart.unstable[i, j] and chart.label[i, j] == r.label
+    once = unstable_regions(chart, distinct=True)  # 2ω0, L=1 is cut in two by an (order >= 2) strip here
+    assert len(once) < len(regs) and len({r.label for r in once}) == len(once) == len({r.label for r in regs})
+    assert unstable_regions(chart, 2, by="growth")[0].peak_growth == pytest.approx(float(chart.growth_rate.max()))
+    with pytest.raises(ValueError, match="by='size'"):
+        unstable_regions(chart, by="size")
+
+
+def test_plot_chart_draws_region_labels_eps0_legend_and_caption(chart):
+    fig, ax = plt.subplots()
+    cap = chart_caption(chart, damping="none (undamped)")
+    art = plot_chart(chart, ax=ax, regions=3, nominal_eps=0.1, caption=cap)
+    largest = [r.label for r in unstable_regions(chart, 3, distinct=True)]
+    assert [t.get_text() for t in art["region_texts"]] == largest and len(largest) == 3
+    assert largest == ["2ω0, L=1", "ω0+ω2, L=1", "ω0+ω1, L=1"]
+    assert all(t.axes is ax for t in art["region_texts"])
+    assert np.allclose(art["eps0_line"].get_ydata(), 0.1)
+    entries = [t.get_text() for t in art["legend"].get_texts()]
+    assert any("first-order tongue bounds" in e for e in entries)
+    assert any(e.startswith("ε₀ = 0.1") for e in entries)
+    assert any("largest unstable regions" in e for e in entries)
+    text = art["caption"].get_text()
+    assert chart.method in text.replace("\n", " ") and "band: the system as given" in text
+    assert "damping: none (undamped)" in text
+    fig.canvas.draw()  # the layout engine accepts the caption
+    plt.close(fig)
+
+
+def test_caption_states_a_chart_truncation(chart):
+    from dataclasses import replace
+
+    cap = chart_caption(replace(chart, truncation="36 modes; band 3.0 converged"), damping="modal ζ = 0.02")
+    assert "band: 36 modes; band 3.0 converged" in cap and "damping: modal ζ = 0.02" in cap
+
+
+def test_cli_lists_sorted_by_centre_with_the_suffix_key(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["chart", "gyro3", "--quick", "--out", str(out), "--no-progress", "--workers", "1"]) == 0
+    text = capsys.readouterr().out
+    assert "label suffixes: '(off first-order bounds)'" in text and "'(order >= 2)'" in text
+    assert "largest connected unstable regions" in text
+    found = text.split("solution): ")[1].split("\n")[0].split(", ... and")[0]
+    table = instab.tongues(instab.random_gyroscopic_system(3, n_harmonics=2, seed=3))
+    labels = _split_labels(found)
+    by_label = {t.label: t.center for t in table}
+    # labels of a first-order tongue are sorted by its centre ("(order >= 2)" ones by their lowest omega_m)
+    centres = [by_label[lab.split(" (")[0]] for lab in labels if "(order >= 2)" not in lab]
+    assert len(centres) >= 5 and centres == sorted(centres)
+    with open(out / "tongues.csv", newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    saved = [float(r["center [rad/s]"]) for r in rows]
+    assert saved == sorted(saved) and len(saved) > 5
+
+
+def _split_labels(text):
+    """Labels of a printed list ``"2ω0, L=1, ω0+ω1, L=1 (order >= 2), ..."``."""
+    parts, out = text.split(", "), []
+    for p in parts:
+        if p.startswith("L=") and out:
+            out[-1] += ", " + p
+        else:
+            out.append(p)
+    return out
