@@ -7,7 +7,7 @@ label the largest ones (:func:`instab.plot.plot_chart`) and ``instab chart`` lis
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy import ndimage
@@ -34,6 +34,8 @@ class UnstableRegion:
     omega_m, eps : float
         A point of the region for its label (rad/s, 1): the region's grid point nearest its centroid in grid
         coordinates, so it lies inside the region even when the region is not convex.
+    points : (n_points, 2) float
+        Every point of the region as ``(omega_m, eps)``, nearest the centroid first (other places for a label).
     """
 
     label: str
@@ -42,6 +44,7 @@ class UnstableRegion:
     peak_growth: float
     omega_m: float
     eps: float
+    points: np.ndarray = field(repr=False, compare=False)
 
 
 def unstable_regions(chart, n: int | None = None, by: str = "area", distinct: bool = False) -> list[UnstableRegion]:
@@ -72,10 +75,11 @@ def unstable_regions(chart, n: int | None = None, by: str = "area", distinct: bo
         parts, count = ndimage.label(labels == lab)
         for part in range(1, count + 1):
             ie, iw = np.nonzero(parts == part)
-            j = int(np.argmin((ie - ie.mean()) ** 2 + (iw - iw.mean()) ** 2))
-            out.append(UnstableRegion(str(lab), int(chart.tongue_index[ie[j], iw[j]]), int(ie.size),
-                                      float(np.max(chart.growth_rate[ie, iw])), float(chart.omega_m[iw[j]]),
-                                      float(chart.eps[ie[j]])))
+            near = np.argsort((ie - ie.mean()) ** 2 + (iw - iw.mean()) ** 2, kind="stable")
+            ie, iw = ie[near], iw[near]
+            out.append(UnstableRegion(str(lab), int(chart.tongue_index[ie[0], iw[0]]), int(ie.size),
+                                      float(np.max(chart.growth_rate[ie, iw])), float(chart.omega_m[iw[0]]),
+                                      float(chart.eps[ie[0]]), np.column_stack([chart.omega_m[iw], chart.eps[ie]])))
     out.sort(key=_ORDER[by])
     if distinct:
         first = {}

@@ -12,6 +12,9 @@ from ._axes import get_axes
 __all__ = ["chart_caption", "plot_boundaries", "plot_chart"]
 
 
+#: Points of a region tried for its label before accepting an overlap with another label.
+_PLACES = 40
+
 #: Above this many first-order tongues in the window, only those labelling some unstable point are drawn.
 MAX_DEFAULT_TONGUES = 30
 
@@ -26,7 +29,7 @@ def _default_tongues(chart):
     return [chart.tongues[int(i)] for i in used]
 
 
-def chart_caption(chart, damping: str = "none (undamped)", width: int = 150) -> str:
+def chart_caption(chart, damping: str = "none (undamped)", width: int = 130) -> str:
     """Caption of a chart figure: the monodromy method, the retained band (``chart.truncation``, or the system as
     given) and the damping (a text, e.g. ``"modal ζ = 0.02"``), wrapped to ``width`` characters."""
     band = chart.truncation or "the system as given (no modal truncation)"
@@ -34,12 +37,24 @@ def chart_caption(chart, damping: str = "none (undamped)", width: int = 150) -> 
 
 
 def _region_texts(ax, chart, n, omega_scale, fontsize):
-    """Boxed labels of the ``n`` largest connected unstable regions (by area, one per label), at a point inside each."""
-    texts = []
+    """Boxed labels of the ``n`` largest connected unstable regions (by area, one per label), each at the point of
+    its region nearest the centroid where it overlaps no label placed before (when the canvas can measure text)."""
+    renderer = getattr(ax.figure.canvas, "get_renderer", lambda: None)()
+    texts, boxes = [], []
     for r in unstable_regions(chart, n, distinct=True):
-        texts.append(ax.text(r.omega_m / omega_scale, r.eps, r.label, ha="center", va="center", fontsize=fontsize,
-                             color="k", bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "0.3", "lw": 0.6,
-                                              "alpha": 0.85}, zorder=5))
+        t = ax.text(r.omega_m / omega_scale, r.eps, r.label, ha="center", va="center", fontsize=fontsize, color="k",
+                    bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "0.3", "lw": 0.6, "alpha": 0.85},
+                    zorder=5)
+        if renderer is not None:
+            for w, e in r.points[:: max(1, len(r.points) // _PLACES)]:
+                t.set_position((w / omega_scale, e))
+                box = t.get_window_extent(renderer)
+                if not any(box.overlaps(b) for b in boxes):
+                    break
+            else:
+                t.set_position((r.omega_m / omega_scale, r.eps))
+            boxes.append(t.get_window_extent(renderer))
+        texts.append(t)
     return texts
 
 
@@ -119,7 +134,7 @@ def plot_chart(chart, ax=None, tongues=None, label: bool = True, omega_scale: fl
     if caption:
         # below the tick labels and the x label (offset in points, so it does not depend on the figure size)
         cap = ax.annotate(caption, xy=(0.0, 0.0), xycoords="axes fraction", xytext=(0, -34),
-                          textcoords="offset points", ha="left", va="top", fontsize="small")
+                          textcoords="offset points", ha="left", va="top", fontsize="x-small")
     ax.set_xlabel(f"mesh frequency ω_m [{omega_unit}]")
     ax.set_ylabel("ε")
     ax.set_title(chart.system_name, fontsize="medium")

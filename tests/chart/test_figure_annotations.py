@@ -45,6 +45,8 @@ def test_plot_chart_draws_region_labels_eps0_legend_and_caption(chart):
     assert [t.get_text() for t in art["region_texts"]] == largest and len(largest) == 3
     assert largest == ["2ω0, L=1", "ω0+ω2, L=1", "ω0+ω1, L=1"]
     assert all(t.axes is ax for t in art["region_texts"])
+    for t, r in zip(art["region_texts"], unstable_regions(chart, 3, distinct=True)):  # each inside its region
+        assert any(np.allclose(t.get_position(), p) for p in r.points)
     assert np.allclose(art["eps0_line"].get_ydata(), 0.1)
     entries = [t.get_text() for t in art["legend"].get_texts()]
     assert any("first-order tongue bounds" in e for e in entries)
