@@ -32,9 +32,9 @@ Procedure for each (tongue, eps), all of them batched together:
    damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section). The new
    bracket is the one after the outermost unstable sample, so a narrow stable gap inside the tongue (two multiplier
    pairs of a split cluster trading places, a few 1e-5 wide on the split shaft of tests/chart/test_refine_cluster.py)
-   is stepped over rather than reported as its edge; after convergence 8 points between the bracket and the first
-   stable probe are checked the same way (up to :data:`_GAP_SCANS` times), and sectioning resumes past any
-   unstable one.
+   is stepped over rather than reported as its edge; for a split cluster, after convergence 8 points between the
+   bracket and the first stable probe are checked the same way (up to :data:`_GAP_SCANS` times), and sectioning
+   resumes past any unstable one.
 4. branch check: at a boundary the branch's multiplier returns to the unit circle, so fewer multipliers are
    unstable at the stable end of the final bracket than at its unstable end: status ``"found"``, the boundary
    the bracket midpoint, the bracket length recorded. If as many stay unstable, the growing solution only moved
@@ -121,8 +121,8 @@ def _modal_pair_kernel(system, omega_m, eps, method, ti, sides, ratio, unstable_
     return {**out, "defect": defect, "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
 
 
-#: Rescans of the part beyond a converged bracket (fractions ``_SCAN`` of the way to the first stable probe) for
-#: on-branch unstable points past a stable gap.
+#: Rescans of the part beyond a split cluster's converged bracket (fractions ``_SCAN`` of the way to the first stable
+#: probe) for on-branch unstable points past a stable gap.
 _GAP_SCANS = 3
 _SCAN = np.arange(1, 9) / 9
 
@@ -489,6 +489,7 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
     p1, g1, p2, g2 = (np.full(a.shape, np.nan) for _ in range(4))
     active = has_in & has_out
     E2, T2 = np.broadcast_to(E, a.shape), np.broadcast_to(TI, a.shape)
+    split = np.array([t.cluster is not None and t.cluster.splitting > 0 for t in ts])[None, :, None]
     for _ in range(_GAP_SCANS + 1):
         for _ in range(max_rounds):
             live = active & (np.abs(b - a) > rtol * centre)
@@ -512,7 +513,7 @@ def refine_boundaries(system, tongues, eps_levels, method=None, rtol: float = 1e
             b[live] = hist[rows, ia + 1]
         # scan between the bracket and the first stable probe: an unstable point there is the tongue continuing
         # beyond a stable gap, and the section restarts from the outermost one
-        scan = active & (np.abs(outside - b) > rtol * centre)
+        scan = active & split & (np.abs(outside - b) > rtol * centre)
         if not np.any(scan):
             break
         x = b[scan][:, None] + (outside - b)[scan][:, None] * _SCAN
