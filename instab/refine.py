@@ -31,7 +31,7 @@ Procedure for each (tongue, eps), all of them batched together:
    - delta^2/4``, is quadratic in omega_m and vanishes linearly at a boundary) and ``log|mu|`` for a
    damped one (a simple zero). Without a usable estimate the points are equally spaced (8-section). The new
    bracket is the one after the outermost unstable sample, so a narrow stable gap inside the tongue (two multiplier
-   pairs of a split cluster trading places, a few 1e-5 wide on the split shaft of tests/chart/test_refine_cluster.py)
+   pairs of a split cluster trading places, 5e-5 to 4e-4 rad/s wide on the split shaft of tests/chart/test_refine_cluster.py)
    is stepped over rather than reported as its edge; for a split cluster, after convergence 8 points between the
    bracket and the first stable probe are checked the same way (up to :data:`_GAP_SCANS` times), and sectioning
    resumes past any unstable one.

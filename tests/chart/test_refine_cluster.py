@@ -2,13 +2,14 @@
 (M = m I, K0 = diag(k, k (1 + delta)), delta = 0.5 eps, K_1 = (k/2) [[1, -j], [-j, 0.3]] per unit eps).
 
 The reference is a brute-force Floquet scan: the outermost unstable point of a dense grid across each side, then
-bisection on the spectral radius between it and its stable neighbour. The shaft's tongue has a stable gap a few
-1e-5 wide inside (two multiplier pairs trade places), so a section that stopped at the first stable point would
+a root of the spectral radius between it and its stable neighbour. The shaft's tongue has a stable gap inside
+(two multiplier pairs trade places; about 5e-5 rad/s wide at eps = 0.02, 4e-4 at eps = 0.1), so a section that stopped at the first stable point would
 report the gap's edge; the boundary asked for is the tongue's outer one.
 """
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 import instab
 from instab.refine import FOUND, refine_boundaries
@@ -22,20 +23,15 @@ def _split_rotor(delta):
     return instab.PeriodicSystem(M=M_KG * np.eye(2), K0=K_N_M * np.diag([1.0, 1.0 + delta]), harmonics=(K1,))
 
 
-def _outer_edge(system, start, stop, eps, n=801, iterations=50):
-    """Outermost unstable point of a grid from ``start`` (inside the tongue) to ``stop`` (outside), bisected."""
+def _outer_edge(system, start, stop, eps, n=801):
+    """Outermost unstable point of a grid from ``start`` (inside the tongue) to ``stop`` (outside), then the root of
+    ``rho - 1 - 1e-10`` (Brent) between it and its stable neighbour."""
     w = np.linspace(start, stop, n)
     unstable = instab.monodromy(system, w, eps).spectral_radius > 1 + 1e-10
     assert unstable[0] and not unstable[-1]
     i = int(np.flatnonzero(unstable)[-1])
-    a, b = w[i], w[i + 1]
-    for _ in range(iterations):
-        m = 0.5 * (a + b)
-        if instab.monodromy(system, m, eps).spectral_radius > 1 + 1e-10:
-            a = m
-        else:
-            b = m
-    return 0.5 * (a + b)
+    return brentq(lambda x: instab.monodromy(system, x, eps).spectral_radius - 1 - 1e-10, w[i], w[i + 1],
+                  xtol=1e-14, rtol=1e-15)
 
 
 @pytest.mark.parametrize("eps", [0.02, 0.05, 0.1])
