@@ -46,6 +46,9 @@ def register(subparsers) -> None:
                    help="keep only these stiffness harmonics (the others set to zero)")
     p.add_argument("--zeta", type=float, default=0.0,
                    help="modal viscous damping ratio of every mode, 0 <= zeta < 1 (default: %(default)s, undamped)")
+    p.add_argument("--rayleigh", type=float, nargs=2, metavar=("ALPHA", "BETA"),
+                   help="Rayleigh damping C = ALPHA M + BETA K0 of the model's mean system (SI, whatever --unit): "
+                        "ALPHA in 1/s, BETA in s, both >= 0; adds to --zeta")
     p.add_argument("--quick", action="store_true",
                    help=f"coarse grid ({_QUICK['n_omega']} x {_QUICK['n_eps']}) for a fast look")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
@@ -84,14 +87,17 @@ def run(args: argparse.Namespace) -> int:
     _check("--n-eps", n_eps, n_eps >= 2, "needs at least 2 grid points")
     _check("--workers", args.workers, args.workers >= 1, "must be at least 1")
     _check("--zeta", args.zeta, 0 <= args.zeta < 1, "a modal damping ratio must satisfy 0 <= zeta < 1")
+    if args.rayleigh is not None:
+        _check("--rayleigh", args.rayleigh, all(math.isfinite(v) and v >= 0 for v in args.rayleigh),
+               "ALPHA (1/s) and BETA (s) must be finite and >= 0")
     if args.harmonics:
         n_h = getattr(system, "n_harmonics", 0)
         bad = [L for L in args.harmonics if not 1 <= L <= n_h]
         _check("--harmonics", bad, not bad, f"harmonics must lie in 1..{n_h} for model {spec.name!r}")
         system = system.with_harmonics([KL if L in args.harmonics else np.zeros_like(KL)
                                         for L, KL in enumerate(system.harmonics, start=1)])
-    if args.zeta > 0 and spec.chart is None:
-        system = with_damping(system, zeta=args.zeta)
+    if (args.zeta > 0 or args.rayleigh) and spec.chart is None:
+        system = with_damping(system, zeta=args.zeta or None, rayleigh=args.rayleigh)
     out.mkdir(parents=True, exist_ok=True)
     omega = np.linspace(lo, hi, n_omega)
     eps = np.linspace(0.0, eps_max, n_eps)
@@ -100,7 +106,8 @@ def run(args: argparse.Namespace) -> int:
 
     def run_chart(executor):
         if spec.chart is not None:  # the model's own engine
-            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, zeta=args.zeta, **run)
+            damp = {} if args.rayleigh is None else {"rayleigh": tuple(args.rayleigh)}
+            return spec.chart(omega, eps, harmonics=args.harmonics, executor=executor, zeta=args.zeta, **damp, **run)
         return stability_chart(system, omega, eps, executor=executor, method=spec.method, **run)
 
     try:
@@ -112,7 +119,7 @@ def run(args: argparse.Namespace) -> int:
     except _longrun.RunDeclined as exc:
         print(f"instab chart: {exc}")
         return 1
-    written = _write(chart, spec, out, _damping_text(args.zeta, system))
+    written = _write(chart, spec, out, _damping_text(args.zeta, args.rayleigh, system))
     table = chart.tongues.in_window(lo, hi).existing()
     print(f"{spec.name}: {spec.description}")
     print(f"chart {n_eps} x {n_omega} (eps x omega_m), {chart.cost['seconds']:.1f} s, method {chart.method}, "
@@ -126,8 +133,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"first-order tongues in [{lo / spec.freq_scale:g}, {hi / spec.freq_scale:g}] {spec.freq_unit} "
               f"(bounds at eps={eps_max:g}):")
         print(table.summary(eps=eps_max, frequency_unit=spec.freq_scale, unit=spec.freq_unit))
-    if args.zeta > 0:
-        print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta))
+    if args.zeta > 0 or args.rayleigh:
+        print(_damped_survivors(table if spec.overlay is None else spec.overlay(chart), spec, args.zeta,
+                                args.rayleigh))
     found = _by_centre(chart)
     more = f", ... and {len(found) - _MAX_LABELS} more (all in chart.csv)" if len(found) > _MAX_LABELS else ""
     print(f"unstable regions found ({len(found)} tongues by centre, each named by the modes that carry its growing "
@@ -169,10 +177,13 @@ def _growth_unit(spec) -> str:
     return "1/s" if spec.freq_scale == 1.0 and spec.freq_unit == "rad/s" else f"{spec.freq_unit}, as the omega_m axis"
 
 
-def _damping_text(zeta: float, system) -> str:
+def _damping_text(zeta: float, rayleigh, system) -> str:
     """The damping the chart ran with, for the figure's caption."""
-    if zeta > 0:
-        return f"modal ζ = {zeta:g} on every mode"
+    parts = [f"modal ζ = {zeta:g} on every mode"] if zeta > 0 else []
+    if rayleigh is not None:
+        parts.append(f"Rayleigh α = {rayleigh[0]:g} 1/s, β = {rayleigh[1]:g} s")
+    if parts:
+        return " + ".join(parts)
     return "the model's own damping matrix" if getattr(system, "is_damped", False) else "none (undamped)"
 
 
@@ -182,21 +193,31 @@ def _file_meta(spec) -> dict:
             "nominal_eps": "none" if spec.nominal_eps is None else float(spec.nominal_eps)}
 
 
-def _damped_survivors(tongues, spec, zeta: float) -> str:
-    """Which first-order tongues (of the table or the overlay) survive modal damping zeta at the spec's reference
-    amplitude, by the damped bounds of Nayfeh & Mook Sec. 5.4 (:func:`instab.damping.damped_bounds`)."""
+def _damped_survivors(tongues, spec, zeta: float, rayleigh=None) -> str:
+    """Which first-order tongues (of the table or the overlay) survive modal damping zeta (plus Rayleigh
+    ``(alpha, beta)``, ratio ``alpha / (2 w) + beta w / 2`` per mode, exact for non-gyroscopic modes; Craig &
+    Kurdila Sec. 10.5) at the spec's reference amplitude, by the damped bounds of Nayfeh & Mook Sec. 5.4
+    (:func:`instab.damping.damped_bounds`)."""
     eps0 = spec.nominal_eps or spec.eps_max
+    alpha, beta = (0.0, 0.0) if rayleigh is None else rayleigh
+
+    def ratio(w):
+        return zeta + alpha / (2 * w) + beta * w / 2
+
     alive, closed = [], []
     for named in tongues:
         t = getattr(named, "tongue", named)  # an overlay entry renames a tongue
         if not t.exists or getattr(t, "kind", "sum") != "sum":
             continue
-        lo, hi = damped_bounds(t, eps0, zeta)
+        lo, hi = damped_bounds(t, eps0, ratio(t.omega_l), ratio(t.omega_k))
         if not math.isnan(float(lo)):
             alive.append(f"{named.label} [{lo / spec.freq_scale:.4g}, {hi / spec.freq_scale:.4g}]")
         else:
             closed.append(named.label)
-    return (f"with modal damping zeta={zeta:g} at eps={eps0:.4g}: {len(alive)} first-order tongues survive "
+    what = f"modal damping zeta={zeta:g}" + ("" if rayleigh is None else
+                                             f" and Rayleigh alpha={alpha:g} 1/s, beta={beta:g} s (modal ratio "
+                                             "alpha/(2w) + beta w/2)")
+    return (f"with {what} at eps={eps0:.4g}: {len(alive)} first-order tongues survive "
             f"(damped bounds in {spec.freq_unit})"
             + (": " + ", ".join(alive) if alive else "") + f"; {len(closed)} closed by damping"
             + (": " + ", ".join(closed) if closed else ""))
