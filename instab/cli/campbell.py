@@ -1,4 +1,4 @@
-"""``instab campbell``: Campbell diagram of a geared-rotor model file (PNG + CSV)."""
+"""``instab campbell MODEL``: Campbell diagram of a geared-rotor model file (PNG + CSV)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``instab phasing``: planet mesh phases and which phase-index instabilities exist or are suppressed.
+"""``instab phasing [MODEL]``: planet mesh phases and which phase-index instabilities exist or are suppressed.
 
 Example: ``instab phasing --planets 5 --sun 29 --ring 101 --harmonics 1 2`` prints the mesh phases
 (Wang & Parker 2021 Eqs. 25/26) and, per harmonic, the verdict of the suppression rule for every pair of

@@ -19,7 +19,7 @@ from instab.cli.models import shipped_files
 ROOT = Path(__file__).resolve().parents[2]
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
 #: Words of a template (not a runnable line): placeholders in capitals, alternatives, optional parts.
-_TEMPLATE = re.compile(r"\[|\||\b(MODEL|NAME|OUT|N|Zs|Zr|LO|HI|E|L)\b|\.\.\.")
+_TEMPLATE = re.compile(r"\[|\||\b(MODEL|NAME|OUT|SPEC|N|Zs|Zr|LO|HI|E|L)\b|\.\.\.")
 
 
 def _shown_lines():
