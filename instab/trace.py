@@ -33,7 +33,10 @@ at the bracket's unstable end, on either side of it). So ``g = (log rho)^2`` at 
 square-root corner. For a damped system ``g = log rho`` (a simple zero). ``g`` only places the probes; the
 verdicts (``rho > 1 + tol``, ``tol`` as in :func:`instab.chart.stability_chart`) decide the bracket.
 
-Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy.monodromy`).
+Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy.monodromy`), and with a
+band-truncated :class:`~instab.floquet.ModalMethod` (``full_state`` False, e.g. the cyclic-symmetry method on
+retained modes), whose modal multipliers (``modal_floquet``) take the place of the monodromy's; its tongue
+seeds are those of its retained modes, and its modal ``decay`` or ``damping`` matrix makes it damped.
 """
 
 from __future__ import annotations
@@ -45,14 +48,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .chart import UNSTABLE_TOL
+from .chart import UNSTABLE_TOL, truncated
 from .errors import AccuracyWarning
 from .floquet import monodromy
 from .perturbation import tongues as compute_tongues
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PeriodicSystem
 
-__all__ = ["TracedChart", "trace_chart"]
+__all__ = ["TracedChart", "floquet_points", "trace_chart"]
 
 #: Widening factor of a continuation bracket whose two probes agree, and the most widenings.
 _GROW, _MAX_GROW = 4.0, 8
@@ -64,9 +67,18 @@ _SEED_PROBE = 1e-3
 _MAX_EVALUATIONS = 80
 
 
+def floquet_points(system, omega_m, eps, method=None):
+    """Floquet multipliers of the points: of the state monodromy
+    (:func:`instab.floquet.monodromy.monodromy`), or of the retained modes for a band-truncated
+    :class:`~instab.floquet.ModalMethod` (its ``modal_floquet``). Returns a FloquetResult."""
+    if truncated(method):
+        return method.modal_floquet(system, omega_m, eps)
+    return monodromy(system, omega_m, eps, method=method)
+
+
 def _floquet_kernel(system, omega_m, eps, method):
-    """Sweep kernel: multipliers and the larger self-check defect of each point."""
-    res = monodromy(system, omega_m, eps, method=method)
+    """Sweep kernel: multipliers and the larger self-check defect of each point (:func:`floquet_points`)."""
+    res = floquet_points(system, omega_m, eps, method)
     symp = res.symplectic_defect if res.symplectic_defect is not None else np.zeros(omega_m.size)
     return {"multipliers": res.multipliers, "defect": np.fmax(res.liouville_defect, symp)}
 
@@ -417,7 +429,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     eps : 1-D array, ascending
         Amplitude levels (>= 0).
     method : monodromy method, optional
-        Any method of :func:`instab.floquet.monodromy.monodromy` (default: the core's fast one).
+        Any method of :func:`instab.floquet.monodromy.monodromy` (default: the core's fast one), or a
+        band-truncated :class:`~instab.floquet.ModalMethod` (its modal multipliers).
     rtol : float
         Boundary tolerance relative to omega_m (> 0).
     seed_stride : int
@@ -430,7 +443,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         Also seed the centres ``(w_l + w_k) / n`` of the higher-order sum tongues up to ``n = seed_order H``
         (``H`` harmonics; products of harmonics open them with widths ~ eps^(n/H)); 1: the first-order table only.
     modes : Modes, optional
-        Mean-system modes for the default tongue table.
+        Mean-system modes for the default tongue table (default: computed, or a truncated method's retained
+        modes).
     executor, chunk_size
         As in :func:`instab.sweep.run_points` (each round of probes is one sweep).
     unstable_tol : float
@@ -453,8 +467,11 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     window = (float(w_grid[0]), float(w_grid[-1]))
     if int(seed_order) != seed_order or seed_order < 1:
         raise ValueError(f"seed_order must be a positive integer; got {seed_order!r}")
-    seeds = _seeds(system, window, tongues, modes, int(seed_order))
-    damped = bool(system.is_damped)
+    modal = truncated(method)
+    md = method.modes if modal and modes is None else modes
+    seeds = _seeds(system, window, tongues, md, int(seed_order))
+    damped = bool(system.is_damped) or (modal and any(np.any(getattr(method, name, None))
+                                                      for name in ("decay", "damping")))
     evaluate = _Evaluator(system, method, executor, chunk_size, unstable_tol)
     coarse_step = float(np.max(np.diff(w_grid)))
     seed_levels = set(range(0, e_levels.size, int(seed_stride))) | {e_levels.size - 1}
