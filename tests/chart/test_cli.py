@@ -1,12 +1,11 @@
 """CLI smoke tests: ``instab chart --quick`` writes its files, ``instab modes`` prints, bad input exits 2."""
 
-import csv
-
 import numpy as np
 import pytest
 
 import instab
 from instab.cli.main import main
+from instab.io.csvfile import read_csv
 
 
 def test_chart_quick_writes_files(tmp_path, capsys):
@@ -17,10 +16,9 @@ def test_chart_quick_writes_files(tmp_path, capsys):
         assert (out / name).stat().st_size > 0
         assert str(out / name) in text
     assert "ω0+ω1, L=1" in text  # the tongue table of the window is printed
-    with open(out / "chart.csv", newline="", encoding="utf-8") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # after the header block
-    assert len(rows) == 80 * 12
-    assert any(r["unstable"] == "1" for r in rows) and any(r["unstable"] == "0" for r in rows)
+    unstable = read_csv(out / "chart.csv")["unstable"]
+    assert len(unstable) == 80 * 12
+    assert any(unstable == 1) and any(unstable == 0)
 
 
 def test_chart_harmonics_option(tmp_path, capsys):

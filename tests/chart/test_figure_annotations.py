@@ -1,8 +1,6 @@
 """The chart figure reads on its own: labelled largest unstable regions, an eps_0 line, a legend of the overlays and a
 caption with band, damping and method; ``instab chart`` lists tongues by centre and says what the suffixes mean."""
 
-import csv
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -13,6 +11,7 @@ import pytest
 import instab
 from instab.chart import stability_chart
 from instab.cli.main import main
+from instab.io.csvfile import read_csv
 from instab.plot import chart_caption, plot_chart
 from instab.regions import unstable_regions
 
@@ -79,9 +78,9 @@ def test_cli_lists_sorted_by_centre_with_the_suffix_key(tmp_path, capsys):
     # labels of a first-order tongue are sorted by its centre ("(order >= 2)" ones by their lowest omega_m)
     centres = [by_label[lab.split(" (")[0]] for lab in labels if "(order >= 2)" not in lab]
     assert len(centres) >= 5 and centres == sorted(centres)
-    with open(out / "tongues.csv", newline="", encoding="utf-8") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    saved = [float(r["center [rad/s]"]) for r in rows]
+    tongues = read_csv(out / "tongues.csv")
+    assert tongues.units["center"] == "rad/s"
+    saved = list(tongues["center"])
     assert saved == sorted(saved) and len(saved) > 5
 
 
