@@ -81,7 +81,7 @@ API_MODULES = [
     "instab.reduction",
     "instab.rigid",
     "instab.chart",
-    "instab.refine",
+    "instab.refine", "instab.regions",
     "instab.trace",
     "instab.sweep",
     "instab.cluster",
