@@ -74,7 +74,7 @@ def test_bad_damping_matrices_are_refused():
     st, s = _case(30, 100, 1)
     md, d, *_ = classified_modes(st)
     n = s.n_dof
-    with pytest.raises(ValueError, match=r"\(%d, %d\) matrix" % (n, n)):
+    with pytest.raises(ValueError, match=rf"\({n}, {n}\) matrix"):
         cyclic_modal_floquet(s, md.omega, md.shapes, d, 5, 100, damping=np.eye(n - 1))
     with pytest.raises(ValueError, match="real"):
         CyclicSymmetryMethod(st.R, 5, 100, damping=1j * np.eye(n))

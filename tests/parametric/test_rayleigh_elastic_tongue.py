@@ -74,7 +74,7 @@ def test_tongue_closes_where_the_closed_form_says(ring):
     for eps in (0.1, 0.05):
         lo0, hi0 = t.bounds(eps)
 
-        def peak(scale):
+        def peak(scale, eps=eps, lo0=lo0, hi0=hi0):
             f = _branch_growth(c, cols, i33, scale, rayleigh)
             return -minimize_scalar(lambda w: -f(w, eps), bounds=(lo0, hi0), method="bounded",
                                     options={"xatol": 1e-10 * t.center}).fun
@@ -100,7 +100,7 @@ def test_floquet_method_refuses_bad_damping(ring):
 
 def test_catalog_chart_takes_rayleigh(ring):
     """The catalog's chart (``instab chart --rayleigh``) passes the damping to its engine."""
-    c, _, _, t, rayleigh = ring
+    _, _, _, t, rayleigh = ring
     spec = case_chart_spec("I")
     w, eps = np.array([t.center]), np.array([0.0, 0.1])
     free = spec.chart(w, eps, progress=False)
