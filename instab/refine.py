@@ -62,7 +62,8 @@ from .perturbation import tongues as compute_tongues
 from .sweep import DEFAULT_CHUNK_SIZE, run_points
 from .system import PiecewiseSystem
 
-__all__ = ["CLOSED", "FOUND", "MERGED", "NOT_FOUND", "TongueBoundaries", "refine_boundaries"]
+__all__ = ["CLOSED", "FOUND", "MERGED", "NOT_FOUND", "STATUS_KEY", "TongueBoundaries", "boundary_columns", "refine_boundaries",
+           "write_boundaries_csv"]
 
 FOUND, MERGED, CLOSED, NOT_FOUND = "found", "merged", "closed", "not_found"
 
@@ -259,24 +260,40 @@ class TongueBoundaries:
                 lines.append(f"  {t.label}, eps={e:g}: {side[0]} .. {side[1]} ({self.status(i, j)})")
         return "\n".join(lines)
 
-    def to_csv(self, path, frequency_unit: float = 1.0, unit: str = "rad/s", meta: dict | None = None) -> None:
-        """One row per (tongue, eps): label, l, k, harmonic, kind, eps, bounds, predictions, bracket lengths,
-        statuses and merge partners (self-describing, :mod:`instab.io.csvfile`; frequencies in ``unit``,
-        omega / ``frequency_unit``)."""
-        nt, ne = self.lower.shape
-        ti, ej = np.meshgrid(np.arange(nt), np.arange(ne), indexing="ij")
-        ts = [self.tongues[i] for i in ti.ravel()]
-        f = 1.0 / frequency_unit
-        cols = {"label": [t.label for t in ts], "l": [t.l for t in ts], "k": [t.k for t in ts],
-                "harmonic": [t.harmonic for t in ts], "kind": [t.kind for t in ts],
-                column("eps", "1"): self.eps[ej.ravel()]}
-        for name in ("lower", "upper", "predicted_lower", "predicted_upper", "bracket_lower", "bracket_upper"):
-            cols[column(name, unit)] = getattr(self, name).ravel() * f
-        for name in ("status_lower", "status_upper", "merged_lower", "merged_upper"):
-            cols[name] = getattr(self, name).ravel()
-        head = {"method": self.method, "rtol": self.rtol, "eps_convention": EPS_CONVENTION,
-                "frequency_scale_rad_s": frequency_unit, "frequency_unit": unit}
-        write_csv(path, cols, {**head, **(meta or {})}, "tongue boundaries")
+    def rows(self, frequency_unit: float = 1.0, case: str = "", excitation: str = "full", which=None) -> list:
+        """One tuple per (tongue, eps) in the columns of :func:`boundary_columns` (frequencies omega /
+        ``frequency_unit``); ``which`` selects tongue indices (default all)."""
+        idx = range(len(self.tongues)) if which is None else which
+        return [(case, self.tongues[i].harmonic, self.tongues[i].mode_l, self.tongues[i].mode_k, excitation, float(e),
+                 self.lower[i, j] / frequency_unit, self.upper[i, j] / frequency_unit, self.status(i, j))
+                for i in idx for j, e in enumerate(self.eps)]
+
+    def to_csv(self, path, frequency_unit: float = 1.0, unit: str = "rad/s", meta: dict | None = None,
+               case: str = "", excitation: str = "full") -> None:
+        """The boundaries file (:func:`boundary_columns`, one row per tongue and eps; self-describing,
+        :mod:`instab.io.csvfile`; frequencies in ``unit``, omega / ``frequency_unit``)."""
+        write_boundaries_csv(path, self.rows(frequency_unit, case, excitation), unit,
+                             {"method": self.method, "rtol": self.rtol, "frequency_scale_rad_s": frequency_unit,
+                              **(meta or {})})
+
+
+#: What the status column of a boundaries file says.
+STATUS_KEY = ("found | merged with <tongue> (no separate boundary) | closed | not_found; 'lower <s>; upper <s>' when "
+              "the sides differ; lower/upper NaN unless found")
+
+
+def boundary_columns(unit: str) -> tuple:
+    """Columns of a boundaries file: the one schema of :meth:`TongueBoundaries.to_csv` and the studies'
+    ``boundaries.csv`` (frequencies in ``unit``)."""
+    return ("case", "harmonic", "mode_l", "mode_k", "excitation", column("eps", "1"), column("lower", unit),
+            column("upper", unit), "status")
+
+
+def write_boundaries_csv(path, rows, unit: str, meta: dict) -> None:
+    """Write :meth:`TongueBoundaries.rows` (of one or many results) as a boundaries file."""
+    cols = {title: [r[k] for r in rows] for k, title in enumerate(boundary_columns(unit))}
+    head = {"eps_convention": EPS_CONVENTION, "frequency_unit": unit, "status": STATUS_KEY, **meta}
+    write_csv(path, cols, head, "tongue boundaries")
 
 
 def _mode_of(t, idx: int, w: float, md: Modes) -> int:

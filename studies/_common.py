@@ -32,15 +32,14 @@ import numpy as np
 from instab.catalog.elastic import UNIT
 from instab.chart import stability_chart
 from instab.gears.parametric.cases import PAPER_MODES, wang_parker_case
-from instab.io.csvfile import EPS_CONVENTION, column, read_csv, write_csv
-from instab.refine import refine_boundaries
+from instab.io.csvfile import read_csv
+from instab.refine import boundary_columns, refine_boundaries, write_boundaries_csv
 
 #: omega_m windows (units of sqrt(k_zeta/m_p)) of the paper's L = 1 and L = 2 panels.
 WINDOWS = {1: (4.45, 5.55), 2: (2.22, 2.78)}
 
 #: Columns of ``boundaries.csv`` (frequencies in :data:`UNIT`, as in ``tongues.csv``).
-BOUNDARY_COLUMNS = ("case", "harmonic", "mode_l", "mode_k", "excitation", column("eps", "1"), column("lower", UNIT),
-                    column("upper", UNIT), "status")
+BOUNDARY_COLUMNS = boundary_columns(UNIT)
 
 #: Relative bracket length of the boundaries (``--quick``: coarser, the same statuses).
 BOUNDARY_RTOL = {False: 1e-9, True: 1e-4}
@@ -78,9 +77,7 @@ def case_meta(case) -> dict:
 
 def write_boundaries(path, case_name: str, results, frequency_unit: float, rtol: float, meta: dict) -> None:
     """``boundaries.csv`` (:data:`BOUNDARY_COLUMNS`) with the rows of ``case_name`` replaced, other cases kept."""
-    rows = [(case_name, t.harmonic, t.mode_l, t.mode_k, excitation, float(e), b.lower[i, j] / frequency_unit,
-             b.upper[i, j] / frequency_unit, b.status(i, j))
-            for t, excitation, b, i in results for j, e in enumerate(b.eps)]
+    rows = [r for t, excitation, b, i in results for r in b.rows(frequency_unit, case_name, excitation, which=[i])]
     path = Path(path)
     if path.exists():
         old = read_csv(path)
@@ -88,14 +85,10 @@ def write_boundaries(path, case_name: str, results, frequency_unit: float, rtol:
         names = [c.split(" [")[0] for c in BOUNDARY_COLUMNS]
         rows = [tuple(f(old[n][r]) for f, n in zip(kinds, names)) for r in np.flatnonzero(old["case"] != case_name)
                 ] + rows
-    cols = {title: [r[i] for r in rows] for i, title in enumerate(BOUNDARY_COLUMNS)}
-    head = {**meta, "frequency_scale_rad_s": float(frequency_unit), "frequency_unit": UNIT,
-            "eps_convention": EPS_CONVENTION,
-            "rtol": rtol, "method": "refine_boundaries on the tongue's own Floquet branch, cyclic-symmetry method on "
-                                    "the tongue's phase-index block of the modes <= 6 sqrt(k_zeta/m_p)",
-            "status": "found | merged with <tongue> (no separate boundary) | closed | not_found; "
-                      "'lower <s>; upper <s>' when the sides differ; lower/upper NaN unless found"}
-    write_csv(path, cols, head, "tongue boundaries")
+    write_boundaries_csv(path, rows, UNIT, {
+        **meta, "frequency_scale_rad_s": float(frequency_unit), "rtol": rtol,
+        "method": "refine_boundaries on the tongue's own Floquet branch, cyclic-symmetry method on the tongue's "
+                  "phase-index block of the modes <= 6 sqrt(k_zeta/m_p)"})
 
 
 def _panels(case, quick: bool):

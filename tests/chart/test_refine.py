@@ -73,3 +73,22 @@ def test_closed_tongue_and_bad_input():
     other = instab.tongues(instab.random_gyroscopic_system(3, n_harmonics=1, seed=4)).existing()[0]
     with pytest.raises(ValueError, match="does not belong"):
         refine_boundaries(s, [other], [0.01])
+
+
+def test_boundaries_file_has_the_one_boundaries_schema(boundaries, tmp_path):
+    """TongueBoundaries.to_csv writes the schema of the studies' boundaries.csv (refine.boundary_columns): units in
+    the column names, the scale and status vocabulary in the header, a number exactly where a side is found."""
+    from instab.io.csvfile import read_csv
+    from instab.refine import boundary_columns
+
+    path = tmp_path / "boundaries.csv"
+    boundaries.to_csv(path, case="test", meta={"model": "random gyroscopic system, seed 3"})
+    table = read_csv(path)
+    assert not table.problems(), table.problems()
+    titles = [line for line in path.read_text(encoding="utf-8").splitlines() if not line.startswith("#")][0]
+    assert titles.split(",") == list(boundary_columns("rad/s"))
+    assert list(table.columns) == ["case", "harmonic", "mode_l", "mode_k", "excitation", "eps", "lower", "upper",
+                                   "status"]
+    assert table.units["lower"] == "rad/s" and "not_found" in table.meta["status"]
+    assert len(table["case"]) == boundaries.lower.size and set(table["status"]) == {FOUND}
+    np.testing.assert_array_equal(table["lower"], boundaries.lower.ravel())
