@@ -85,7 +85,7 @@ def test_boundaries_file_has_the_one_boundaries_schema(boundaries, tmp_path):
     boundaries.to_csv(path, case="test", meta={"model": "random gyroscopic system, seed 3"})
     table = read_csv(path)
     assert not table.problems(), table.problems()
-    titles = [line for line in path.read_text(encoding="utf-8").splitlines() if not line.startswith("#")][0]
+    titles = next(line for line in path.read_text(encoding="utf-8").splitlines() if not line.startswith("#"))
     assert titles.split(",") == list(boundary_columns("rad/s"))
     assert list(table.columns) == ["case", "harmonic", "mode_l", "mode_k", "excitation", "eps", "lower", "upper",
                                    "status"]
