@@ -54,7 +54,8 @@ def _pade(A: np.ndarray, m: int) -> np.ndarray:
 def expm_stack(A: np.ndarray) -> np.ndarray:
     """``exp(A)`` of every matrix of a stack ``(..., m, m)`` (real or complex), vectorized over the stack.
 
-    Agrees with :func:`scipy.linalg.expm` to rounding (same algorithm, Higham 2005; a test compares them).
+    Agrees with :func:`scipy.linalg.expm` to rounding where neither scales (1-norm <= 5.37), and with an mpmath
+    reference to 1e-13 of the largest entry where it squares (tests/invariants/test_expm_stack.py).
 
     Examples
     --------
