@@ -69,7 +69,8 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction), modes named
         # as in the paper; the band is the narrowest that a widening test on the chart's own window confirms
         system = c.system if harmonics is None else c.excited(c.fourier.only(harmonics))
-        key = (min(omega_m), max(omega_m), max(eps), tuple(np.ravel(zeta)), rayleigh, tuple(harmonics or ()))
+        key = (tuple(np.unique(np.asarray(omega_m, float))), max(eps), tuple(np.ravel(zeta)), rayleigh,
+               tuple(harmonics or ()))  # the probes are the chart's own mesh frequencies
         if key not in checks:
             checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless, band_max_dimless, rayleigh)
         check = checks[key]
