@@ -218,6 +218,9 @@ class CyclicModalFloquet:
         ``"blocks"``, ``"shifted"`` or ``"full"``.
     structure_defect : float
         Largest coupling entry that the phase-index structure says is zero, relative to the largest entry.
+    n_corrections : int
+        The last ``n_corrections`` of the ``r`` columns are static-correction Ritz modes
+        (:mod:`instab.floquet.static`), left out of the modal shares (which then sum to the true modes' share).
     """
 
     omega: np.ndarray
@@ -230,10 +233,12 @@ class CyclicModalFloquet:
     method: Magnus
     n_harmonics: int
     decay_sum: float = 0.0
+    n_corrections: int = 0
 
     @property
     def name(self) -> str:
-        return f"cyclic-modal[{self.strategy}, {self.omega.size} modes]({self.method.name})"
+        extra = f" + {self.n_corrections} static-correction" if self.n_corrections else ""
+        return f"cyclic-modal[{self.strategy}, {self.omega.size - self.n_corrections} modes{extra}]({self.method.name})"
 
     def _propagators(self, w, e):
         """Per block: ``Q = P^-1 Psi`` over ``T / nu`` for the 1-D points (w, e), and the exponentials used."""
@@ -273,9 +278,10 @@ class CyclicModalFloquet:
         omega_m, eps = np.broadcast_arrays(np.asarray(omega_m, float), np.asarray(eps, float))
         w, e = omega_m.ravel(), eps.ravel()
         r = self.omega.size
+        kept = r - self.n_corrections  # shares of the true modes only
         mus, tags, expm = [], [], 0
         best = np.full(w.size, -np.inf)
-        share = np.zeros((w.size, r)) if participation else None
+        share = np.zeros((w.size, kept)) if participation else None
         all_shares = []
         for blk, Q, n_exp in self._propagators(w, e):
             expm += n_exp
@@ -284,7 +290,7 @@ class CyclicModalFloquet:
                 V = blk.modal(V, right=False)
                 pv = np.zeros((w.size, lam.shape[-1], r))  # modal shares of every Floquet vector
                 np.add.at(np.moveaxis(pv, -1, 0), blk.columns % r, np.moveaxis(np.abs(V) ** 2, 1, 0))
-                pv /= pv.sum(axis=-1, keepdims=True)
+                pv = pv[..., :kept] / pv.sum(axis=-1, keepdims=True)
                 d0 = self.delta[blk.columns[0]]
                 paired = self.strategy == "blocks" and (self.n_planets - d0) % self.n_planets != d0
                 all_shares += [pv, pv] if paired else [pv]  # the conjugate block has the same shares
@@ -323,7 +329,7 @@ class CyclicModalFloquet:
                                                      - 1.0), symplectic_defect=None,
                              method=self.name, cost={"expm": expm, "strategy": self.strategy},
                              block=tags.reshape(shape + mu.shape[-1:]),
-                             participation=None if share is None else share.reshape(shape + (r,)), shares=sh)
+                             participation=None if share is None else share.reshape(shape + (kept,)), shares=sh)
 
     def spectral_radius(self, omega_m, eps) -> np.ndarray:
         return self.multipliers(omega_m, eps).spectral_radius
@@ -336,7 +342,8 @@ def _group_blocks(delta, N, strategy):
 
 
 def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, method: Magnus | None = None,
-                         structure_tol: float = 1e-8, decay=None, damping=None) -> CyclicModalFloquet:
+                         structure_tol: float = 1e-8, decay=None, damping=None, velocities=None,
+                         n_corrections: int = 0) -> CyclicModalFloquet:
     """Build the engine from a system's retained modes.
 
     Parameters
@@ -361,6 +368,13 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
         commuting with the symmetry operator; it enters as the block ``-W_a W_b conj(z_a)^T C z_b`` (module
         docstring), on top of ``decay``. Couplings of different phase indices above ``structure_tol`` raise
         ``ValueError`` (C does not commute with R).
+    velocities : (n_dof, r) complex, optional
+        Velocity parts of the columns' A-normalized state vectors ``[v; z]`` (default ``j w z``, a mode's). Ritz
+        vectors of the pencil that are not modes of the system (:mod:`instab.floquet.static`) have their own:
+        the couplings are then ``-conj(v_a)^T K_L z_b`` and ``-conj(v_a)^T C v_b`` (module docstring, with the
+        velocity ``j W z`` of a mode written out), the exact Galerkin projection on the columns' span.
+    n_corrections : int
+        How many of the last columns are such Ritz vectors (their share is left out of the modal shares).
 
     Examples
     --------
@@ -392,11 +406,13 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
     r = w.size
     Z = np.concatenate([U, U.conj()], axis=1)
     W = np.concatenate([w, -w])
+    V = 1j * W * Z if velocities is None else np.concatenate([velocities, np.conj(velocities)], axis=1)
     delta = np.concatenate([np.mod(d, N), np.mod(-np.asarray(d), N)]).astype(int)
     H = system.n_harmonics
-    # C_L[a, b] = j W_a conj(z_a)^T K_L z_b (coefficient of e^{+jL w_m t}); conj part: j W_a conj(z_a)^T conj(K_L) z_b
-    Cp = [1j * W[:, None] * (Z.conj().T @ KL @ Z) for KL in system.harmonics]
-    Cm = [1j * W[:, None] * (Z.conj().T @ KL.conj() @ Z) for KL in system.harmonics]
+    # C_L[a, b] = -conj(v_a)^T K_L z_b (coefficient of e^{+jL w_m t}; j W_a conj(z_a)^T K_L z_b for a mode), the
+    # conjugate part with conj(K_L)
+    Cp = [-(V.conj().T @ KL @ Z) for KL in system.harmonics]
+    Cm = [-(V.conj().T @ KL.conj() @ Z) for KL in system.harmonics]
     big = max(max(np.abs(C).max() for C in Cp), max(np.abs(C).max() for C in Cm), np.finfo(float).tiny)
     allowed_p = [np.mod(delta[:, None] - delta[None, :] - s * L, N) == 0 for L in range(1, H + 1)]
     allowed_m = [np.mod(delta[:, None] - delta[None, :] + s * L, N) == 0 for L in range(1, H + 1)]
@@ -408,7 +424,7 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                          "this system (mesh phases, rotation direction?)")
     strategy = "blocks" if s == 0 else "shifted" if math.gcd(s, N) == 1 else "full"
     mu = np.zeros(r) if decay is None else np.broadcast_to(np.asarray(decay, float), (r,))
-    J0 = np.diag(1j * W - np.concatenate([mu, mu])) + _damping_block(damping, Z, W, delta, structure_tol)
+    J0 = np.diag(1j * W - np.concatenate([mu, mu])) + _damping_block(damping, V, delta, structure_tol)
     blocks = []
     if strategy == "shifted":
         dp = np.mod(pow(s, -1, N) * delta, N)  # delta' of each column
@@ -424,7 +440,7 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
                 coeffs[-float(L)] = Cm[L - 1][np.ix_(cols, cols)]
             blocks.append(_make_block(cols, J0[np.ix_(cols, cols)], coeffs, 1, np.ones(cols.size), r))
     return CyclicModalFloquet(w, delta, N, s, strategy, tuple(blocks), float(defect), method, H,
-                              float(-0.5 * np.trace(J0).real))
+                              float(-0.5 * np.trace(J0).real), int(n_corrections))
 
 
 def check_damping_matrix(C, n_dof: int, R=None, tol: float = 1e-8, name: str = "damping") -> np.ndarray:
@@ -445,12 +461,13 @@ def check_damping_matrix(C, n_dof: int, R=None, tol: float = 1e-8, name: str = "
     return C
 
 
-def _damping_block(C, Z, W, delta, structure_tol):
-    """``D[a, b] = -W_a W_b conj(z_a)^T C z_b`` (module docstring), zero without C; refuses phase-index mixing."""
+def _damping_block(C, V, delta, structure_tol):
+    """``D[a, b] = -conj(v_a)^T C v_b`` over the columns' velocity parts ``v = j W z`` (module docstring), zero
+    without C; refuses phase-index mixing."""
     if C is None:
         return 0.0
-    C = check_damping_matrix(C, Z.shape[0])
-    D = -(W[:, None] * W[None, :]) * (Z.conj().T @ C @ Z)
+    C = check_damping_matrix(C, V.shape[0])
+    D = -(V.conj().T @ C @ V)
     mixed = np.abs(np.where(delta[:, None] == delta[None, :], 0, D)).max(initial=0.0)
     defect = mixed / max(np.abs(D).max(initial=0.0), np.finfo(float).tiny)
     if defect > structure_tol:
@@ -490,6 +507,10 @@ class CyclicSymmetryMethod:
         Viscous damping matrix commuting with R (Rayleigh ``alpha M + beta K0``...), added to each system's own
         ``C``; both enter the modal form as its damping block (:func:`cyclic_modal_floquet`), so a damped system
         (:func:`instab.damping.with_damping`) is integrated with its damping.
+    correction : StaticCorrection, optional
+        Static-correction Ritz vectors added to the retained ``modes`` (:func:`instab.floquet.static.static_correction`):
+        the truncated modes' quasi-static compliance where the excitation acts. They take no modal ``decay`` and no
+        share in the Floquet vectors' modal shares.
     """
 
     R: np.ndarray | None
@@ -501,12 +522,15 @@ class CyclicSymmetryMethod:
     d: np.ndarray | None = None
     decay: np.ndarray | None = None
     damping: np.ndarray | None = None
+    correction: object | None = None
 
     def __post_init__(self):
         if (self.R is None) == (self.modes is None):
             raise ValueError("CyclicSymmetryMethod needs exactly one of R (all modes) and modes (retained ones)")
         if self.modes is not None and (self.d is None or np.shape(self.d) != (self.modes.n_modes,)):
             raise ValueError(f"d must give the phase index of each of the {self.modes.n_modes} retained modes")
+        if self.correction is not None and self.modes is None:
+            raise ValueError("a static correction completes a band of retained modes: give the modes (modes=, d=)")
         if self.decay is not None and self.modes is None:
             raise ValueError("decay is one rate per retained mode: give the modes (modes=, d=), or a damping matrix "
                              "(damping=) with R")
@@ -517,6 +541,8 @@ class CyclicSymmetryMethod:
     @property
     def name(self) -> str:
         kept = "all modes" if self.modes is None else f"{self.modes.n_modes} modes"
+        if self.correction is not None and self.correction.size:
+            kept += f" + {self.correction.size} static-correction Ritz vectors"
         return f"cyclic-symmetry(N={self.n_planets}, shift={self.shift}, {kept}, {self.magnus.name})"
 
     @property
@@ -540,8 +566,17 @@ class CyclicSymmetryMethod:
             C = system.C if self.damping is None else system.C + self.damping
             if self.R is not None and np.any(system.C):
                 check_damping_matrix(system.C, system.n_dof, self.R, name="the system's damping C")
+            decay, V, n_corr = self.decay, None, 0
+            if self.correction is not None and self.correction.size:
+                sc, n_corr = self.correction, self.correction.size
+                V = np.concatenate([1j * omega * U, sc.velocities], axis=1)
+                omega, U, d = (np.concatenate([omega, sc.omega]), np.concatenate([U, sc.shapes], axis=1),
+                               np.concatenate([d, sc.d]))
+                decay = None if decay is None else np.concatenate([np.broadcast_to(decay, (omega.size - n_corr,)),
+                                                                   np.zeros(n_corr)])
             eng = cyclic_modal_floquet(system, omega, U, d, self.n_planets, self.shift, self.magnus,
-                                       self.structure_tol, decay=self.decay, damping=C if np.any(C) else None)
+                                       self.structure_tol, decay=decay, damping=C if np.any(C) else None,
+                                       velocities=V, n_corrections=n_corr)
             X = None
             if self.full_state:
                 Z = np.concatenate([U, U.conj()], axis=1)

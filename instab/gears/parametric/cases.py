@@ -18,6 +18,7 @@ from ...damping import rayleigh_damping_matrix, validate_zeta
 from ...errors import ModelError
 from ...floquet import CyclicSymmetryMethod, Magnus
 from ...floquet.cyclic import check_damping_matrix
+from ...floquet.static import static_correction
 from ...perturbation import TongueTable
 from ...resonance import CLUSTER_RTOL
 from ..elastic.loci import NamedModes, named_modes
@@ -120,7 +121,7 @@ class ParametricCase:
         return cols[(dd == d % N) | (dd == (N - d) % N)]
 
     def floquet_method(self, cols, magnus: Magnus | None = None, zeta=0.0, rayleigh: tuple | None = None,
-                       damping=None) -> CyclicSymmetryMethod:
+                       damping=None, static: bool = False) -> CyclicSymmetryMethod:
         """The cyclic-symmetry monodromy method on the modes ``cols`` (indices into ``named.modes``): their
         first-order modal Galerkin truncation, split by phase index (:mod:`instab.floquet.cyclic`), for any
         excitation of :attr:`system`; ``magnus`` sets the step control (default order 6, ``min_steps = 8``).
@@ -130,6 +131,11 @@ class ParametricCase:
         ``alpha M + beta K0`` of :attr:`system` (alpha in 1/s, beta in s, both >= 0); ``damping`` any damping
         matrix of the system's DOF that commutes with the symmetry operator. The matrices enter the modal form
         as its damping block (not diagonal on gyroscopic modes; :func:`instab.floquet.cyclic_modal_floquet`).
+
+        ``static`` adds the static-correction Ritz vectors of the ring-planet meshes (:mod:`instab.floquet.static`):
+        the quasi-static compliance of the ring's modes above the band at the mesh points, which a band alone
+        misses and which converges slowly with the band. The sun-planet rows add none: sun, planets and carrier
+        are rigid bodies whose static response the retained modes hold.
         """
         cols = np.asarray(cols)
         kw = {} if magnus is None else {"magnus": magnus}
@@ -141,9 +147,13 @@ class ParametricCase:
             C = C + check_damping_matrix(damping, self.system.n_dof)
         if np.any(C):
             check_damping_matrix(C, self.system.n_dof, self.model.symmetry_operator(), name="the damping matrix")
-        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring,
-                                    modes=self.named.modes.subset(cols), d=self.named.d[cols], structure_tol=1e-8,
-                                    decay=decay if np.any(decay) else None, damping=C if np.any(C) else None, **kw)
+        modes = self.named.modes.subset(cols)
+        correction = (static_correction(self.system, self.model.symmetry_operator(), self.n_planets, modes.omega,
+                                        modes.shapes, self.named.d[cols], self.model.mesh_rows()[1].T)
+                      if static else None)
+        return CyclicSymmetryMethod(None, self.n_planets, self.rotation * self.z_ring, modes=modes,
+                                    d=self.named.d[cols], structure_tol=1e-8, decay=decay if np.any(decay) else None,
+                                    damping=C if np.any(C) else None, correction=correction, **kw)
 
     def names_of(self, cols) -> list[str]:
         """Paper names of the modes ``cols``."""
