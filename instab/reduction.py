@@ -322,12 +322,13 @@ class BandConvergence:
     Attributes
     ----------
     band : float
-        The band chosen (the last one tried whose growth rates the next band confirmed; the widest tried when
-        none was confirmed).
+        The band chosen (the first one tried that every wider band up to ``reach`` times it confirmed; the widest
+        tried when none was confirmed).
     bands : tuple of float
         Bands tried, ascending.
     changes : tuple of float
-        ``max |g_i - g_{i+1}| / max |g_{i+1}|`` over the probe points, per consecutive pair.
+        Largest change of a probe growth rate between consecutive bands, in units of the allowance (``tol``
+        times it passes).
     verdict_changes : tuple of int
         Probe points whose stable/unstable verdict differs between consecutive bands (reported; a verdict can
         flip at a point next to a boundary with a change below ``tol``).
@@ -337,6 +338,12 @@ class BandConvergence:
         Probe points.
     strong : float or None
         The own-growth rule of :func:`converge_band` (None: peak-relative only).
+    reach : float
+        The chosen band was compared with every wider band up to ``reach`` times it.
+    shift : float or None
+        The boundary-shift rule (relative shift of the probe coordinate), None: growth rates only.
+    confirmed_by : tuple of float
+        The bands that confirmed the chosen one (empty when not converged).
     """
 
     band: float
@@ -347,86 +354,136 @@ class BandConvergence:
     tol: float
     n_points: int
     strong: float | None = None
+    reach: float = 1.0
+    shift: float | None = None
+    confirmed_by: tuple = ()
+
+    def rule(self) -> str:
+        """The acceptance rule in words."""
+        own = (f"{self.tol:g} of the peak" if self.strong is None else
+               f"{self.tol:g} of their own growth where it is >= {self.strong:g} of the peak, {self.tol:g} of the "
+               "peak elsewhere")
+        flank = ("" if self.shift is None else
+                 f", or a steep flank (a boundary, two tongues crossing) moving by < {self.shift:g} of omega_m")
+        return (f"growth rates move < {own}{flank}, against every wider band up to {self.reach:g}x the band "
+                "(at least the next two)")
 
     def summary(self, scale: float = 1.0, unit: str = "rad/s") -> str:
-        rule = (f"move < {self.tol:g} of the peak when widened" if self.strong is None else
-                f"move < {self.tol:g} of their own growth where it is >= {self.strong:g} of the peak, < {self.tol:g} "
-                "of the peak elsewhere, when widened")
         if len(self.bands) == 1:
             return f"retained band {self.band / scale:.4g} {unit}: exact at eps = 0 (no widening test needed)"
         steps = ", ".join(f"{a / scale:.4g}->{b / scale:.4g}: {c:.3g} ({v} verdicts)" for a, b, c, v in
                           zip(self.bands[:-1], self.bands[1:], self.changes, self.verdict_changes))
-        state = "converged" if self.converged else "NOT converged"
-        return (f"retained band {self.band / scale:.4g} {unit}: {state} (growth rates on {self.n_points} probe points "
-                f"{rule}; {steps})")
+        if self.converged:
+            by = ", ".join(f"{b / scale:.4g}" for b in self.confirmed_by)
+            state = f"converged (confirmed by {by})"
+        else:
+            state = "NOT converged"
+        return (f"retained band {self.band / scale:.4g} {unit}: {state}; rule on {self.n_points} probe points: "
+                f"{self.rule()}; changes between consecutive bands in units of the allowance (pass <= {self.tol:g}): "
+                f"{steps}")
 
 
-def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2,
-                  floor: float | None = None, strong: float | None = None) -> BandConvergence:
+def converge_band(growth_rates, bands, tol: float = BAND_TOL, confirm: int = 2, floor: float | None = None,
+                  strong: float | None = None, reach: float = 1.0, shift: float | None = None,
+                  probes=None) -> BandConvergence:
     """Widen the retained band until the chart's growth rates on probe points stop moving.
 
     Parameters
     ----------
     growth_rates : callable
         ``growth_rates(band) -> array``: growth rates (any unit) of the probe points (the same points for every
-        band, e.g. a coarse sample of the chart's own window) with the modes up to ``band`` retained.
+        band, e.g. the chart's own mesh frequencies at its largest eps) with the modes up to ``band`` retained.
     bands : sequence of float
         Candidate bands, ascending (more than ``confirm``).
     tol : float
-        Band ``b_i`` is converged when each of the next ``confirm`` bands moves no probe growth rate by more than
-        ``tol * max |g|`` (the wider band's peak) from those of ``b_i``. One confirmation is not enough: a mode
-        just above ``b_i`` may not couple in the window while a higher one does.
+        Band ``b_i`` is converged when each of the wider bands that confirm it (below) moves no probe growth rate by
+        more than ``tol * max |g|`` (the wider band's peak) from those of ``b_i``.
     confirm : int
-        Wider bands that must agree (>= 1).
+        At least this many wider bands confirm (>= 1). One is not enough: a mode just above ``b_i`` may not couple
+        in the window while a higher one does.
     floor : float, optional
         Growth rate at or below which a point counts as stable (for ``verdict_changes``); default 1e-6 of the
         peak (round-off of a stable point's growth rate is not a verdict).
     strong : float, optional
         Also hold the points whose growth rate is at least ``strong`` times the peak to ``tol`` of their *own*
         growth rate (a weak tongue's growth may move by ``tol`` of the peak, a strong one's only by ``tol`` of
-        itself). ``changes`` are then the largest change in units of the allowance.
+        itself).
+    reach : float
+        Every wider band up to and including the first at or beyond ``reach * b_i`` confirms too (>= 1). Where
+        the truncation error decays slowly with the band (a ring's local compliance at the mesh points, summed
+        over its modes), consecutive bands differ little while the drift adds up; comparing with a band twice as
+        wide measures the drift.
+    shift : float, optional
+        With ``probes``: a change that a sideways move of the wider band's curve by ``shift * x_i`` explains also
+        passes, ``|g_i - g'_i| <= shift * x_i * s_i`` with ``s_i`` the steeper of the two one-sided slopes of
+        ``g'`` at probe ``x_i``. On a steep flank (a tongue boundary, or the valley where two tongues cross) a
+        boundary moving by a relative ``shift`` is a large change of the growth rate there.
+    probes : 1-D array, optional
+        Coordinates of the probe points, ascending (the chart's omega_m at one eps); required with ``shift``.
 
     Returns
     -------
     BandConvergence
-        ``changes`` and ``verdict_changes`` between consecutive bands.
+        ``changes`` and ``verdict_changes`` between consecutive bands, in units of the allowance.
     """
     bands = tuple(float(b) for b in bands)
     if len(bands) <= confirm or any(b <= a for a, b in pairwise(bands)):
         raise ValueError(f"bands must be more than confirm={confirm} ascending values; got {bands}")
     if not tol > 0 or int(confirm) != confirm or confirm < 1:
         raise ValueError(f"tol must be positive and confirm a positive integer; got tol={tol!r}, confirm={confirm!r}")
-    g = [np.asarray(growth_rates(bands[0]), float)]
+    if not reach >= 1 or (shift is not None and not shift >= 0):
+        raise ValueError(f"reach must be >= 1 and shift None or >= 0; got reach={reach!r}, shift={shift!r}")
+    x = None if probes is None else np.asarray(probes, float)
+    if shift is not None and (x is None or x.ndim != 1 or np.any(np.diff(x) <= 0)):
+        raise ValueError("shift needs probes: the probe points' coordinates, 1-D and strictly ascending")
+    g = []
+    rule = {"strong": strong, "shift": shift, "probes": x}
 
-    def rel(a, b):
-        return _change(a, b, strong)
+    def confirmers(j: int, n: int):
+        """Indices of the bands that decide ``bands[j]`` once ``n`` bands are computed, or None if too few yet."""
+        ks = []
+        for k in range(j + 1, n):
+            ks.append(k)
+            if len(ks) >= confirm and bands[k] >= reach * bands[j] * (1 - 1e-12):
+                return ks
+        return None
 
-    for i in range(1, len(bands)):
+    j = 0  # the narrowest band not yet rejected
+    for i in range(len(bands)):
         g.append(np.asarray(growth_rates(bands[i]), float))
-        j = i - confirm
-        if j >= 0 and all(rel(g[j], g[k]) <= tol for k in range(j + 1, i + 1)):
-            return _band_result(bands[j], bands[:i + 1], g, tol, floor, True, strong)
-    return _band_result(bands[-1], bands, g, tol, floor, False, strong)
+        while j < i and (ks := confirmers(j, i + 1)) is not None:
+            if all(_change(g[j], g[k], **rule) <= tol for k in ks):
+                return _band_result(bands[j], bands[:i + 1], g, tol, floor, True, rule, reach,
+                                    tuple(bands[k] for k in ks))
+            j += 1
+    return _band_result(bands[-1], bands, g, tol, floor, False, rule, reach, ())
 
 
-def _change(a, b, strong) -> float:
-    """Largest change from growth rates ``b`` to ``a``, in units of the allowance of :func:`converge_band`."""
+def _change(a, b, strong=None, shift=None, probes=None) -> float:
+    """Largest change from growth rates ``b`` to ``a`` relative to the allowance of :func:`converge_band`
+    (``tol`` times it is allowed)."""
     peak = max(float(np.max(np.abs(b))), np.finfo(float).tiny)
     allowed = np.full(b.shape, peak)
     if strong is not None:
         allowed = np.where(np.abs(b) >= strong * peak, np.abs(b), peak)
-    return float(np.max(np.abs(a - b) / allowed))
+    change = np.abs(a - b) / allowed
+    if shift is not None and b.size > 1:
+        slope = np.abs(np.diff(b)) / np.diff(probes)
+        steeper = np.maximum(np.concatenate([slope, [0.0]]), np.concatenate([[0.0], slope]))
+        moved = np.abs(a - b) <= shift * np.abs(probes) * steeper
+        change = np.where(moved, 0.0, change)
+    return float(np.max(change))
 
 
-def _band_result(band, bands, g, tol, floor, converged, strong) -> BandConvergence:
+def _band_result(band, bands, g, tol, floor, converged, rule, reach, confirmed_by) -> BandConvergence:
     changes, verdicts = [], []
     for a, b in pairwise(g):
         peak = max(float(np.max(np.abs(b))), np.finfo(float).tiny)
-        changes.append(_change(a, b, strong))
+        changes.append(_change(a, b, **rule))
         f = 1e-6 * peak if floor is None else floor
         verdicts.append(int(np.count_nonzero((a > f) != (b > f))))
     return BandConvergence(float(band), tuple(bands), tuple(changes), tuple(verdicts), converged, float(tol),
-                           g[-1].size, strong)
+                           g[-1].size, rule["strong"], float(reach), rule["shift"], confirmed_by)
 
 
 @dataclass(frozen=True, eq=False)

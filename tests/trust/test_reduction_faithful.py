@@ -68,6 +68,38 @@ def test_converge_band_says_when_it_cannot():
     assert not res.converged and "NOT converged" in res.summary()
 
 
+def test_converge_band_reach_sees_a_slow_drift():
+    """Growth rates drifting like 1 / band (a ring's compliance summed over its modes): the next two bands agree
+    early, a band twice as wide does not."""
+    bands = (4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 16.0)
+
+    def growth(b):
+        return np.array([1.0, 2.0]) * (1 + 0.6 / b)
+
+    near = converge_band(growth, bands, tol=0.05)
+    far = converge_band(growth, bands, tol=0.05, reach=2.0)
+    assert near.converged and near.band == 4.0 and near.confirmed_by == (5.0, 6.0)
+    assert far.converged and far.band == 6.0 and far.confirmed_by == (8.0, 10.0, 12.0)
+    assert "up to 2x the band" in far.summary()
+
+
+def test_converge_band_shift_passes_a_moving_flank_not_a_level_change():
+    x = np.linspace(1.0, 2.0, 101)
+
+    def flank(b):  # a boundary at 1.5 moving by 1e-4 / b (relative), steep growth beyond it
+        return np.clip((x - 1.5 * (1 + 1e-4 / b)) * 50.0, 0.0, None)
+
+    def level(b):
+        return np.full(x.shape, 1.0 + 0.5 / b)
+
+    assert not converge_band(flank, (1.0, 2.0, 3.0), tol=1e-4, strong=0.1).converged
+    moved = converge_band(flank, (1.0, 2.0, 3.0), tol=1e-4, strong=0.1, shift=1e-3, probes=x)
+    assert moved.converged and moved.band == 1.0 and "moving by < 0.001 of omega_m" in moved.summary()
+    assert not converge_band(level, (1.0, 2.0, 3.0), tol=1e-4, shift=1e-3, probes=x).converged
+    with pytest.raises(ValueError, match="shift needs probes"):
+        converge_band(flank, (1.0, 2.0, 3.0), shift=1e-3)
+
+
 @pytest.mark.parametrize("bands,tol", [((1.0, 2.0), 0.05), ((3.0, 2.0, 1.0), 0.05), ((1.0, 2.0, 3.0), 0.0)])
 def test_converge_band_bad_input(bands, tol):
     with pytest.raises(ValueError):
