@@ -52,6 +52,9 @@ DEFECT_WARNING = 1e-6
 #: A labelled point farther than this many first-order half-widths from its tongue centre is flagged.
 _MAX_SCORE = 3.0
 
+#: Label of an unstable point whose growing Floquet vector lives mostly on static-correction Ritz vectors.
+RITZ_LABEL = "modes above the band (static correction)"
+
 
 @dataclass(frozen=True, eq=False)
 class ModalProjector:
@@ -132,6 +135,7 @@ def _modal_chart_kernel(system, omega_m, eps, method):
     return {"growth_rate": res.growth_rate, "spectral_radius": res.spectral_radius,
             "liouville": res.liouville_defect, "symplectic": np.full(omega_m.size, np.nan),
             "modes": order, "share": np.take_along_axis(res.participation, order, axis=-1),
+            "mode_share": res.participation.sum(axis=-1),
             "expm": np.full(omega_m.size, res.cost.get("expm", 0) / max(omega_m.size, 1))}
 
 
@@ -154,7 +158,10 @@ def label_grid(table: TongueTable, W, E, out: dict, tol):
     """Unstable mask (spectral radius > 1 + tol), tongue index (-1 where stable) and label of every grid point.
 
     ``out`` holds the per-point kernel results ``spectral_radius``, ``modes`` and ``share`` (dominant modes of the
-    growing Floquet vector); labels come from :func:`label_points`.
+    growing Floquet vector); labels come from :func:`label_points`. A truncated method with static-correction
+    Ritz vectors (:mod:`instab.floquet.static`) also gives ``mode_share``, the growing vector's share on the true
+    modes: below one half the growth lives on the Ritz vectors, i.e. on modes above the band, and the point is
+    labelled :data:`RITZ_LABEL` instead of by modes that barely take part.
     """
     unstable = out["spectral_radius"] > 1.0 + tol
     index = np.full(E.shape, -1, dtype=int)
@@ -162,6 +169,9 @@ def label_grid(table: TongueTable, W, E, out: dict, tol):
     if np.any(unstable):
         i, lab = label_points(table, W[unstable], E[unstable], out["modes"][unstable], out["share"][unstable])
         index[unstable], labels[unstable] = i, lab
+        if "mode_share" in out:
+            ritz = unstable & (out["mode_share"] < 0.5)
+            index[ritz], labels[ritz] = -1, RITZ_LABEL
     return unstable, index, labels
 
 

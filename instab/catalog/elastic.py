@@ -4,7 +4,9 @@ model files): the chart spec ``instab chart`` runs.
 The spec's system is the mean system projected on its modes up to a band (:func:`instab.reduction.reduce_to_modes`)
 with the Table 7 excitation; its method is the cyclic-symmetry monodromy (:class:`instab.floquet.CyclicSymmetryMethod`,
 exact for the reduced system); the window holds the L = 1 and L = 2 tongues of the paper's modes, in dimensionless
-display units. Its chart labels, tongue tables (printed and ``tongues.csv``), mode table and overlay name the modes
+display units. Its ``chart`` runs on the first-order modal coordinates of the full model's modes up to the band that
+:func:`window_band` chooses on the chart's own window, with the ring meshes' static-correction Ritz vectors
+(:mod:`instab.floquet.static`; docs/theory/parametric_elastic.md). Its chart labels, tongue tables (printed and ``tongues.csv``), mode table and overlay name the modes
 as the paper does (:func:`instab.gears.elastic.loci.named_modes`, with category and phase index d).
 """
 
@@ -22,6 +24,7 @@ from ..gears.elastic.modelfile import parametric_inputs
 from ..gears.parametric.cases import PAPER_MODES, ParametricCase, load_case, wang_parker_case
 from ..modal import Modes
 from ..reduction import BAND_TOL, BandConvergence, converge_band, reduce_to_modes
+from ..sweep import run_points
 from . import ChartSpec
 
 __all__ = ["case_chart_spec", "load_chart_spec"]
@@ -31,7 +34,7 @@ UNIT = "ω/√(kζ/mp)"
 
 
 def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimless, eps_max, speed_text: str,
-                band_max_dimless: float = 12.0):
+                band_max_dimless: float = 32.0):
     u = c.model.omega_scale
     R = c.model.symmetry_operator()
     w, U, _ = cyclic_modes(c.system, R, c.n_planets)  # pure phase index, so span(T) is exactly R-invariant
@@ -72,15 +75,18 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         key = (tuple(np.unique(np.asarray(omega_m, float))), max(eps), tuple(np.ravel(zeta)), rayleigh,
                tuple(harmonics or ()))  # the probes are the chart's own mesh frequencies
         if key not in checks:
-            checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless, band_max_dimless, rayleigh)
+            checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless, band_max_dimless, rayleigh,
+                                      executor=executor)
         check = checks[key]
         if not check.converged:
             warnings.warn(check.summary(u, UNIT), AccuracyWarning, stacklevel=2)
         cols = c.band(check.band)
-        result = stability_chart(system, omega_m, eps, method=c.floquet_method(cols, zeta=zeta, rayleigh=rayleigh),
-                                 names=c.names_of(cols), executor=executor, **run)
+        method = c.floquet_method(cols, zeta=zeta, rayleigh=rayleigh, static=True)
+        result = stability_chart(system, omega_m, eps, method=method, names=c.names_of(cols), executor=executor,
+                                 **run)
         return replace(result, tongues=c.named_table(result.tongues, cols),
-                       truncation=f"{cols.size} modes; " + check.summary(u, UNIT))
+                       truncation=f"{cols.size} modes + " + ritz_summary(method, c, omega_m, u) + "; "
+                       + check.summary(u, UNIT))
 
     def overlay(chart):
         # the chart's own tongues (paper names) of the paper's five modes
@@ -94,25 +100,59 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
         description=(f"{c.model.name}: N={c.n_planets}, Z_s={c.z_sun}, Z_r={c.z_ring}, {c.fourier.n_harmonics} mesh "
                      f"harmonics (eps_0={c.eps0:.4f}), {speed_text}; chart on the first-order modal coordinates of "
                      f"the {red.n_full}-DOF model's modes up to the band that a widening test on the chart's window "
-                     f"confirms, from {band_dimless:g} sqrt(k_zeta/m_p) on (spec system: the {red.n_dof}-DOF "
+                     f"confirms, from {band_dimless:g} sqrt(k_zeta/m_p) on, with the ring meshes' static-correction "
+                     f"Ritz vectors (spec system: the {red.n_dof}-DOF "
                      f"Galerkin projection on the {band.size} modes up to {band_dimless:g})"))
 
 
-#: Candidate bands of the widening test (units of sqrt(k_zeta/m_p)), above the spec's starting band.
-TRIAL_BANDS = (3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 16.0, 20.0, 25.0, 30.0)
+#: Candidate bands of the widening test (units of sqrt(k_zeta/m_p)), above the spec's starting band; each from 4
+#: on has its double in the list, so a band is compared with one twice as wide (REACH).
+TRIAL_BANDS = (3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0)
 
 #: Probe points growing at least this fraction of the window's peak are held to BAND_TOL of their own growth rate.
 STRONG = 0.1
 
+#: A band is compared with every trial band up to this factor wider (the first at or beyond it included): the
+#: ring's contribution at the mesh points converges slowly with the band, so neighbouring bands alone agree early.
+REACH = 2.0
+
+#: A change at a probe on a steep flank that a boundary moving by this fraction of omega_m explains passes.
+SHIFT = 1e-3
+
+
+#: Probe points per task of the widening test (a few tasks per worker for the window's probes).
+PROBE_CHUNK = 32
+
+
+def _growth_kernel(system, omega_m, eps, method):
+    """Sweep kernel of the widening test: the modal growth rates of a band."""
+    return {"growth_rate": method.modal_floquet(system, omega_m, eps).growth_rate}
+
+
+def ritz_summary(method, c: ParametricCase, omega_m, u: float) -> str:
+    """The static-correction Ritz vectors of a chart's method and the first-order combinations they can form in its
+    window (:meth:`instab.floquet.static.StaticCorrection.window_combinations`)."""
+    sc = method.correction
+    window = (float(np.min(omega_m)), float(np.max(omega_m)))
+    hits = sc.window_combinations(method.modes.omega, window, c.system.n_harmonics)
+    kinds = {k: sum(h.startswith(k) for h in hits) for k in ("sum", "difference")}
+    return (f"{sc.size} static-correction Ritz vectors of the ring meshes (the quasi-static compliance of the ring "
+            f"modes above the band; Ritz frequencies {sc.omega.min() / u:.4g}..{sc.omega.max() / u:.4g} {UNIT}, not "
+            f"modes of the model: {kinds['sum']} sum and {kinds['difference']} difference combinations of theirs "
+            f"centred in the window)")
+
+
 def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: float,
-                max_dimless: float = 12.0, rayleigh=None) -> BandConvergence:
+                max_dimless: float = 32.0, rayleigh=None, executor=None) -> BandConvergence:
     """The retained band a chart of ``system`` needs in its own window (:func:`instab.reduction.converge_band`).
 
     Growth rates at every mesh frequency of the chart at its largest eps (where tongues are widest) are computed
     with the modes up to each of :data:`TRIAL_BANDS` from ``start_dimless`` to ``max_dimless`` (the cost bound);
-    the first band that the next two confirm is the chart's: no probe growth rate moves by more than
-    :data:`instab.reduction.BAND_TOL` of its own value where it is at least :data:`STRONG` of the window's peak,
-    or of the peak elsewhere. The verdict changes between bands are recorded with it.
+    the first band that every wider one up to :data:`REACH` times it confirms is the chart's: no probe growth rate
+    moves by more than :data:`instab.reduction.BAND_TOL` of its own value where it is at least :data:`STRONG` of
+    the window's peak, or of the peak elsewhere, unless a boundary (steep flank) moving by less than
+    :data:`SHIFT` (relative) explains the change. The verdict changes between bands are recorded with it. The
+    probes of each band run in chunks of :data:`PROBE_CHUNK` through ``executor`` (None: serially).
     """
     u = c.model.omega_scale
     if float(np.max(eps)) == 0.0:  # the mean system's modal form is exact on any band
@@ -123,19 +163,22 @@ def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: fl
     bands = [b for b in TRIAL_BANDS if start_dimless <= b <= min(top, max_dimless)]
 
     def growth(band):
-        cols = c.band(band)
-        return c.floquet_method(cols, zeta=zeta, rayleigh=rayleigh).modal_floquet(system, w, e).growth_rate
+        method = c.floquet_method(c.band(band), zeta=zeta, rayleigh=rayleigh, static=True)
+        out, _ = run_points(_growth_kernel, system, w, e, method=method, executor=executor, chunk_size=PROBE_CHUNK,
+                            progress=False)
+        return out["growth_rate"]
 
     if len(bands) < 3:
         raise ModelError(f"the widening test needs three of the trial bands {TRIAL_BANDS} between band_dimless="
                          f"{start_dimless:g} and min(band_max_dimless={max_dimless:g}, the model's highest mode "
                          f"{top:.4g}); got {bands}")
-    return converge_band(growth, [b * u for b in bands], tol=BAND_TOL, confirm=2, strong=STRONG)
+    return converge_band(growth, [b * u for b in bands], tol=BAND_TOL, confirm=2, strong=STRONG, reach=REACH,
+                         shift=SHIFT, probes=w)
 
 
 def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dimless: float = 3.0,
                     window_dimless=(2.2, 5.6), eps_max: float | None = None,
-                    band_max_dimless: float = 12.0) -> ChartSpec:
+                    band_max_dimless: float = 32.0) -> ChartSpec:
     """:class:`instab.catalog.ChartSpec` of Wang & Parker 2021 Case I / II (Table 6) at the given ring speed.
 
     The system is the Table 3 model with the Table 7 excitation projected on its modes up to ``band_dimless``
@@ -152,7 +195,7 @@ def case_chart_spec(case: str = "I", ring_speed_dimless: float = -0.05, band_dim
 
 def load_chart_spec(data: dict, path) -> ChartSpec:
     """Catalog loader (``[model] type = "elastic_parametric"``, :func:`instab.gears.parametric.cases.load_case`);
-    ``[operating]`` may also give ``band_dimless`` (3.0, where the widening test starts), ``band_max_dimless`` (12.0,
+    ``[operating]`` may also give ``band_dimless`` (3.0, where the widening test starts), ``band_max_dimless`` (32.0,
     where it stops), ``window_dimless`` ([lo, hi], default (2.2, 5.6)) and
     ``eps_max``."""
     c = load_case(data, path)

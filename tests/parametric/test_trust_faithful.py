@@ -29,7 +29,10 @@ def test_main_job_chart_modes_are_full_model_modes(wp_case, wp_spec):
     used = chart.tongues.modes.omega
     err = np.min(np.abs(used[:, None] - full.omega[None, :]), axis=1) / used
     # the band the widening test chose (issue 9 item 5): the lowest elastic modes, as many as the chart says
-    assert chart.truncation.startswith(f"{used.size} modes; retained band"), chart.truncation
+    assert chart.truncation.startswith(f"{used.size} modes + "), chart.truncation
+    # the static-correction Ritz vectors are said not to be modes of the model, with their window combinations
+    assert "static-correction Ritz vectors" in chart.truncation and "not modes of the model" in chart.truncation
+    assert "retained band" in chart.truncation
     warned = any(issubclass(x.category, AccuracyWarning) for x in caught)
     assert warned == ("NOT converged" in chart.truncation)  # an unconverged band is said, never hidden
     assert np.allclose(np.sort(used), np.sort(full.omega[~full.rigid])[:used.size], rtol=1e-12)

@@ -284,7 +284,7 @@ def parametric_inputs(d: dict, source: str = "<dict>") -> dict:
             "ring": tuple(complex(a, b) for a, b in ex["ring_planet_n_per_m"]),
             "ring_speed": float(op["ring_speed_dimless"]), "carrier_speed": float(op.get("carrier_speed_dimless", 0.0)),
             "band": float(op.get("band_dimless", 3.0)), "window": window,
-            "band_max": float(op.get("band_max_dimless", 12.0)),
+            "band_max": float(op.get("band_max_dimless", 32.0)),
             "eps_max": float(op["eps_max"]) if "eps_max" in op else None,
             "sun_teeth": d["gear"]["sun_teeth"], "ring_teeth": d["gear"]["ring_teeth"]}
 
