@@ -41,6 +41,7 @@ seeds are those of its retained modes, and its modal ``decay`` or ``damping`` ma
 
 from __future__ import annotations
 
+import bisect
 import itertools
 import time
 import warnings
@@ -83,7 +84,7 @@ def _floquet_kernel(system, omega_m, eps, method):
     return {"multipliers": res.multipliers, "defect": np.fmax(res.liouville_defect, symp)}
 
 
-@dataclass
+@dataclass(eq=False)
 class _Sample:
     omega: float
     unstable: bool
@@ -114,18 +115,52 @@ class _Evaluator:
                 for w, r, t, m in zip(omega, rho, tol, out["multipliers"])]
 
 
+def _collision_angle(s: _Sample) -> float:
+    """Angle of the unstable multiplier of ``s`` nearest the unit circle: at the unstable end of a bracket, the
+    pair that collides at the boundary (a pair of an overlapping tongue further inside stays off the circle)."""
+    log_mod = np.log(np.abs(s.mu))
+    off = np.flatnonzero(log_mod > s.threshold)
+    return float(np.angle(s.mu[off[np.argmin(log_mod[off])]] if off.size else s.mu[0]))
+
+
 def _indicator(s: _Sample, theta: float, damped: bool) -> float | None:
-    """Signed indicator g of the module docstring (positive unstable); None where the stable side has no pair."""
-    log_rho = float(np.log(np.abs(s.mu[0])))
+    """Signed indicator g of the module docstring (positive unstable) of the multiplier pair at the angle
+    ``theta``: the unstable multiplier nearest it in angle, or the two neighbours on the unit circle whose
+    midpoint is nearest it (the collision angle drifts with omega_m, so the pair need not straddle ``theta``).
+    None where no pair is there."""
+    log_mod = np.log(np.abs(s.mu))
     if damped:
-        return log_rho - s.threshold
+        return float(log_mod[0]) - s.threshold
     if s.unstable:
-        return log_rho**2 - s.threshold**2
-    d = np.angle(s.mu * np.exp(-1j * theta))
-    above, below = d[d >= 0], d[d < 0]
-    if above.size == 0 or below.size == 0:
+        off = log_mod > s.threshold
+        ell = log_mod[off][np.argmin(np.abs(np.angle(s.mu[off] * np.exp(-1j * theta))))]
+        return float(ell**2 - s.threshold**2)
+    if s.mu.size < 2:
         return None
-    return -(0.5 * (above.min() - below.max())) ** 2
+    ang = np.sort(np.angle(s.mu * np.exp(-1j * theta)))
+    gap = np.diff(np.append(ang, ang[0] + 2 * np.pi))
+    mid = ang + 0.5 * gap
+    k = np.argmin(np.abs(np.angle(np.exp(1j * mid))))
+    return float(-(0.5 * gap[k]) ** 2)
+
+
+class _Level:
+    """The samples of one eps level, ascending in omega: every probe of the level is offered to all its
+    boundaries (module docstring, step 3)."""
+
+    def __init__(self):
+        self.omega: list[float] = []
+        self.samples: list[_Sample] = []
+
+    def add(self, new: list[_Sample]) -> None:
+        for s in new:
+            k = bisect.bisect(self.omega, s.omega)
+            self.omega.insert(k, s.omega)
+            self.samples.insert(k, s)
+
+    def inside(self, x0: float, x1: float) -> list[_Sample]:
+        """Samples strictly between ``x0 < x1``, ascending."""
+        return self.samples[bisect.bisect_right(self.omega, x0):bisect.bisect_left(self.omega, x1)]
 
 
 class _Boundary:
@@ -138,22 +173,25 @@ class _Boundary:
                  a: _Sample | None = None, b: _Sample | None = None, predict=None):
         self.side, self.rtol, self.window, self.damped, self.curve = side, rtol, window, damped, curve
         self.a, self.b = a, b  # unstable and stable end
-        self.samples = [s for s in (a, b) if s is not None]
+        self.samples = [s for s in (a, b) if s is not None]  # every sample near it, for the fits of g
+        self.own = list(self.samples)  # its initial ends and its own probes, which set the search's reach
         self.evaluations = 0
         self.status = "open"
         self.grow = 0
         self.widths: list[float] = []  # bracket width before each refinement round
-        self.predict = predict  # (omega_p, delta) of a continuation search
+        self.predict = predict  # (omega_p, delta) of a continuation search, until probed
+        self.target = None if predict is None else predict[0]  # where the continuation expects the boundary
 
     # -- proposals
     def proposals(self) -> list[float]:
         lo, hi = self.window
         if self.a is None or self.b is None:
-            if self.predict is not None:  # first probes of a continuation
+            if self.predict is not None:  # first probes of a continuation (one at the prediction if d is 0)
                 w, d = self.predict
                 self.predict = None
                 return sorted({float(np.clip(w - d, lo, hi)), float(np.clip(w + d, lo, hi))})
-            return [self._widen()]
+            self.grow += 1
+            return [self._reach()]
         x0, x1 = sorted((self.a.omega, self.b.omega))
         h = self.rtol * 0.5 * (x0 + x1)
         if x1 - x0 <= 2.0 * h:
@@ -165,62 +203,113 @@ class _Boundary:
         self.widths.append(x1 - x0)
         if len(self.widths) >= 3 and self.widths[-1] > 0.5 * self.widths[-3]:
             return [0.5 * (x0 + x1)]  # the estimates stall (g far from its model): bisect
-        r = self._estimate(x0, x1)
-        p = [x for x in (r - h, r + h) if x0 < x < x1]
-        return p if p else [0.5 * (x0 + x1)]
+        r, err = self._estimate(x0, x1)
+        if err <= h:  # the estimate is within h: one pair closes the bracket
+            p = [x for x in (r - h, r + h) if x0 < x < x1]
+            return p if p else [0.5 * (x0 + x1)]
+        return [float(np.clip(r, x0 + h, x1 - h))]
 
-    def _widen(self) -> float:
+    def _reach(self) -> float:
         """Next probe beyond the known end: toward the stable side from an unstable end, or back."""
         lo, hi = self.window
         known = self.a if self.a is not None else self.b
         toward = self.side if self.a is not None else -self.side
-        span = max((abs(s.omega - known.omega) for s in self.samples), default=0.0)
+        span = max((abs(s.omega - known.omega) for s in self.own), default=0.0)
         span = max(span, self.rtol * known.omega * 4)
-        self.grow += 1
         return float(np.clip(known.omega + toward * _GROW * span, lo, hi))
 
-    def _estimate(self, x0, x1) -> float:
-        """Root of g in (x0, x1) from a quadratic through the three samples nearest the bracket, else linear."""
-        theta = float(np.angle(self.a.mu[0]))
-        mid = 0.5 * (x0 + x1)
-        near = sorted(self.samples, key=lambda s: abs(s.omega - mid))[:3]
-        pts = [(s.omega, _indicator(s, theta, self.damped)) for s in near]
-        pts = [(x, g) for x, g in pts if g is not None]
+    def _estimate(self, x0, x1) -> tuple[float, float]:
+        """Root of g in (x0, x1) and its error estimate.
+
+        The root of the quadratic through the three samples nearest the bracket (within one bracket width of
+        it), its error estimated by its distance to the root of the line through the two samples nearest it; the
+        secant root of the bracket ends (error: inf) where no such quadratic root lies in the bracket.
+        """
+        theta = _collision_angle(self.a)
+        mid, width = 0.5 * (x0 + x1), x1 - x0
         ga, gb = _indicator(self.a, theta, self.damped), _indicator(self.b, theta, self.damped)
         if gb is None or ga is None or not ga > 0 > gb:
-            return mid
+            return mid, np.inf
         secant = self.a.omega - ga * (self.b.omega - self.a.omega) / (gb - ga)
-        if len(pts) == 3 and len({x for x, _ in pts}) == 3:
-            x = np.array([p[0] for p in pts]) - mid
-            scale = max(np.max(np.abs(x)), np.finfo(float).tiny)
-            c = np.polyfit(x / scale, [p[1] for p in pts], 2)
-            roots = np.roots(c) if np.all(np.isfinite(c)) else []
-            inside = [mid + scale * z.real for z in roots if abs(z.imag) == 0 and x0 < mid + scale * z.real < x1]
-            if inside:
-                return float(min(inside, key=lambda r: abs(r - secant)))
-        return float(secant)
+        near = [s for s in self.samples if abs(s.omega - mid) <= 1.5 * width]
+        pts = [(s.omega, _indicator(s, theta, self.damped)) for s in near]
+        pts = sorted({x: (x, g) for x, g in pts if g is not None}.values(), key=lambda p: abs(p[0] - mid))[:3]
+        if len(pts) < 3:
+            return float(secant), np.inf
+        x = np.array([p[0] for p in pts]) - mid
+        g = np.array([p[1] for p in pts])
+        c = np.polyfit(x / width, g, 2)
+        roots = np.roots(c) if np.all(np.isfinite(c)) else []
+        inside = [mid + width * z.real for z in roots if abs(z.imag) == 0 and x0 < mid + width * z.real < x1]
+        if not inside:
+            return float(secant), np.inf
+        r = float(min(inside, key=lambda r: abs(r - secant)))
+        (xa, ga_), (xb, gb_) = sorted(pts, key=lambda p: abs(p[0] - r))[:2]
+        if gb_ == ga_:
+            return r, np.inf
+        return r, abs(r - (xa - ga_ * (xb - xa) / (gb_ - ga_)))
 
     # -- updates
     def update(self, new: list[_Sample]) -> None:
+        """Own probes: count them and move the bracket ends."""
         self.evaluations += len(new)
-        self.samples += new
+        self.own += new
         for s in new:
-            if s.unstable:
-                if self.b is not None and (s.omega - self.b.omega) * self.side > 0:
-                    continue  # beyond the stable end: another region
-                if self.a is None or (s.omega - self.a.omega) * self.side > 0:
-                    self.a = s
-            else:
-                if self.a is not None and (self.a.omega - s.omega) * self.side > 0:
-                    continue
-                if self.b is None or (self.b.omega - s.omega) * self.side > 0:
-                    self.b = s
+            self._take(s)
         if self.a is None or self.b is None:
             lo, hi = self.window
             known = self.a if self.a is not None else self.b
             at_edge = known.omega <= lo or known.omega >= hi
             if self.grow >= _MAX_GROW or at_edge:
                 self.status = "lost"
+
+    def _take(self, s: _Sample) -> None:
+        self.samples.append(s)
+        if s.unstable:
+            if self.b is not None and (s.omega - self.b.omega) * self.side > 0:
+                return  # beyond the stable end: another region
+            if self.a is None or (s.omega - self.a.omega) * self.side > 0:
+                self.a = s
+        else:
+            if self.a is not None and (self.a.omega - s.omega) * self.side > 0:
+                return
+            if self.b is None or (self.b.omega - s.omega) * self.side > 0:
+                self.b = s
+
+    def absorb(self, level: _Level) -> None:
+        """Narrow the bracket, or close the search, with the level's samples that other boundaries paid for.
+
+        A bracket holding samples is narrowed to the adjacent pair of its orientation (unstable then stable
+        toward ``side``) nearest its target (the continuation's prediction, else its middle); a one-ended search
+        takes the samples within the reach of its next probe, in order away from its known end.
+        """
+        if self.status != "open" or (self.a is None and self.b is None):
+            return
+        if self.a is not None and self.b is not None:
+            x0, x1 = sorted((self.a.omega, self.b.omega))
+            inside = level.inside(x0, x1)
+            if not inside:
+                return
+            lower, upper = (self.a, self.b) if self.side > 0 else (self.b, self.a)
+            seq = [lower, *inside, upper]
+            target = 0.5 * (x0 + x1) if self.target is None else self.target
+            pairs = [(s, t) for s, t in itertools.pairwise(seq) if s.unstable == (self.side > 0) != t.unstable]
+            s, t = min(pairs, key=lambda st: abs(0.5 * (st[0].omega + st[1].omega) - target))
+            self.a, self.b = (s, t) if self.side > 0 else (t, s)
+            self.samples += [x for x in inside if x not in self.samples]
+            return
+        known = self.a if self.a is not None else self.b
+        reach = self._reach()
+        x0, x1 = sorted((known.omega, reach))
+        ahead = level.inside(x0, x1) + [s for s in level.inside(x0, np.nextafter(x1, np.inf)) if s.omega == x1]
+        if reach < known.omega:
+            ahead = ahead[::-1]
+        for s in ahead:
+            if s not in self.samples:
+                self._take(s)
+            if self.a is not None and self.b is not None:
+                return
+
 
     @property
     def omega(self) -> float:
@@ -229,7 +318,7 @@ class _Boundary:
     @property
     def root(self) -> float:
         """Secant root of g between the bracket ends (the continuation's history; ``omega`` is what is reported)."""
-        theta = float(np.angle(self.a.mu[0]))
+        theta = _collision_angle(self.a)
         ga, gb = _indicator(self.a, theta, self.damped), _indicator(self.b, theta, self.damped)
         if ga is None or gb is None or not ga > 0 > gb:
             return self.omega
@@ -240,9 +329,29 @@ class _Boundary:
         return 0.5 * abs(self.a.omega - self.b.omega)
 
 
-def _refine_all(bounds: list[_Boundary], evaluate, eps: float) -> None:
-    """Rounds of batched probes until every boundary is found, lost or out of evaluations."""
+def _merge(bounds: list[_Boundary]) -> None:
+    """Boundaries whose brackets became one (two curves onto one boundary, a tongue merged into another): the
+    found one, else the one whose prediction is nearest, refines it; the others stop as ``merged``."""
+    groups: dict[tuple, list[_Boundary]] = {}
+    for bd in bounds:
+        if bd.status in ("open", "found") and bd.a is not None and bd.b is not None:
+            groups.setdefault((bd.side, id(bd.a), id(bd.b)), []).append(bd)
+    for group in groups.values():
+        if len(group) > 1:
+            mid = group[0].omega
+            keep = min(group, key=lambda b: (b.status != "found", b.curve is None,
+                                             abs(mid - b.target) if b.target is not None else np.inf))
+            for bd in group:
+                if bd is not keep:
+                    bd.status = "merged"
+
+
+def _refine_all(bounds: list[_Boundary], evaluate, eps: float, level: _Level) -> None:
+    """Rounds of batched probes until every boundary is found, lost, merged or out of evaluations."""
     while True:
+        for bd in bounds:
+            bd.absorb(level)
+        _merge(bounds)
         todo = []
         for bd in bounds:
             if bd.status == "open":
@@ -252,6 +361,7 @@ def _refine_all(bounds: list[_Boundary], evaluate, eps: float) -> None:
         if not todo:
             return
         samples = evaluate(np.concatenate([p for _, p in todo]), eps, "trace")
+        level.add(samples)
         k = 0
         for bd, p in todo:
             bd.update(samples[k:k + len(p)])
@@ -356,13 +466,13 @@ def _intervals(found: list[_Boundary], edges: tuple, window) -> tuple[np.ndarray
     return np.array(out, dtype=float).reshape(-1, 2), gaps
 
 
-def _settle(bounds: list, evaluate, eps: float, edges, rtol: float, window, make):
+def _settle(bounds: list, evaluate, eps: float, level: _Level, edges, rtol: float, window, make):
     """Refine every open boundary of a level and bracket the hidden ones until the level is consistent.
 
     Returns the found boundaries (ascending, without repeats) and the unstable intervals.
     """
     for _ in range(8):
-        _refine_all(bounds, evaluate, eps)
+        _refine_all(bounds, evaluate, eps, level)
         found = _dedupe(bounds, rtol)
         ivs, gaps = _intervals(found, edges, window)
         if not gaps:
@@ -478,8 +588,12 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     t0 = time.perf_counter()
     make = (lambda side, **kw: _Boundary(side, rtol, window, damped, **kw))
     curves: dict[int, list] = {}  # curve id -> [(eps, omega, side, midpoint of its interval)], ascending eps
-    levels = []  # per level: its boundaries and window-edge samples
+    levels = []  # per level: its boundaries, samples and window-edge samples
     for i, e in enumerate(float(x) for x in e_levels):
+        # window edges on every level, the coarse grid on seed levels
+        level = _Level()
+        grid = evaluate(w_grid if i in seed_levels else w_grid[[0, -1]], e, "coarse")
+        level.add(grid)
         # continuation of the curves found on the previous level
         bounds = []
         for cid, hist in curves.items():
@@ -487,26 +601,27 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
                 w_p, d = _predict(hist, e, hist[-1][3], coarse_step, rtol * hist[-1][1])
                 if window[0] < w_p < window[1]:
                     bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d)))
-        _refine_all(bounds, evaluate, e)
-        # window edges on every level, the coarse grid on seed levels: cells that change verdict
-        grid = evaluate(w_grid if i in seed_levels else w_grid[[0, -1]], e, "coarse")
+        _refine_all(bounds, evaluate, e, level)
+        # grid cells that change verdict
         found = _dedupe(bounds, rtol)
         for s0, s1 in itertools.pairwise(grid):
             if s0.unstable != s1.unstable and not any(s0.omega <= bd.omega <= s1.omega for bd in found):
                 a, b = (s0, s1) if s0.unstable else (s1, s0)
                 bounds.append(make(1 if b.omega > a.omega else -1, a=a, b=b))
-        _refine_all(bounds, evaluate, e)
+        _refine_all(bounds, evaluate, e, level)
         # tongues narrower than the grid whose centres no unstable interval holds yet
         ivs, _ = _intervals(_dedupe(bounds, rtol), (grid[0], grid[-1]), window)
         seed_here = e > 0 and (i in seed_levels or e_levels[i - 1] == 0)
         narrow = [(c, hw) for c, hw in seeds if seed_here and (hw is None or hw * e < coarse_step)
                   and not np.any((ivs[:, 0] <= c) & (c <= ivs[:, 1]))]
-        for s, (_, hw) in zip(evaluate([c for c, _ in narrow], e, "seeds"), narrow):
+        centres = evaluate([c for c, _ in narrow], e, "seeds")
+        level.add(centres)
+        for s, (_, hw) in zip(centres, narrow):
             if s.unstable:
                 d = max(_SEED_PROBE * s.omega if hw is None else hw * e, rtol * s.omega)
-                bounds += [make(side, a=s, predict=(s.omega + side * d, 0.5 * d)) for side in (-1, 1)]
-        found, ivs = _settle(bounds, evaluate, e, (grid[0], grid[-1]), rtol, window, make)
-        levels.append((bounds, (grid[0], grid[-1])))
+                bounds += [make(side, a=s, predict=(s.omega + side * d, 0.0)) for side in (-1, 1)]
+        found, ivs = _settle(bounds, evaluate, e, level, (grid[0], grid[-1]), rtol, window, make)
+        levels.append((bounds, level, (grid[0], grid[-1])))
         for bd in found:
             if bd.curve is None:
                 bd.curve = len(curves)
@@ -517,7 +632,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         e = float(e_levels[i])
         if e == 0:
             break
-        bounds, edges = levels[i]
+        bounds, level, edges = levels[i]
         new = []
         for cid, hist in curves.items():
             if hist[0][0] == e_levels[i + 1]:
@@ -528,12 +643,12 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         if not new:
             continue
         bounds += new
-        found, ivs = _settle(bounds, evaluate, e, edges, rtol, window, make)
+        found, ivs = _settle(bounds, evaluate, e, level, edges, rtol, window, make)
         for bd in new:
             if bd in found:
                 curves[bd.curve].insert(0, (e, bd.root, bd.side, _interval_mid(ivs, bd.omega)))
     points, intervals, inconsistent = [], [], []
-    for e, (bounds, edges) in zip(e_levels, levels):
+    for e, (bounds, _, edges) in zip(e_levels, levels):
         found = _dedupe(bounds, rtol)
         ivs, gaps = _intervals(found, edges, window)
         intervals.append(ivs)
