@@ -170,7 +170,7 @@ class _Boundary:
     """
 
     def __init__(self, side: int, rtol: float, window, damped: bool, curve: int | None = None,
-                 a: _Sample | None = None, b: _Sample | None = None, predict=None):
+                 a: _Sample | None = None, b: _Sample | None = None, predict=None, local=None):
         self.side, self.rtol, self.window, self.damped, self.curve = side, rtol, window, damped, curve
         self.a, self.b = a, b  # unstable and stable end
         self.samples = [s for s in (a, b) if s is not None]  # every sample near it, for the fits of g
@@ -179,19 +179,23 @@ class _Boundary:
         self.status = "open"
         self.grow = 0
         self.widths: list[float] = []  # bracket width before each refinement round
-        self.predict = predict  # (omega_p, delta) of a continuation search, until probed
+        self.errors: list[float] = []  # error estimate of the root before each round
+        self.predict = predict  # (omega_p, delta): the first probe and the scale of the search, until probed
         self.target = None if predict is None else predict[0]  # where the continuation expects the boundary
+        self.scale = 0.0 if predict is None else predict[1]
+        self.local = local  # (collision angle, dg/domega, omega) of the curve's boundary at the previous level
+        known = a if a is not None else b
+        self.start = local[2] if local is not None else None if known is None else known.omega
 
     # -- proposals
     def proposals(self) -> list[float]:
         lo, hi = self.window
         if self.a is None or self.b is None:
-            if self.predict is not None:  # first probes of a continuation (one at the prediction if d is 0)
-                w, d = self.predict
-                self.predict = None
-                return sorted({float(np.clip(w - d, lo, hi)), float(np.clip(w + d, lo, hi))})
+            if self.predict is not None:  # first probe: at the prediction
+                w, self.predict = self.predict[0], None
+                return [float(np.clip(w, lo, hi))]
             self.grow += 1
-            return [self._reach()]
+            return [self._extrapolate()]
         x0, x1 = sorted((self.a.omega, self.b.omega))
         h = self.rtol * 0.5 * (x0 + x1)
         if x1 - x0 <= 2.0 * h:
@@ -200,10 +204,11 @@ class _Boundary:
         if self.evaluations >= _MAX_EVALUATIONS:
             self.status = "not converged"
             return []
-        self.widths.append(x1 - x0)
-        if len(self.widths) >= 3 and self.widths[-1] > 0.5 * self.widths[-3]:
-            return [0.5 * (x0 + x1)]  # the estimates stall (g far from its model): bisect
         r, err = self._estimate(x0, x1)
+        self.widths.append(x1 - x0)
+        self.errors.append(err)
+        if len(self.widths) >= 3 and self.widths[-1] > 0.5 * self.widths[-3] and not err < 0.5 * self.errors[-3]:
+            return [0.5 * (x0 + x1)]  # neither the bracket nor the estimate converges (g far from its model)
         if err <= h:  # the estimate is within h: one pair closes the bracket
             p = [x for x in (r - h, r + h) if x0 < x < x1]
             return p if p else [0.5 * (x0 + x1)]
@@ -215,8 +220,36 @@ class _Boundary:
         known = self.a if self.a is not None else self.b
         toward = self.side if self.a is not None else -self.side
         span = max((abs(s.omega - known.omega) for s in self.own), default=0.0)
-        span = max(span, self.rtol * known.omega * 4)
+        span = max(span, self.scale / _GROW, self.rtol * known.omega * 4)
         return float(np.clip(known.omega + toward * _GROW * span, lo, hi))
+
+    def _extrapolate(self) -> float:
+        """Next probe of a one-ended search: 1.5 times the way to the root of g extrapolated from the two samples
+        nearest the search front (from one, with the previous level's slope), within the reach of a widening."""
+        lo, hi = self.window
+        known = self.a if self.a is not None else self.b
+        toward = self.side if self.a is not None else -self.side
+        reach = self._reach()
+        theta = _collision_angle(self.a) if self.a is not None else None if self.local is None else self.local[0]
+        if theta is None:
+            return reach
+        behind = sorted((s for s in self.own if s.unstable == known.unstable and s is not known),
+                        key=lambda s: abs(s.omega - known.omega))
+        g1 = _indicator(known, theta, self.damped)
+        slope = None
+        if behind and (g0 := _indicator(behind[0], theta, self.damped)) is not None and g1 is not None:
+            if behind[0].omega != known.omega and g1 != g0:
+                slope = (g1 - g0) / (known.omega - behind[0].omega)
+        elif self.local is not None:
+            slope = self.local[1]
+        if slope is None or g1 is None or not slope:
+            return reach
+        step = -1.5 * g1 / slope
+        if step * toward <= 0:
+            return reach
+        h = self.rtol * known.omega
+        step = toward * min(max(abs(step), 2 * h), abs(reach - known.omega))
+        return float(np.clip(known.omega + step, lo, hi))
 
     def _estimate(self, x0, x1) -> tuple[float, float]:
         """Root of g in (x0, x1) and its error estimate.
@@ -312,6 +345,11 @@ class _Boundary:
 
 
     @property
+    def toward(self) -> int:
+        """Direction of a one-ended search: to the stable side from an unstable end, back from a stable one."""
+        return self.side if self.a is not None else -self.side
+
+    @property
     def omega(self) -> float:
         return 0.5 * (self.a.omega + self.b.omega)
 
@@ -325,13 +363,30 @@ class _Boundary:
         return float(self.a.omega - ga * (self.b.omega - self.a.omega) / (gb - ga))
 
     @property
+    def slope(self) -> float:
+        """dg/domega across the final bracket (with the collision angle: the next level's ``local``)."""
+        theta = _collision_angle(self.a)
+        ga, gb = _indicator(self.a, theta, self.damped), _indicator(self.b, theta, self.damped)
+        if ga is None or gb is None:
+            return 0.0
+        return (ga - gb) / (self.a.omega - self.b.omega)
+
+    @property
     def error(self) -> float:
         return 0.5 * abs(self.a.omega - self.b.omega)
 
 
-def _merge(bounds: list[_Boundary]) -> None:
-    """Boundaries whose brackets became one (two curves onto one boundary, a tongue merged into another): the
-    found one, else the one whose prediction is nearest, refines it; the others stop as ``merged``."""
+def _merge(bounds: list[_Boundary], level: _Level) -> None:
+    """Stop the searches that cannot end on a boundary of their own.
+
+    Boundaries whose brackets became one (two curves onto one boundary, a tongue merged into another): the
+    found one, else the one whose prediction is nearest, refines it; the others stop as ``merged``. Two
+    one-ended searches facing each other from the same verdict (an upper end searching up and, above it, a lower
+    end searching down, from unstable ends; the reverse from stable ones) whose predictions crossed and whose
+    fronts have passed each other with no sample of the other verdict between: the stable gap (unstable
+    interval) they bounded has closed, as predicted, at the probes' resolution, and both stop as ``merged``
+    (``closed``).
+    """
     groups: dict[tuple, list[_Boundary]] = {}
     for bd in bounds:
         if bd.status in ("open", "found") and bd.a is not None and bd.b is not None:
@@ -344,6 +399,14 @@ def _merge(bounds: list[_Boundary]) -> None:
             for bd in group:
                 if bd is not keep:
                     bd.status = "merged"
+    fronts = [bd for bd in bounds if bd.status == "open" and bd.predict is None and bd.start is not None
+              and bd.target is not None and (bd.a is None) != (bd.b is None)]
+    for up, down in itertools.permutations(fronts, 2):
+        fu, fd = (bd.a if bd.a is not None else bd.b for bd in (up, down))
+        if (fu.unstable == fd.unstable and up.toward > 0 > down.toward and up.start < down.start
+                and up.target >= down.target and fu.omega >= fd.omega and up.status == down.status == "open"
+                and not any(s.unstable != fu.unstable for s in level.inside(fd.omega, fu.omega))):
+            up.status = down.status = "merged" if fu.unstable else "closed"
 
 
 def _refine_all(bounds: list[_Boundary], evaluate, eps: float, level: _Level) -> None:
@@ -351,7 +414,7 @@ def _refine_all(bounds: list[_Boundary], evaluate, eps: float, level: _Level) ->
     while True:
         for bd in bounds:
             bd.absorb(level)
-        _merge(bounds)
+        _merge(bounds, level)
         todo = []
         for bd in bounds:
             if bd.status == "open":
@@ -600,7 +663,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
             if i and hist[-1][0] == e_levels[i - 1]:
                 w_p, d = _predict(hist, e, hist[-1][3], coarse_step, rtol * hist[-1][1])
                 if window[0] < w_p < window[1]:
-                    bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d)))
+                    bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d), local=(*hist[-1][4:], hist[-1][1])))
         _refine_all(bounds, evaluate, e, level)
         # grid cells that change verdict
         found = _dedupe(bounds, rtol)
@@ -611,21 +674,23 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         _refine_all(bounds, evaluate, e, level)
         # tongues narrower than the grid whose centres no unstable interval holds yet
         ivs, _ = _intervals(_dedupe(bounds, rtol), (grid[0], grid[-1]), window)
-        seed_here = e > 0 and (i in seed_levels or e_levels[i - 1] == 0)
-        narrow = [(c, hw) for c, hw in seeds if seed_here and (hw is None or hw * e < coarse_step)
+        first = e > 0 and e_levels[i - 1] == 0
+        seed_here = first or (e > 0 and i in seed_levels)
+        narrow = [(c, hw) for c, hw in seeds if first or seed_here and (hw is None or hw * e < coarse_step)
                   and not np.any((ivs[:, 0] <= c) & (c <= ivs[:, 1]))]
         centres = evaluate([c for c, _ in narrow], e, "seeds")
         level.add(centres)
         for s, (_, hw) in zip(centres, narrow):
             if s.unstable:
                 d = max(_SEED_PROBE * s.omega if hw is None else hw * e, rtol * s.omega)
-                bounds += [make(side, a=s, predict=(s.omega + side * d, 0.0)) for side in (-1, 1)]
+                bounds += [make(side, a=s, predict=(s.omega + side * d, d)) for side in (-1, 1)]
         found, ivs = _settle(bounds, evaluate, e, level, (grid[0], grid[-1]), rtol, window, make)
         levels.append((bounds, level, (grid[0], grid[-1])))
         for bd in found:
             if bd.curve is None:
                 bd.curve = len(curves)
-            curves.setdefault(bd.curve, []).append((e, bd.root, bd.side, _interval_mid(ivs, bd.omega)))
+            curves.setdefault(bd.curve, []).append((e, bd.root, bd.side, _interval_mid(ivs, bd.omega),
+                                                    _collision_angle(bd.a), bd.slope))
     # backward continuation: a curve that starts above the lowest level (a tongue first seen once wide enough)
     # is followed down while it exists
     for i in range(e_levels.size - 2, -1, -1):
@@ -639,14 +704,15 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
                 rev = hist[::-1]
                 w_p, d = _predict(rev, e, rev[-1][3], coarse_step, rtol * rev[-1][1])
                 if window[0] < w_p < window[1]:
-                    new.append(make(rev[-1][2], curve=cid, predict=(w_p, d)))
+                    new.append(make(rev[-1][2], curve=cid, predict=(w_p, d), local=(*rev[-1][4:], rev[-1][1])))
         if not new:
             continue
         bounds += new
         found, ivs = _settle(bounds, evaluate, e, level, edges, rtol, window, make)
         for bd in new:
             if bd in found:
-                curves[bd.curve].insert(0, (e, bd.root, bd.side, _interval_mid(ivs, bd.omega)))
+                curves[bd.curve].insert(0, (e, bd.root, bd.side, _interval_mid(ivs, bd.omega),
+                                            _collision_angle(bd.a), bd.slope))
     points, intervals, inconsistent = [], [], []
     for e, (bounds, _, edges) in zip(e_levels, levels):
         found = _dedupe(bounds, rtol)
