@@ -209,7 +209,10 @@ class _Boundary:
         self.errors.append(err)
         if len(self.widths) >= 3 and self.widths[-1] > 0.5 * self.widths[-3] and not err < 0.5 * self.errors[-3]:
             return [0.5 * (x0 + x1)]  # neither the bracket nor the estimate converges (g far from its model)
-        if err <= h:  # the estimate is within h: one pair closes the bracket
+        if err <= h:  # the estimate is within h: one probe next to a bracket end within reach, else a pair
+            end = min((x0, x1), key=lambda x: abs(x - r))
+            if abs(r - end) + err < 0.99 * 2 * h:
+                return [end + np.sign(r - end) * 0.99 * 2 * h]
             p = [x for x in (r - h, r + h) if x0 < x < x1]
             return p if p else [0.5 * (x0 + x1)]
         return [float(np.clip(r, x0 + h, x1 - h))]
