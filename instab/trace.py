@@ -413,7 +413,8 @@ def _merge(bounds: list[_Boundary], level: _Level) -> None:
 
 
 def _refine_all(bounds: list[_Boundary], evaluate, eps: float, level: _Level) -> None:
-    """Rounds of batched probes until every boundary is found, lost, merged or out of evaluations."""
+    """Rounds of batched probes until every boundary is found, lost, merged or out of evaluations (a point
+    proposed by several boundaries is evaluated once)."""
     while True:
         for bd in bounds:
             bd.absorb(level)
@@ -426,12 +427,22 @@ def _refine_all(bounds: list[_Boundary], evaluate, eps: float, level: _Level) ->
                     todo.append((bd, p))
         if not todo:
             return
-        samples = evaluate(np.concatenate([p for _, p in todo]), eps, "trace")
-        level.add(samples)
-        k = 0
+        points = sorted({float(x) for _, p in todo for x in p})
+        samples = dict(zip(points, evaluate(points, eps, "trace")))
+        level.add(list(samples.values()))
         for bd, p in todo:
-            bd.update(samples[k:k + len(p)])
-            k += len(p)
+            bd.update([samples[float(x)] for x in p])
+
+
+def _share_facing_probes(bounds: list[_Boundary]) -> None:
+    """Facing searches whose predictions crossed (an upper end predicted above the next lower end: the stable gap
+    between them closing) take their first probe together, midway between the predictions."""
+    new = sorted((bd for bd in bounds if bd.predict is not None and bd.start is not None),
+                 key=lambda bd: (bd.start, bd.side))
+    for up, down in itertools.pairwise(new):
+        if up.side > 0 > down.side and up.start < down.start and up.target >= down.target:
+            mid = 0.5 * (up.target + down.target)
+            up.predict, down.predict = (mid, up.predict[1]), (mid, down.predict[1])
 
 
 @dataclass(frozen=True, eq=False)
@@ -667,6 +678,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
                 w_p, d = _predict(hist, e, hist[-1][3], coarse_step, rtol * hist[-1][1])
                 if window[0] < w_p < window[1]:
                     bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d), local=(*hist[-1][4:], hist[-1][1])))
+        _share_facing_probes(bounds)
         _refine_all(bounds, evaluate, e, level)
         # grid cells that change verdict
         found = _dedupe(bounds, rtol)
@@ -687,6 +699,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
             if s.unstable:
                 d = max(_SEED_PROBE * s.omega if hw is None else hw * e, rtol * s.omega)
                 bounds += [make(side, a=s, predict=(s.omega + side * d, d)) for side in (-1, 1)]
+        _share_facing_probes(bounds)
         found, ivs = _settle(bounds, evaluate, e, level, (grid[0], grid[-1]), rtol, window, make)
         levels.append((bounds, level, (grid[0], grid[-1])))
         for bd in found:
@@ -710,6 +723,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
                     new.append(make(rev[-1][2], curve=cid, predict=(w_p, d), local=(*rev[-1][4:], rev[-1][1])))
         if not new:
             continue
+        _share_facing_probes(new)
         bounds += new
         found, ivs = _settle(bounds, evaluate, e, level, edges, rtol, window, make)
         for bd in new:
