@@ -6,32 +6,49 @@ in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polyte
 
 1. *Seeds.* A coarse grid on every ``seed_stride``-th eps level: each grid cell whose two ends have different
    verdicts holds a boundary. The first-order tongues (:func:`instab.perturbation.tongues`) seed the tongues
-   too narrow for the grid, on the seed levels and the first level above eps = 0: a centre ``c`` not inside a
-   known unstable interval is evaluated, and if unstable both sides are searched outward from it.
+   the grid may miss: on the first level above eps = 0 every centre ``c`` in the window, on the seed levels the
+   centres of tongues narrower than the grid step that no unstable interval holds yet, is evaluated; an
+   unstable one starts a search on both sides, first probed at its first-order boundary ``c -+ w_1 eps``.
 2. *Continuation.* A boundary found at the previous levels is predicted at the next level by polynomial
    extrapolation in eps (degree up to 2, its error estimated by the change between degrees; from a single
    level, by the slope ``(omega_b - midpoint of its interval) / eps`` of a tongue opening linearly from its
-   centre). Two probes at the prediction ``-+`` the estimated error bracket it (the bracket is widened
-   geometrically when both probes agree).
-3. *Refinement* of each bracket ``[a, b]`` (``a`` unstable, ``b`` stable) until ``|b - a| <= 2 rtol omega``:
-   the root of a quadratic (or linear) fit of the signed indicator ``g`` through the samples nearest the bracket
-   is probed at ``-+ rtol omega``, so a good estimate ends the search with one pair; a probe outside the
-   bracket falls back to the midpoint. The reported boundary is the midpoint of the final bracket, within
-   ``rtol omega`` of a true change of verdict.
-4. *Backward continuation.* A curve first found above the lowest level (a tongue first seen on a later seed
+   centre). The first probe is at the prediction.
+3. *Search.* Until a search holds a bracket ``[a, b]`` (``a`` unstable, ``b`` stable), its next probe goes 1.5
+   times the way to the root of ``g`` (below) extrapolated from its two samples nearest the front (from one,
+   with the slope ``dg/domega`` of the curve's boundary at the previous level), at most as far as a geometric
+   widening would go (``_GROW`` times the span so far), which is the fallback.
+4. *Refinement* of each bracket until ``|b - a| <= 2 rtol omega``. The root ``r`` of a quadratic fit of ``g``
+   through the three samples nearest the bracket has the error estimate ``err`` = its distance to the root of
+   the line through the two samples nearest it (without three samples: the secant root, ``err`` infinite).
+   ``err > h = rtol omega``: one probe at ``r``. ``err <= h``: one probe ``2 h`` (less 1 %) beyond the bracket
+   end nearest ``r`` when that closes the bracket around ``r -+ err``, else the pair ``r -+ h``. A midpoint
+   bisection where neither the bracket halved nor ``err`` did over two rounds. The reported boundary is the
+   midpoint of the final bracket, within ``rtol omega`` of a true change of verdict.
+5. *One pool per level.* Every sample of a level is offered to all its boundaries: a sample inside a bracket
+   narrows it (to the sub-bracket nearest the prediction), one within a search's next step moves its front or
+   closes its bracket. Boundaries whose brackets become one (two curves onto one boundary, a tongue merged
+   into another) leave one to refine it; the others stop as *merged*. Two searches facing each other (an
+   upper end and, above it, a lower end) whose predictions crossed (the stable gap between them closing) take
+   their first probe together midway, and stop as *merged* when their fronts have passed each other with only
+   unstable samples between (the reverse, from stable samples: *closed*, an unstable interval gone). A gap
+   narrower than the probes' spacing is missed there, as by any grid of that spacing.
+6. *Backward continuation.* A curve first found above the lowest level (a tongue first seen on a later seed
    level) is followed down the levels while it exists.
-5. *Consistency.* Along each level the boundaries must alternate (stable-to-unstable, unstable-to-stable) and
+7. *Consistency.* Along each level the boundaries must alternate (stable-to-unstable, unstable-to-stable) and
    agree with the verdicts at the window edges and, on seed levels, with the coarse grid; two consecutive
    boundaries of the same kind enclose a missed one, which is bracketed and refined in turn.
 
 The indicator ``g``. For an undamped (Hamiltonian) system a boundary is a collision of two multipliers
 ``mu_{1,2} = e^{j theta -+ ell}``: with ``D = ((log mu_1 - log mu_2) / 2)^2`` analytic in omega_m with a simple
-zero there, the unstable side has ``D = ell^2 = (log rho)^2`` and the stable side ``D = -(gamma/2)^2``, ``gamma``
-the angular gap of the pair on the unit circle (the two multipliers nearest the collision angle ``theta``, read
-at the bracket's unstable end, on either side of it). So ``g = (log rho)^2`` at unstable points and
-``-(gamma / 2)^2`` at stable ones is one smooth function through the boundary, where ``log rho`` alone has a
-square-root corner. For a damped system ``g = log rho`` (a simple zero). ``g`` only places the probes; the
-verdicts (``rho > 1 + tol``, ``tol`` as in :func:`instab.chart.stability_chart`) decide the bracket.
+zero there, the unstable side has ``D = ell^2`` and the stable side ``D = -(gamma/2)^2``, ``gamma`` the angular
+gap of the pair on the unit circle. ``theta`` is the angle of the unstable multiplier nearest the unit circle at
+the bracket's unstable end (the pair that collides there; an overlapping tongue's pair stays further off), an
+unstable sample contributes the ``ell`` of its unstable multiplier nearest ``theta`` in angle, and a stable one
+the gap of the two neighbours on the circle whose midpoint is nearest ``theta`` (the collision angle drifts
+with omega_m). So ``g = ell^2`` at unstable points and ``-(gamma / 2)^2`` at stable ones is one smooth function
+through the boundary, where ``log rho`` alone has a square-root corner. For a damped system ``g = log rho`` (a
+simple zero). ``g`` only places the probes; the verdicts (``rho > 1 + tol``, ``tol`` as in
+:func:`instab.chart.stability_chart`) decide the brackets.
 
 Works with any monodromy method (``method=``, as :func:`instab.floquet.monodromy.monodromy`), and with a
 band-truncated :class:`~instab.floquet.ModalMethod` (``full_state`` False, e.g. the cyclic-symmetry method on
@@ -146,7 +163,7 @@ def _indicator(s: _Sample, theta: float, damped: bool) -> float | None:
 
 class _Level:
     """The samples of one eps level, ascending in omega: every probe of the level is offered to all its
-    boundaries (module docstring, step 3)."""
+    boundaries (module docstring, step 5)."""
 
     def __init__(self):
         self.omega: list[float] = []
@@ -164,7 +181,7 @@ class _Level:
 
 
 class _Boundary:
-    """Search and refinement of one boundary at one level (module docstring, steps 2-3).
+    """Search and refinement of one boundary at one level (module docstring, steps 2-5).
 
     ``side`` is +1 when the stable side is above the boundary (an upper end of an unstable interval), -1 below.
     """
@@ -221,17 +238,15 @@ class _Boundary:
         """Next probe beyond the known end: toward the stable side from an unstable end, or back."""
         lo, hi = self.window
         known = self.a if self.a is not None else self.b
-        toward = self.side if self.a is not None else -self.side
         span = max((abs(s.omega - known.omega) for s in self.own), default=0.0)
         span = max(span, self.scale / _GROW, self.rtol * known.omega * 4)
-        return float(np.clip(known.omega + toward * _GROW * span, lo, hi))
+        return float(np.clip(known.omega + self.toward * _GROW * span, lo, hi))
 
     def _extrapolate(self) -> float:
         """Next probe of a one-ended search: 1.5 times the way to the root of g extrapolated from the two samples
         nearest the search front (from one, with the previous level's slope), within the reach of a widening."""
         lo, hi = self.window
         known = self.a if self.a is not None else self.b
-        toward = self.side if self.a is not None else -self.side
         reach = self._reach()
         theta = _collision_angle(self.a) if self.a is not None else None if self.local is None else self.local[0]
         if theta is None:
@@ -248,10 +263,10 @@ class _Boundary:
         if slope is None or g1 is None or not slope:
             return reach
         step = -1.5 * g1 / slope
-        if step * toward <= 0:
+        if step * self.toward <= 0:
             return reach
         h = self.rtol * known.omega
-        step = toward * min(max(abs(step), 2 * h), abs(reach - known.omega))
+        step = self.toward * min(max(abs(step), 2 * h), abs(reach - known.omega))
         return float(np.clip(known.omega + step, lo, hi))
 
     def _estimate(self, x0, x1) -> tuple[float, float]:
@@ -335,17 +350,12 @@ class _Boundary:
             self.samples += [x for x in inside if x not in self.samples]
             return
         known = self.a if self.a is not None else self.b
-        reach = self._reach()
-        x0, x1 = sorted((known.omega, reach))
-        ahead = level.inside(x0, x1) + [s for s in level.inside(x0, np.nextafter(x1, np.inf)) if s.omega == x1]
-        if reach < known.omega:
-            ahead = ahead[::-1]
-        for s in ahead:
+        ahead = level.inside(*sorted((known.omega, self._reach())))
+        for s in ahead if self.toward > 0 else ahead[::-1]:
             if s not in self.samples:
                 self._take(s)
             if self.a is not None and self.b is not None:
                 return
-
 
     @property
     def toward(self) -> int:
@@ -466,12 +476,17 @@ class TracedChart:
     curve : (B,) int
         Boundary curve each point was traced on (continued from level to level).
     evaluations : (B,) int
-        Monodromies spent on each point (its continuation search and refinement).
+        Monodromies spent on each point (its search and refinement; a probe shared by two boundaries counts
+        for both).
     rtol : float
     method : str
     cost : dict
-        Monodromies ``coarse`` (seed grid), ``seeds`` (first-order tongue centres), ``trace`` (search and
-        refinement), their sum ``evaluations``, ``boundary_points``, ``trace_per_point`` and ``seconds``.
+        Monodromies ``coarse`` (seed grid and window edges), ``seeds`` (first-order tongue centres), ``trace``
+        (every search and refinement, those that stopped without a boundary of their own included), their sum
+        ``evaluations``; ``boundary_points``; ``trace_per_point`` = ``trace / boundary_points`` and the all-in
+        ``per_point`` = ``evaluations / boundary_points``; the numbers of searches stopped as ``merged``,
+        ``closed``, ``lost`` (no change of verdict within the widenings or the window) and ``not_converged``;
+        ``seconds``.
     inconsistent_levels : tuple of float
         Levels whose boundaries did not become consistent with the edge verdicts (should be empty).
     """
@@ -677,7 +692,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
             if i and hist[-1][0] == e_levels[i - 1]:
                 w_p, d = _predict(hist, e, hist[-1][3], coarse_step, rtol * hist[-1][1])
                 if window[0] < w_p < window[1]:
-                    bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d), local=(*hist[-1][4:], hist[-1][1])))
+                    bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d),
+                                       local=(*hist[-1][4:], hist[-1][1])))
         _share_facing_probes(bounds)
         _refine_all(bounds, evaluate, e, level)
         # grid cells that change verdict
@@ -731,13 +747,20 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
                 curves[bd.curve].insert(0, (e, bd.root, bd.side, _interval_mid(ivs, bd.omega),
                                             _collision_angle(bd.a), bd.slope))
     points, intervals, inconsistent = [], [], []
+    stopped = dict.fromkeys(("merged", "closed", "lost", "not converged"), 0)
+    new_curve = itertools.count(len(curves))
     for e, (bounds, _, edges) in zip(e_levels, levels):
         found = _dedupe(bounds, rtol)
+        for bd in found:
+            if bd.curve is None:  # a missed boundary bracketed in the backward pass
+                bd.curve = next(new_curve)
         ivs, gaps = _intervals(found, edges, window)
         intervals.append(ivs)
         if gaps:
             inconsistent.append(float(e))
         for bd in bounds:
+            if bd.status in stopped:
+                stopped[bd.status] += 1
             if bd.status == "not converged":
                 warnings.warn(f"trace_chart: boundary near omega_m={bd.omega:.6g} at eps={e:g} not converged "
                               f"to rtol={rtol:g} after {bd.evaluations} monodromies (bracket {2 * bd.error:.3g})",
@@ -748,6 +771,8 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
     cost["evaluations"] = sum(evaluate.counts.values())
     cost["boundary_points"] = int(pts.shape[0])
     cost["trace_per_point"] = cost["trace"] / max(pts.shape[0], 1)
+    cost["per_point"] = cost["evaluations"] / max(pts.shape[0], 1)
+    cost |= {k.replace(" ", "_"): n for k, n in stopped.items()}
     cost["seconds"] = time.perf_counter() - t0
     return TracedChart(eps=e_levels, window=window, intervals=tuple(intervals), boundary_eps=pts[:, 0],
                        boundary_omega=pts[:, 1], boundary_error=pts[:, 2], stable_side=pts[:, 3].astype(int),
