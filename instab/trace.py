@@ -19,7 +19,9 @@ in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polyte
    widening would go (``_GROW`` times the span so far), which is the fallback.
 4. *Refinement* of each bracket until ``|b - a| <= 2 rtol omega``. The root ``r`` of a quadratic fit of ``g``
    through the three samples nearest the bracket has the error estimate ``err`` = its distance to the root of
-   the line through the two samples nearest it (without three samples: the secant root, ``err`` infinite).
+   the line through the two samples nearest it (without three samples: the secant root, ``err`` infinite). A
+   seed's samples count also mirrored about its centre, where ``g`` of an isolated first-order tongue peaks
+   (``D ~ (omega - L)(U - omega)``).
    ``err > h = rtol omega``: one probe at ``r``. ``err <= h``: one probe ``2 h`` (less 1 %) beyond the bracket
    end nearest ``r`` when that closes the bracket around ``r -+ err``, else the pair ``r -+ h``. A midpoint
    bisection where neither the bracket halved nor ``err`` did over two rounds. The reported boundary is the
@@ -187,7 +189,8 @@ class _Boundary:
     """
 
     def __init__(self, side: int, rtol: float, window, damped: bool, curve: int | None = None,
-                 a: _Sample | None = None, b: _Sample | None = None, predict=None, local=None):
+                 a: _Sample | None = None, b: _Sample | None = None, predict=None, local=None,
+                 vertex: float | None = None):
         self.side, self.rtol, self.window, self.damped, self.curve = side, rtol, window, damped, curve
         self.a, self.b = a, b  # unstable and stable end
         self.samples = [s for s in (a, b) if s is not None]  # every sample near it, for the fits of g
@@ -201,6 +204,7 @@ class _Boundary:
         self.target = None if predict is None else predict[0]  # where the continuation expects the boundary
         self.scale = 0.0 if predict is None else predict[1]
         self.local = local  # (collision angle, dg/domega, omega) of the curve's boundary at the previous level
+        self.vertex = vertex  # a tongue centre where g peaks (a seed): g is mirrored about it in the fits
         known = a if a is not None else b
         self.start = local[2] if local is not None else None if known is None else known.omega
 
@@ -282,8 +286,10 @@ class _Boundary:
         if gb is None or ga is None or not ga > 0 > gb:
             return mid, np.inf
         secant = self.a.omega - ga * (self.b.omega - self.a.omega) / (gb - ga)
-        near = [s for s in self.samples if abs(s.omega - mid) <= 1.5 * width]
-        pts = [(s.omega, _indicator(s, theta, self.damped)) for s in near]
+        pts = [(s.omega, _indicator(s, theta, self.damped)) for s in self.samples]
+        if self.vertex is not None:
+            pts += [(2 * self.vertex - x, g) for x, g in pts if x != self.vertex]
+        pts = [(x, g) for x, g in pts if abs(x - mid) <= 1.5 * width]
         pts = sorted({x: (x, g) for x, g in pts if g is not None}.values(), key=lambda p: abs(p[0] - mid))[:3]
         if len(pts) < 3:
             return float(secant), np.inf
@@ -714,7 +720,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
         for s, (_, hw) in zip(centres, narrow):
             if s.unstable:
                 d = max(_SEED_PROBE * s.omega if hw is None else hw * e, rtol * s.omega)
-                bounds += [make(side, a=s, predict=(s.omega + side * d, d)) for side in (-1, 1)]
+                bounds += [make(side, a=s, predict=(s.omega + side * d, d), vertex=s.omega) for side in (-1, 1)]
         _share_facing_probes(bounds)
         found, ivs = _settle(bounds, evaluate, e, level, (grid[0], grid[-1]), rtol, window, make)
         levels.append((bounds, level, (grid[0], grid[-1])))
