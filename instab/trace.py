@@ -22,8 +22,8 @@ in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polyte
    the line through the two samples nearest it (without three samples: the secant root, ``err`` infinite). A
    seed's samples count also mirrored about its centre, where ``g`` of an isolated first-order tongue peaks
    (``D ~ (omega - L)(U - omega)``).
-   ``err > h = rtol omega``: one probe at ``r``. ``err <= h``: one probe ``2 h`` (less 1 %) beyond the bracket
-   end nearest ``r`` when that closes the bracket around ``r -+ err``, else the pair ``r -+ h``. A midpoint
+   ``err > h = rtol omega``: one probe at ``r``. ``err <= h``: one probe ``2 h`` beyond the bracket end nearest
+   ``r`` when that closes the bracket around ``r -+ err``, else the pair ``r -+ h`` (less 1 %, for rounding). A midpoint
    bisection where neither the bracket halved nor ``err`` did over two rounds. The reported boundary is the
    midpoint of the final bracket, within ``rtol omega`` of a true change of verdict.
 5. *One pool per level.* Every sample of a level is offered to all its boundaries: a sample inside a bracket
@@ -78,7 +78,11 @@ from .system import PeriodicSystem
 __all__ = ["TracedChart", "floquet_points", "trace_chart"]
 
 #: Widening factor of a continuation bracket whose two probes agree, and the most widenings.
-_GROW, _MAX_GROW = 4.0, 8
+_GROW, _MAX_GROW = 4.0, 5
+
+#: Probes meant to close a bracket of ``2 h`` are placed ``_CLOSE * 2 h`` apart (its test uses ``h`` of the new
+#: bracket's middle).
+_CLOSE = 0.99
 
 #: First probe distance from an unstable seed without a first-order width, relative to its omega_m.
 _SEED_PROBE = 1e-3
@@ -232,9 +236,9 @@ class _Boundary:
             return [0.5 * (x0 + x1)]  # neither the bracket nor the estimate converges (g far from its model)
         if err <= h:  # the estimate is within h: one probe next to a bracket end within reach, else a pair
             end = min((x0, x1), key=lambda x: abs(x - r))
-            if abs(r - end) + err < 0.99 * 2 * h:
-                return [end + np.sign(r - end) * 0.99 * 2 * h]
-            p = [x for x in (r - h, r + h) if x0 < x < x1]
+            if abs(r - end) + err < _CLOSE * 2 * h:
+                return [end + np.sign(r - end) * _CLOSE * 2 * h]
+            p = [x for x in (r - _CLOSE * h, r + _CLOSE * h) if x0 < x < x1]
             return p if p else [0.5 * (x0 + x1)]
         return [float(np.clip(r, x0 + h, x1 - h))]
 
@@ -270,7 +274,7 @@ class _Boundary:
         if step * self.toward <= 0:
             return reach
         h = self.rtol * known.omega
-        step = self.toward * min(max(abs(step), 2 * h), abs(reach - known.omega))
+        step = self.toward * min(max(abs(step), _CLOSE * 2 * h), abs(reach - known.omega))
         return float(np.clip(known.omega + step, lo, hi))
 
     def _estimate(self, x0, x1) -> tuple[float, float]:
@@ -383,8 +387,15 @@ class _Boundary:
 
     @property
     def slope(self) -> float:
-        """dg/domega across the final bracket (with the collision angle: the next level's ``local``)."""
+        """dg/domega at the boundary (the next level's ``local``): of a least-squares quadratic through the (up to
+        five) samples nearest it where they span more than twice the final bracket, else across the bracket."""
         theta = _collision_angle(self.a)
+        pts = [(s.omega, _indicator(s, theta, self.damped)) for s in self.samples]
+        pts = sorted({x: (x, g) for x, g in pts if g is not None}.values(), key=lambda p: abs(p[0] - self.omega))[:5]
+        x = np.array([p[0] for p in pts]) - self.omega
+        if x.size >= 3 and np.ptp(x) > 4 * self.error:
+            scale = np.max(np.abs(x))
+            return float(np.polyfit(x / scale, [p[1] for p in pts], 2)[1] / scale)
         ga, gb = _indicator(self.a, theta, self.damped), _indicator(self.b, theta, self.damped)
         if ga is None or gb is None:
             return 0.0
@@ -604,6 +615,24 @@ def _predict(history: list, eps: float, partner_mid: float | None, coarse_step: 
     return w[-1], 0.5 * coarse_step
 
 
+def _local(history: list, eps: float) -> tuple:
+    """(collision angle, dg/domega expected at ``eps``, omega) of a curve's boundary at its last level.
+
+    The slope is extrapolated linearly in eps from the last two levels, or, from one, in proportion to eps (a
+    first-order tongue ``D ~ (eps c)^2 - (omega - omega_0)^2`` has the slope ``2 eps c`` at its ends); within a
+    factor 4 of the last slope, whose sign it keeps.
+    """
+    e1, w1, theta, s1 = history[-1][0], history[-1][1], history[-1][4], history[-1][5]
+    if len(history) >= 2 and history[-2][0] != e1:
+        e0, s0 = history[-2][0], history[-2][5]
+        s = s1 + (s1 - s0) * (eps - e1) / (e1 - e0)
+    else:
+        s = s1 * eps / e1 if e1 > 0 else s1
+    if not s * s1 > 0:
+        return theta, s1, w1
+    return theta, float(np.clip(abs(s), 0.25 * abs(s1), 4 * abs(s1)) * np.sign(s1)), w1
+
+
 def _seeds(system, window, tongues, md, order: int) -> list:
     """``(centre, half-width per eps or None)`` of the tongues that seed narrow ones (``trace_chart``)."""
     if not isinstance(system, PeriodicSystem):
@@ -699,7 +728,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
                 w_p, d = _predict(hist, e, hist[-1][3], coarse_step, rtol * hist[-1][1])
                 if window[0] < w_p < window[1]:
                     bounds.append(make(hist[-1][2], curve=cid, predict=(w_p, d),
-                                       local=(*hist[-1][4:], hist[-1][1])))
+                                       local=_local(hist, e)))
         _share_facing_probes(bounds)
         _refine_all(bounds, evaluate, e, level)
         # grid cells that change verdict
@@ -742,7 +771,7 @@ def trace_chart(system, omega_m, eps, method=None, rtol: float = 1e-6, seed_stri
                 rev = hist[::-1]
                 w_p, d = _predict(rev, e, rev[-1][3], coarse_step, rtol * rev[-1][1])
                 if window[0] < w_p < window[1]:
-                    new.append(make(rev[-1][2], curve=cid, predict=(w_p, d), local=(*rev[-1][4:], rev[-1][1])))
+                    new.append(make(rev[-1][2], curve=cid, predict=(w_p, d), local=_local(rev, e)))
         if not new:
             continue
         _share_facing_probes(new)
