@@ -246,12 +246,15 @@ def main(argv=None) -> int:
         tc = trace_chart(c.system, np.linspace(t_lo, t_hi, 13 if args.quick else 25), e_trace, method=method,
                          rtol=rtol)
         grid_equiv = e_trace.size * np.log(t_hi / t_lo) / (2 * rtol)
+        k = tc.cost
         print(f"traced on [{t_lo / u:g}, {t_hi / u:g}] sqrt(k_zeta/m_p), {e_trace.size} eps levels: "
-              f"{tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
-              f"(coarse {tc.cost['coarse']}, seeds {tc.cost['seeds']}, trace {tc.cost['trace']}: "
-              f"{tc.cost['trace_per_point']:.2f} per point), {tc.cost['seconds']:.1f} s, inconsistent levels "
-              f"{len(tc.inconsistent_levels)}; a grid at the same accuracy: {grid_equiv:.3g} monodromies -> "
-              f"{grid_equiv / tc.cost['evaluations']:.3g}x fewer")
+              f"{k['boundary_points']} boundary points, {k['evaluations']} monodromies in all (coarse grid "
+              f"{k['coarse']}, tongue seeds {k['seeds']}, trace phase {k['trace']}): trace_per_point "
+              f"{k['trace_per_point']:.2f} (trace phase / points), all-in {k['per_point']:.2f} per point; "
+              f"searches stopped merged {k['merged']}, closed {k['closed']}, lost {k['lost']}, not converged "
+              f"{k['not_converged']}; {k['seconds']:.1f} s, inconsistent levels {len(tc.inconsistent_levels)}; "
+              f"a grid at the same accuracy: {grid_equiv:.3g} monodromies -> {grid_equiv / k['evaluations']:.3g}x "
+              f"fewer")
         return tc, grid_equiv
 
     trace_out = run_part("traced_eval_ratio", traced)

@@ -145,6 +145,27 @@ def test_random_gyroscopic_against_fine_grid_bisection(damping):
     assert tc.cost["trace_per_point"] <= 5.0, tc.cost
 
 
+def test_merging_tongues_against_fine_grid_bisection():
+    """Two uncoupled Mathieu oscillators (w0 = 1 and 1.03): their principal tongues (omega_m ~ 2 w0 (1 -+ eps/2))
+    overlap from eps ~ 0.03 on, where the two inner boundaries vanish into one unstable interval. Every traced
+    boundary is a fine-grid bisection boundary of the same monodromy to rtol, every reference interval is traced,
+    the two inner curves stop as merged (they do not go on to refine another curve's boundary), and the trace
+    phase stays within its per-point bound: a continued boundary costs its first probe, one extrapolated probe
+    when that brackets it, and one or two to close the bracket (<= 4); the two merging curves share one probe."""
+    w0 = np.array([1.0, 1.03])
+    system = PeriodicSystem(M=np.eye(2), K0=np.diag(w0**2), harmonics=(np.diag(w0**2).astype(complex),))
+    seed_grid = np.linspace(1.6, 2.5, 10)
+    tc = trace_chart(system, seed_grid, np.linspace(0.0, 0.1, 21), rtol=RTOL)
+    assert tc.inconsistent_levels == ()
+    centres = np.array([c for c, _ in _seeds(system, tc.window, None, None, 1)])
+    n_ref, n_missed = check_against_fine_grid(tc, system, np.linspace(1.6, 2.5, 1801), (2, 5, 6, 20),
+                                              np.diff(seed_grid)[0], centres)
+    assert n_missed == 0 and n_ref == 2 + 2 + 1 + 1, (n_ref, n_missed)
+    assert len(tc.intervals[5]) == 2 and len(tc.intervals[6]) == 1  # eps 0.025: apart; 0.03: merged
+    assert tc.cost["merged"] == 2 and tc.cost["lost"] == 0, tc.cost
+    assert tc.cost["trace_per_point"] <= 4.0, tc.cost
+
+
 def test_traced_verdicts_match_the_grid_chart(mathieu_trace):
     """The traced unstable set on a grid equals stability_chart's verdicts there (same threshold)."""
     w = np.linspace(0.8, 2.6, 91)
