@@ -342,7 +342,7 @@ class _Boundary:
 
         A bracket holding samples is narrowed to the adjacent pair of its orientation (unstable then stable
         toward ``side``) nearest its target (the continuation's prediction, else its middle); a one-ended search
-        takes the samples within the reach of its next probe, in order away from its known end.
+        takes the samples short of its next probe, in order away from its known end.
         """
         if self.status != "open" or (self.a is None and self.b is None):
             return
@@ -360,12 +360,21 @@ class _Boundary:
             self.samples += [x for x in inside if x not in self.samples]
             return
         known = self.a if self.a is not None else self.b
-        ahead = level.inside(*sorted((known.omega, self._reach())))
+        ahead = level.inside(*sorted((known.omega, self._extrapolate())))
         for s in ahead if self.toward > 0 else ahead[::-1]:
             if s not in self.samples:
                 self._take(s)
             if self.a is not None and self.b is not None:
                 return
+
+    @property
+    def tested(self) -> bool:
+        """Whether a one-ended search has probed its prediction on both sides: trivially for a loose prediction
+        (error estimate over 4 h), else once its front is 2 h past it (a probe right at a precise prediction can
+        fall on either side of the boundary)."""
+        h = self.rtol * self.target
+        front = self.a if self.a is not None else self.b
+        return self.scale > 4 * h or (front.omega - self.target) * self.toward >= _CLOSE * 2 * h
 
     @property
     def toward(self) -> int:
@@ -430,7 +439,7 @@ def _merge(bounds: list[_Boundary], level: _Level) -> None:
                 if bd is not keep:
                     bd.status = "merged"
     fronts = [bd for bd in bounds if bd.status == "open" and bd.predict is None and bd.start is not None
-              and bd.target is not None and (bd.a is None) != (bd.b is None)]
+              and bd.target is not None and (bd.a is None) != (bd.b is None) and bd.tested]
     for up, down in itertools.permutations(fronts, 2):
         fu, fd = (bd.a if bd.a is not None else bd.b for bd in (up, down))
         if (fu.unstable == fd.unstable and up.toward > 0 > down.toward and up.start < down.start
@@ -462,12 +471,14 @@ def _refine_all(bounds: list[_Boundary], evaluate, eps: float, level: _Level) ->
 
 
 def _share_facing_probes(bounds: list[_Boundary]) -> None:
-    """Facing searches whose predictions crossed (an upper end predicted above the next lower end: the stable gap
-    between them closing) take their first probe together, midway between the predictions."""
+    """Facing searches whose predictions crossed by more than twice their error estimates (an upper end predicted
+    above the next lower end: the stable gap between them closing) take their first probe together, midway
+    between the predictions."""
     new = sorted((bd for bd in bounds if bd.predict is not None and bd.start is not None),
                  key=lambda bd: (bd.start, bd.side))
     for up, down in itertools.pairwise(new):
-        if up.side > 0 > down.side and up.start < down.start and up.target >= down.target:
+        if (up.side > 0 > down.side and up.start < down.start
+                and up.target - down.target > 2 * (up.scale + down.scale)):
             mid = 0.5 * (up.target + down.target)
             up.predict, down.predict = (mid, up.predict[1]), (mid, down.predict[1])
 
