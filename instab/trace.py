@@ -236,8 +236,9 @@ class _Boundary:
             return [0.5 * (x0 + x1)]  # neither the bracket nor the estimate converges (g far from its model)
         if err <= h:  # the estimate is within h: one probe next to a bracket end within reach, else a pair
             end = min((x0, x1), key=lambda x: abs(x - r))
-            if abs(r - end) + err < _CLOSE * 2 * h:
-                return [end + np.sign(r - end) * _CLOSE * 2 * h]
+            if abs(r - end) + err < _CLOSE * 2 * h:  # the new bracket centred on r where its error allows
+                reach = min(_CLOSE * 2 * h, max(2 * abs(r - end), abs(r - end) + 2 * err))
+                return [end + np.sign(r - end) * reach]
             p = [x for x in (r - _CLOSE * h, r + _CLOSE * h) if x0 < x < x1]
             return p if p else [0.5 * (x0 + x1)]
         return [float(np.clip(r, x0 + h, x1 - h))]
@@ -274,7 +275,9 @@ class _Boundary:
         if step * self.toward <= 0:
             return reach
         h = self.rtol * known.omega
-        step = self.toward * min(max(abs(step), _CLOSE * 2 * h), abs(reach - known.omega))
+        if abs(step) < _CLOSE * 2 * h:  # a bracket within 2 h: centred on the root (at 2/3 of this step)
+            step = np.sign(step) * min(_CLOSE * 2 * h, max(4 / 3 * abs(step), 0.2 * h))
+        step = self.toward * min(abs(step), abs(reach - known.omega))
         return float(np.clip(known.omega + step, lo, hi))
 
     def _estimate(self, x0, x1) -> tuple[float, float]:
