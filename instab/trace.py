@@ -15,15 +15,17 @@ in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polyte
    centre). The first probe is at the prediction.
 3. *Search.* Until a search holds a bracket ``[a, b]`` (``a`` unstable, ``b`` stable), its next probe goes 1.5
    times the way to the root of ``g`` (below) extrapolated from its two samples nearest the front (from one,
-   with the slope ``dg/domega`` of the curve's boundary at the previous level), at most as far as a geometric
-   widening would go (``_GROW`` times the span so far), which is the fallback.
+   with the slope ``dg/domega`` of the curve's boundary at the previous level, extrapolated in eps), at most as
+   far as a geometric widening would go (``_GROW`` times the span so far), which is the fallback; a step under
+   ``2 h`` (``h = rtol omega``) goes 4/3 of the way instead, so that the final bracket is centred on the root.
 4. *Refinement* of each bracket until ``|b - a| <= 2 rtol omega``. The root ``r`` of a quadratic fit of ``g``
    through the three samples nearest the bracket has the error estimate ``err`` = its distance to the root of
    the line through the two samples nearest it (without three samples: the secant root, ``err`` infinite). A
    seed's samples count also mirrored about its centre, where ``g`` of an isolated first-order tongue peaks
    (``D ~ (omega - L)(U - omega)``).
-   ``err > h = rtol omega``: one probe at ``r``. ``err <= h``: one probe ``2 h`` beyond the bracket end nearest
-   ``r`` when that closes the bracket around ``r -+ err``, else the pair ``r -+ h`` (less 1 %, for rounding). A midpoint
+   ``err > h``: one probe at ``r``. ``err <= h``: one probe at most ``2 h`` beyond the bracket end nearest ``r``
+   when that closes the bracket around ``r -+ err`` (centred on ``r`` where ``err`` allows), else the pair
+   ``r -+ h`` (less 1 %, for rounding). A midpoint
    bisection where neither the bracket halved nor ``err`` did over two rounds. The reported boundary is the
    midpoint of the final bracket, within ``rtol omega`` of a true change of verdict.
 5. *One pool per level.* Every sample of a level is offered to all its boundaries: a sample inside a bracket
