@@ -109,12 +109,13 @@ def base_seconds(system, method, omega, eps: float, steps: int) -> float:
 
 def boundary_error(system, tc, method, rtol: float, n_max: int = 6):
     """Relative distance of up to ``n_max`` traced boundaries of each of the middle and top levels to those of
-    ``method``, found by batched bisection from brackets of +-20 rtol around them (verdict: spectral radius
+    ``method``, found by batched bisection from brackets of +-5 rtol around them (narrower than the closing
+    stable gaps between merging tongues, which can be a few tens of rtol wide; verdict: spectral radius
     > 1 + 1e-7; inf where the bracket does not hold a change of verdict)."""
     levels = sorted({tc.eps.size // 2, tc.eps.size - 1})
     sel = np.concatenate([np.flatnonzero(tc.boundary_eps == tc.eps[i])[:n_max] for i in levels])
     w0, side, e = tc.boundary_omega[sel], tc.stable_side[sel], tc.boundary_eps[sel]
-    a, b = w0 * (1 - 20 * rtol * side), w0 * (1 + 20 * rtol * side)  # unstable end, stable end
+    a, b = w0 * (1 - 5 * rtol * side), w0 * (1 + 5 * rtol * side)  # unstable end, stable end
 
     def unstable(w):
         return floquet_points(system, w, e, method).spectral_radius > 1 + 1e-7
