@@ -24,7 +24,7 @@ sqrt(k_zeta/m_p)), the same band for both cases.
   projection, timed on ``--naive-points`` points, times the grid that reaches the traced accuracy, over the
   traced run's time.
 
-Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2] [--band 6]
+Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2] [--band 6] [--trace-levels N]
 The machine-readable last line: ``floor_fraction=F case2_over_case1=R speedup=S traced_eval_ratio=E naive_ratio=N``
 (NaN, with the reason printed above it, for a part that could not run).
 Nothing is asserted; timings on a loaded machine are noisy, ratios within the run are what to read.
@@ -167,6 +167,7 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--band", type=float, default=6.0, help="retained band, units of sqrt(k_zeta/m_p)")
     p.add_argument("--naive-points", type=int, default=1)
+    p.add_argument("--trace-levels", type=int, help="eps levels of the traced part (default: 10 quick, else the grid's)")
     args = p.parse_args(argv)
     n_serial = 16 if args.quick else 64
     cases = {c: wang_parker_case(c) for c in ("I", "II")}
@@ -240,7 +241,7 @@ def main(argv=None) -> int:
     # --- traced mode on the main-job engine, and its boundary error against 3x the steps at rtol 1e-8
     rtol = 1e-6
     t_lo, t_hi = (4.6 * u, 5.4 * u) if args.quick else (lo, hi)
-    e_trace = np.linspace(0.0, spec.eps_max, 10 if args.quick else n_eps)
+    e_trace = np.linspace(0.0, spec.eps_max, args.trace_levels or (10 if args.quick else n_eps))
 
     def traced():
         # serial: its rounds of probes are a few points each, which a process pool slows down
