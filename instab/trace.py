@@ -25,17 +25,18 @@ in the spirit of multi-dimensional bisection (Bachrathy & Stepan, Period. Polyte
    (``D ~ (omega - L)(U - omega)``).
    ``err > h``: one probe at ``r``. ``err <= h``: one probe at most ``2 h`` beyond the bracket end nearest ``r``
    when that closes the bracket around ``r -+ err`` (centred on ``r`` where ``err`` allows), else the pair
-   ``r -+ h`` (less 1 %, for rounding). A midpoint
-   bisection where neither the bracket halved nor ``err`` did over two rounds. The reported boundary is the
-   midpoint of the final bracket, within ``rtol omega`` of a true change of verdict.
+   ``r -+ h`` (less 1 %, for rounding). A midpoint bisection where neither the bracket halved nor ``err`` did
+   over two rounds. The reported boundary is the midpoint of the final bracket, within ``rtol omega`` of a true
+   change of verdict.
 5. *One pool per level.* Every sample of a level is offered to all its boundaries: a sample inside a bracket
    narrows it (to the sub-bracket nearest the prediction), one within a search's next step moves its front or
    closes its bracket. Boundaries whose brackets become one (two curves onto one boundary, a tongue merged
    into another) leave one to refine it; the others stop as *merged*. Two searches facing each other (an
-   upper end and, above it, a lower end) whose predictions crossed (the stable gap between them closing) take
-   their first probe together midway, and stop as *merged* when their fronts have passed each other with only
-   unstable samples between (the reverse, from stable samples: *closed*, an unstable interval gone). A gap
-   narrower than the probes' spacing is missed there, as by any grid of that spacing.
+   upper end and, above it, a lower end) whose predictions crossed (the stable gap between them closing) stop
+   as *merged* when their fronts have passed each other with only unstable samples between (the reverse, from
+   stable samples: *closed*, an unstable interval gone), a precise prediction (error estimate under ``4 h``)
+   once probed ``2 h`` past; crossed by more than twice their error estimates, they take their first probe
+   together, midway. A gap narrower than the probes' spacing is missed there, as by any grid of that spacing.
 6. *Backward continuation.* A curve first found above the lowest level (a tongue first seen on a later seed
    level) is followed down the levels while it exists.
 7. *Consistency.* Along each level the boundaries must alternate (stable-to-unstable, unstable-to-stable) and
