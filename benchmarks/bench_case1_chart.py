@@ -24,7 +24,7 @@ sqrt(k_zeta/m_p)), the same band for both cases.
   projection, timed on ``--naive-points`` points, times the grid that reaches the traced accuracy, over the
   traced run's time.
 
-Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2] [--band 6]
+Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2] [--band 6] [--trace-levels N]
 The machine-readable last line: ``floor_fraction=F case2_over_case1=R speedup=S traced_eval_ratio=E naive_ratio=N``
 (NaN, with the reason printed above it, for a part that could not run).
 Nothing is asserted; timings on a loaded machine are noisy, ratios within the run are what to read.
@@ -109,12 +109,13 @@ def base_seconds(system, method, omega, eps: float, steps: int) -> float:
 
 def boundary_error(system, tc, method, rtol: float, n_max: int = 6):
     """Relative distance of up to ``n_max`` traced boundaries of each of the middle and top levels to those of
-    ``method``, found by batched bisection from brackets of +-20 rtol around them (verdict: spectral radius
+    ``method``, found by batched bisection from brackets of +-5 rtol around them (narrower than the closing
+    stable gaps between merging tongues, which can be a few tens of rtol wide; verdict: spectral radius
     > 1 + 1e-7; inf where the bracket does not hold a change of verdict)."""
     levels = sorted({tc.eps.size // 2, tc.eps.size - 1})
     sel = np.concatenate([np.flatnonzero(tc.boundary_eps == tc.eps[i])[:n_max] for i in levels])
     w0, side, e = tc.boundary_omega[sel], tc.stable_side[sel], tc.boundary_eps[sel]
-    a, b = w0 * (1 - 20 * rtol * side), w0 * (1 + 20 * rtol * side)  # unstable end, stable end
+    a, b = w0 * (1 - 5 * rtol * side), w0 * (1 + 5 * rtol * side)  # unstable end, stable end
 
     def unstable(w):
         return floquet_points(system, w, e, method).spectral_radius > 1 + 1e-7
@@ -166,6 +167,7 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--band", type=float, default=6.0, help="retained band, units of sqrt(k_zeta/m_p)")
     p.add_argument("--naive-points", type=int, default=1)
+    p.add_argument("--trace-levels", type=int, help="eps levels of the traced part (default: 10 quick, else the grid's)")
     args = p.parse_args(argv)
     n_serial = 16 if args.quick else 64
     cases = {c: wang_parker_case(c) for c in ("I", "II")}
@@ -239,19 +241,22 @@ def main(argv=None) -> int:
     # --- traced mode on the main-job engine, and its boundary error against 3x the steps at rtol 1e-8
     rtol = 1e-6
     t_lo, t_hi = (4.6 * u, 5.4 * u) if args.quick else (lo, hi)
-    e_trace = np.linspace(0.0, spec.eps_max, 10 if args.quick else n_eps)
+    e_trace = np.linspace(0.0, spec.eps_max, args.trace_levels or (10 if args.quick else n_eps))
 
     def traced():
         # serial: its rounds of probes are a few points each, which a process pool slows down
         tc = trace_chart(c.system, np.linspace(t_lo, t_hi, 13 if args.quick else 25), e_trace, method=method,
                          rtol=rtol)
         grid_equiv = e_trace.size * np.log(t_hi / t_lo) / (2 * rtol)
+        k = tc.cost
         print(f"traced on [{t_lo / u:g}, {t_hi / u:g}] sqrt(k_zeta/m_p), {e_trace.size} eps levels: "
-              f"{tc.cost['boundary_points']} boundary points, {tc.cost['evaluations']} monodromies "
-              f"(coarse {tc.cost['coarse']}, seeds {tc.cost['seeds']}, trace {tc.cost['trace']}: "
-              f"{tc.cost['trace_per_point']:.2f} per point), {tc.cost['seconds']:.1f} s, inconsistent levels "
-              f"{len(tc.inconsistent_levels)}; a grid at the same accuracy: {grid_equiv:.3g} monodromies -> "
-              f"{grid_equiv / tc.cost['evaluations']:.3g}x fewer")
+              f"{k['boundary_points']} boundary points, {k['evaluations']} monodromies in all (coarse grid "
+              f"{k['coarse']}, tongue seeds {k['seeds']}, trace phase {k['trace']}): trace_per_point "
+              f"{k['trace_per_point']:.2f} (trace phase / points), all-in {k['per_point']:.2f} per point; "
+              f"searches stopped merged {k['merged']}, closed {k['closed']}, lost {k['lost']}, not converged "
+              f"{k['not_converged']}; {k['seconds']:.1f} s, inconsistent levels {len(tc.inconsistent_levels)}; "
+              f"a grid at the same accuracy: {grid_equiv:.3g} monodromies -> {grid_equiv / k['evaluations']:.3g}x "
+              f"fewer")
         return tc, grid_equiv
 
     trace_out = run_part("traced_eval_ratio", traced)
