@@ -15,8 +15,8 @@ sqrt(k_zeta/m_p)), the same band for both cases.
   the full-state cyclic-symmetry method, run on the Galerkin projection on the same band's modes) over the
   current main-job chart, both at the same fixed number of Magnus steps (the most the current engine picks there).
 * ``case2_over_case1``: chart time of Case II over Case I on the same grid and band (process pool).
-* traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6, on the main-job engine; ``--quick``: fewer eps levels
-  and a sub-window): ``traced_eval_ratio`` = monodromies of a grid that locates boundaries to the same accuracy
+* traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6, on the main-job engine and the main job's eps levels
+  (``--trace-levels`` to change them); ``--quick``: a sub-window and a coarser seed grid): ``traced_eval_ratio`` = monodromies of a grid that locates boundaries to the same accuracy
   (spacing ``2 rtol omega_m``, whose midpoints are within ``rtol omega_m``, on every level: counted, not run)
   over the traced mode's; its boundary error against three times the Magnus steps (bisection to 1e-8, middle
   and top levels).
@@ -167,7 +167,7 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--band", type=float, default=6.0, help="retained band, units of sqrt(k_zeta/m_p)")
     p.add_argument("--naive-points", type=int, default=1)
-    p.add_argument("--trace-levels", type=int, help="eps levels of the traced part (default: 10 quick, else the grid's)")
+    p.add_argument("--trace-levels", type=int, help="eps levels of the traced part (default: the main job's grid)")
     args = p.parse_args(argv)
     n_serial = 16 if args.quick else 64
     cases = {c: wang_parker_case(c) for c in ("I", "II")}
@@ -241,7 +241,7 @@ def main(argv=None) -> int:
     # --- traced mode on the main-job engine, and its boundary error against 3x the steps at rtol 1e-8
     rtol = 1e-6
     t_lo, t_hi = (4.6 * u, 5.4 * u) if args.quick else (lo, hi)
-    e_trace = np.linspace(0.0, spec.eps_max, args.trace_levels or (10 if args.quick else n_eps))
+    e_trace = np.linspace(0.0, spec.eps_max, args.trace_levels or spec.grid[1])  # the main job's eps levels
 
     def traced():
         # serial: its rounds of probes are a few points each, which a process pool slows down
