@@ -61,6 +61,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from ..modal import Modes
+from .lowrank import LowRankFluctuation, low_rank_fluctuation
 from .methods import Magnus
 from .result import FloquetResult
 
@@ -132,6 +133,9 @@ class _Block:
     in-phase blocks delta = 0 and N/2) is integrated in real coordinates ``y_k = p_k + j q_k``,
     ``conj(y_k) = p_k - j q_k`` (``y = T xi``): its generator is real, so each step costs real instead of complex
     arithmetic, a quarter of the flops, with the same multipliers. ``T`` is None for a complex block.
+
+    ``low_rank`` factors the fluctuation when its rank is small (:mod:`instab.floquet.lowrank`: a mesh is a
+    rank-one spring), so the Magnus exponents cost a fraction of a matrix product.
     """
 
     columns: np.ndarray
@@ -142,6 +146,7 @@ class _Block:
     rho0: float
     fluct_norm: float
     T: np.ndarray | None = None
+    low_rank: LowRankFluctuation | None = None
 
     def fluctuation(self, phase):
         phase = np.asarray(phase, dtype=float)
@@ -180,7 +185,8 @@ def _make_block(cols, J0, coeffs, nu, phase_factor, r):
     rho0 = float(np.linalg.norm(J0, 2))  # |jW - decay| for a diagonal J0; bounds the damping block's spectrum too
     mode_cols = cols[cols < r]
     if not np.array_equal(np.sort(cols), np.sort(np.concatenate([mode_cols, mode_cols + r]))):
-        return _Block(cols, J0, coeffs, int(nu), np.asarray(phase_factor), rho0, norm)
+        return _Block(cols, J0, coeffs, int(nu), np.asarray(phase_factor), rho0, norm,
+                      low_rank=low_rank_fluctuation(J0, coeffs, real=False))
     # y = T xi with xi = (p, q): y_k = p_k + j q_k, conj(y_k) = p_k - j q_k (T / sqrt 2 unitary: same norms)
     order = np.concatenate([np.flatnonzero(cols < r), [int(np.flatnonzero(cols == c + r)[0]) for c in mode_cols]])
     m = mode_cols.size
@@ -199,7 +205,8 @@ def _make_block(cols, J0, coeffs, nu, phase_factor, r):
     if defect > 1e-9:
         raise ValueError(f"the conjugate columns of a modal block are not conjugate (defect {defect:.3g}): the "
                          "system is not real")
-    return _Block(cols[order], J0r.real, real, int(nu), np.asarray(phase_factor)[order], rho0, norm, T)
+    return _Block(cols[order], J0r.real, real, int(nu), np.asarray(phase_factor)[order], rho0, norm, T,
+                  low_rank_fluctuation(J0r.real, real, real=True))
 
 
 @dataclass(frozen=True, eq=False)
@@ -279,24 +286,20 @@ class CyclicModalFloquet:
         all_shares = []
         for blk, Q, n_exp in self._propagators(w, e):
             expm += n_exp
-            if participation or shares:
-                lam, V = np.linalg.eig(Q)
-                V = blk.modal(V, right=False)
-                pv = np.zeros((w.size, lam.shape[-1], r))  # modal shares of every Floquet vector
-                np.add.at(np.moveaxis(pv, -1, 0), blk.columns % r, np.moveaxis(np.abs(V) ** 2, 1, 0))
-                pv /= pv.sum(axis=-1, keepdims=True)
+            lam, V = np.linalg.eig(Q) if shares else (np.linalg.eigvals(Q), None)
+            if shares:
+                pv = self._shares(blk, V)
                 d0 = self.delta[blk.columns[0]]
                 paired = self.strategy == "blocks" and (self.n_planets - d0) % self.n_planets != d0
                 all_shares += [pv, pv] if paired else [pv]  # the conjugate block has the same shares
-                if participation:
-                    top = np.argmax(np.abs(lam), axis=-1)
-                    mod = np.abs(lam[np.arange(w.size), top])
-                    upd = mod > best
-                    best = np.where(upd, mod, best)
-                    share[upd] = pv[np.arange(w.size), top][upd]
-                mu = lam ** blk.nu
-            else:
-                mu = np.linalg.eigvals(Q) ** blk.nu  # (P^-1 Psi)^nu
+            if participation:
+                top = lam[np.arange(w.size), np.argmax(np.abs(lam), axis=-1)]
+                upd = np.abs(top) > best
+                best = np.where(upd, np.abs(top), best)
+                vec = V[np.arange(w.size), :, np.argmax(np.abs(lam), axis=-1)] if shares else \
+                    dominant_vector(Q, top)
+                share[upd] = self._shares(blk, vec[..., None])[:, 0][upd]
+            mu = lam ** blk.nu  # (P^-1 Psi)^nu
             if self.strategy == "blocks":
                 d = int(self.delta[blk.columns[0]])
                 partner = (self.n_planets - d) % self.n_planets
@@ -327,6 +330,29 @@ class CyclicModalFloquet:
 
     def spectral_radius(self, omega_m, eps) -> np.ndarray:
         return self.multipliers(omega_m, eps).spectral_radius
+
+    def _shares(self, blk, V):
+        """A-norm shares ``|y_k|^2 + |y_k*|^2`` of the retained modes in block vectors ``V`` (P, m, k): (P, k, r)."""
+        V = blk.modal(V, right=False)
+        pv = np.zeros((V.shape[0], V.shape[-1], self.omega.size))
+        np.add.at(np.moveaxis(pv, -1, 0), blk.columns % self.omega.size, np.moveaxis(np.abs(V) ** 2, 1, 0))
+        return pv / pv.sum(axis=-1, keepdims=True)
+
+
+def dominant_vector(Q, lam, iterations: int = 2) -> np.ndarray:
+    """Eigenvectors of the stack ``Q`` (P, m, m) for its eigenvalues ``lam`` (P,), by inverse iteration
+    (Golub & Van Loan, Matrix Computations, 4th ed., Sec. 7.6.1): one LU solve per iteration instead of all
+    eigenvectors of ``numpy.linalg.eig``. The shift is moved off ``lam`` by ``2^-40 |lam|`` so the shifted matrix
+    is not singular to working precision; each iteration shrinks the other eigenvectors' parts by
+    ``|lam - shift| / |lam_j - shift|``. Returns unit vectors, shape (P, m)."""
+    m = Q.shape[-1]
+    shift = lam * (1.0 + 2.0**-40) + np.finfo(float).tiny
+    A = Q - shift[:, None, None] * np.eye(m)
+    x = np.broadcast_to(1.0 / np.sqrt(np.arange(1.0, m + 1.0)), (Q.shape[0], m)).astype(A.dtype)
+    for _ in range(iterations):
+        x = np.linalg.solve(A, x[..., None])[..., 0]
+        x /= np.linalg.norm(x, axis=-1, keepdims=True)
+    return x
 
 
 def _group_blocks(delta, N, strategy):
@@ -527,6 +553,9 @@ class CyclicSymmetryMethod:
     def _engine(self, system):
         """The engine and the modal-to-state map of ``system``, built once per system (cached)."""
         cache = self.__dict__.setdefault("_cache", {})
+        last = self.__dict__.get("_last")
+        if last is not None and last[0] is system:  # the same object again: skip hashing its matrices
+            return last[1:]
         key = hash((system.K0.tobytes(), system.G.tobytes(), system.C.tobytes(),
                     *(h.tobytes() for h in system.harmonics)))
         if key not in cache:
@@ -548,6 +577,7 @@ class CyclicSymmetryMethod:
                 W = np.concatenate([omega, -omega])
                 X = np.concatenate([Z, 1j * W * Z], axis=0)  # x = [q; q'] = X y
             cache[key] = (system, eng, X, None if X is None else np.linalg.inv(X))
+        self.__dict__["_last"] = (system,) + cache[key][1:]
         return cache[key][1:]
 
     def modal_floquet(self, system, omega_m, eps, participation: bool = False,

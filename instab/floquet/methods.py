@@ -225,33 +225,43 @@ class Magnus:
         Public for engines that build their own first-order generator: ``scaling`` may be any object with
         ``J0`` (m x m mean matrix) and ``fluctuation(phase) -> (..., m, m)`` (the eps-coefficient of the
         generator at mesh phase ``phase``); :meth:`n_steps` additionally needs ``spectral_bound(eps)`` and
-        ``fluctuation_norm`` as on :class:`StateScaling`.
+        ``fluctuation_norm`` as on :class:`StateScaling`. An order-6 step uses ``scaling.low_rank`` (a
+        :class:`~instab.floquet.lowrank.LowRankFluctuation` of the fluctuation) where that attribute is not None.
         """
         if self.order == 4:
             nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
         else:
             nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
         dphase = 2 * np.pi / S
-        h = (dphase / omega_m)[:, None, None]
-        e = eps[:, None, None]
-        J0 = scaling.J0
-        Phi = np.broadcast_to(np.eye(J0.shape[0]), (omega_m.size,) + J0.shape).copy()
-        for i in range(S):
-            D = scaling.fluctuation((i + nodes) * dphase)
-            A = [h * (J0 + e * D[k]) for k in range(nodes.size)]
-            if self.order == 4:
-                # Iserles & Norsett (1999) / Blanes, Casas & Ros (2000), two Gauss-Legendre nodes
-                Om = 0.5 * (A[0] + A[1]) + (np.sqrt(3) / 12) * _comm(A[1], A[0])
-            else:
-                # Blanes, Casas & Ros (2000), order 6 with three Gauss-Legendre nodes
-                a1 = A[1]
-                a2 = (np.sqrt(15) / 3) * (A[2] - A[0])
-                a3 = (10 / 3) * (A[2] - 2 * A[1] + A[0])
-                C1 = _comm(a1, a2)
-                C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
-                Om = a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
-            Phi = expm_stack(Om) @ Phi
+        low_rank = getattr(scaling, "low_rank", None) if self.order == 6 else None
+        if low_rank is not None:  # the same exponents from the factored fluctuation (instab.floquet.lowrank)
+            K = low_rank.kernel((np.arange(S)[:, None] + nodes) * dphase)
+            beta, heps = low_rank.rho * dphase / omega_m, eps * dphase / omega_m
+            exponents = (low_rank.magnus6(beta, heps, K[i]) for i in range(S))
+        else:
+            exponents = (self._exponent(scaling, (i + nodes) * dphase, (dphase / omega_m)[:, None, None],
+                                        eps[:, None, None]) for i in range(S))
+        Phi = None
+        for Om in exponents:
+            E = expm_stack(Om)
+            Phi = E if Phi is None else E @ Phi
         return Phi
+
+    def _exponent(self, scaling, phases, h, e):
+        """The Magnus exponent of one step from the generator at its Gauss-Legendre ``phases``."""
+        D = scaling.fluctuation(phases)
+        J0 = scaling.J0
+        A = [h * (J0 + e * D[k]) for k in range(phases.size)]
+        if self.order == 4:
+            # Iserles & Norsett (1999) / Blanes, Casas & Ros (2000), two Gauss-Legendre nodes
+            return 0.5 * (A[0] + A[1]) + (np.sqrt(3) / 12) * _comm(A[1], A[0])
+        # Blanes, Casas & Ros (2000), order 6 with three Gauss-Legendre nodes
+        a1 = A[1]
+        a2 = (np.sqrt(15) / 3) * (A[2] - A[0])
+        a3 = (10 / 3) * (A[2] - 2 * A[1] + A[0])
+        C1 = _comm(a1, a2)
+        C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
+        return a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
 
 
 def _step_ladder(need) -> np.ndarray:
