@@ -6,10 +6,12 @@ full model on its modes up to a band (``ParametricCase.floquet_method(c.band(B u
 sqrt(k_zeta/m_p)), the same band for both cases.
 
 * matmul rate: batched ``matmul`` at the engine's block sizes and dtypes (real for self-conjugate blocks).
-* FLOP floor of a point: for each block of size m, ``steps x 15`` products (an order-6 Magnus step is ~15 matrix
-  products) of ``8 m^3`` real FLOPs (complex block) or ``2 m^3`` (real block); ``floor_fraction`` = floor time /
-  engine time per point, the engine (``modal_floquet`` with the dominant vector's shares, as the chart runs it)
-  timed serially (one process, one BLAS thread) on a subsample of the grid at the largest eps.
+* FLOP floor of a point: for each block of size m, the matrix products the engine counts for it
+  (``FloquetResult.cost["products"]``: exponents, exponentials, the running product; never more than
+  ``steps x 15``, the dense order-6 Magnus step), each of ``8 m^3`` real FLOPs (complex block) or ``2 m^3`` (real
+  block), at the measured matmul rate of that size; ``floor_fraction`` = floor time / engine time per point, the
+  engine (``modal_floquet`` with the dominant vector's shares, as the chart runs it) timed serially (one process,
+  one BLAS thread) on a subsample of the grid at the largest eps.
 * ``speedup``: chart seconds per point on that serial subsample with the code of the starting commit
   ``BASE_COMMIT`` (extracted by ``git archive`` into a temporary directory and run in a subprocess; its engine is
   the full-state cyclic-symmetry method, run on the Galerkin projection on the same band's modes) over the
@@ -205,16 +207,23 @@ def main(argv=None) -> int:
         steps = per_point.mean(axis=1)
         sizes = [blk.J0.shape[0] for blk in eng.blocks]
         real = [blk.J0.dtype.kind == "f" for blk in eng.blocks]
-        flops = sum(s * 15 * (2 if r else 8) * m**3 for s, m, r in zip(steps, sizes, real))
-        floor = sum(s * 15 * matmul_seconds(m, blk.J0.dtype, n_serial) for s, m, blk in zip(steps, sizes, eng.blocks))
+        rate = [matmul_seconds(m, blk.J0.dtype, n_serial) for m, blk in zip(sizes, eng.blocks)]
         method.modal_floquet(c.system, w_serial[:2], np.full(2, e_top), participation=True)
         t0 = time.perf_counter()
-        method.modal_floquet(c.system, w_serial, np.full(n_serial, e_top), participation=True)
+        res = method.modal_floquet(c.system, w_serial, np.full(n_serial, e_top), participation=True)
         t_eng = (time.perf_counter() - t0) / n_serial
+        # the method's own matrix products per point where it counts them, never more than 15 per Magnus-6 step
+        dense = 15 * steps
+        counted = np.asarray(res.cost.get("products", dense * n_serial), float) / n_serial
+        products = np.minimum(counted, dense)
+        flops = sum(p * (2 if r else 8) * m**3 for p, m, r in zip(products, sizes, real))
+        floor15 = sum(p * t for p, t in zip(dense, rate))
+        floor = sum(p * t for p, t in zip(products, rate))
         kinds = ", ".join(f"{m}{'r' if r else 'c'}" for m, r in zip(sizes, real))
         print(f"engine blocks [{kinds}] ({eng.strategy}; r real, c complex), Magnus-6 steps per block "
-              f"{[round(float(s), 1) for s in steps]}: {flops / 1e6:.1f} MFLOP per point; matmul floor {1e3 * floor:.2f} ms, "
-              f"engine {1e3 * t_eng:.2f} ms per point (serial)")
+              f"{[round(float(s), 1) for s in steps]}, matrix products per step {[round(float(p / s), 2) for p, s in zip(products, steps)]} "
+              f"(counted by the engine, at most 15): {flops / 1e6:.1f} MFLOP per point; matmul floor {1e3 * floor:.2f} ms "
+              f"(at 15 products per step {1e3 * floor15:.2f} ms), engine {1e3 * t_eng:.2f} ms per point (serial)")
         return floor / t_eng
 
     floor_fraction = run_part("floor_fraction", floor_part)

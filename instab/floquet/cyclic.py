@@ -243,14 +243,16 @@ class CyclicModalFloquet:
         return f"cyclic-modal[{self.strategy}, {self.omega.size} modes]({self.method.name})"
 
     def _propagators(self, w, e):
-        """Per block: ``Q = P^-1 Psi`` over ``T / nu`` for the 1-D points (w, e), and the exponentials used."""
+        """Per block: ``Q = P^-1 Psi`` over ``T / nu`` for the 1-D points (w, e), and its cost: exponentials
+        (``expm``) and matrix products of the block's size (``products``), summed over the points."""
         for blk in self.blocks:
             S = self.method.n_steps(blk, blk.nu * w, max(1, self.n_harmonics // blk.nu), e)
             Psi = np.empty((w.size,) + blk.J0.shape, dtype=blk.J0.dtype)
+            cost = {"expm": int(S.sum()), "products": 0.0}
             for count in np.unique(S):
                 idx = np.flatnonzero(S == count)
-                Psi[idx] = self.method.period_product(blk, blk.nu * w[idx], e[idx], int(count))
-            yield blk, blk.unshift(Psi), int(S.sum())
+                Psi[idx] = self.method.period_product(blk, blk.nu * w[idx], e[idx], int(count), cost)
+            yield blk, blk.unshift(Psi), cost
 
     def modal_monodromy(self, omega_m, eps) -> np.ndarray:
         """Monodromy in the modal coordinates y (columns: modes, then conjugates), shape ``(P, 2r, 2r)``."""
@@ -275,7 +277,8 @@ class CyclicModalFloquet:
         ``liouville_defect`` is ``|prod(mu) exp(2 T sum(decay)) - 1|`` (the modal system's trace is ``-2 sum(decay)``), no
         symplectic defect. With ``participation`` it holds, per retained mode k, ``|y_k|^2 + |y_k*|^2`` of the
         dominant Floquet vector at t = 0 (A-norm shares summing to 1; Eq. 34), shape ``sweep + (r,)``; with
-        ``shares`` those of every Floquet vector, ``sweep + (2r, r)``.
+        ``shares`` those of every Floquet vector, ``sweep + (2r, r)``. ``cost`` holds the exponentials (``expm``) and,
+        per block, the matrix products of the block's size (``products``), summed over the points.
         """
         omega_m, eps = np.broadcast_arrays(np.asarray(omega_m, float), np.asarray(eps, float))
         w, e = omega_m.ravel(), eps.ravel()
@@ -284,8 +287,10 @@ class CyclicModalFloquet:
         best = np.full(w.size, -np.inf)
         share = np.zeros((w.size, r)) if participation else None
         all_shares = []
-        for blk, Q, n_exp in self._propagators(w, e):
-            expm += n_exp
+        products = []
+        for blk, Q, cost in self._propagators(w, e):
+            expm += cost["expm"]
+            products.append(cost["products"])
             lam, V = np.linalg.eig(Q) if shares else (np.linalg.eigvals(Q), None)
             if shares:
                 pv = self._shares(blk, V)
@@ -324,7 +329,8 @@ class CyclicModalFloquet:
         return FloquetResult(omega_m=omega_m.copy(), eps=eps.copy(), multipliers=mu,
                              liouville_defect=np.abs(np.prod(mu, axis=-1) * np.exp(4 * np.pi * self.decay_sum / omega_m)
                                                      - 1.0), symplectic_defect=None,
-                             method=self.name, cost={"expm": expm, "strategy": self.strategy},
+                             method=self.name,
+                             cost={"expm": expm, "strategy": self.strategy, "products": tuple(products)},
                              block=tags.reshape(shape + mu.shape[-1:]),
                              participation=None if share is None else share.reshape(shape + (r,)), shares=sh)
 

@@ -20,23 +20,23 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["expm_stack"]
+__all__ = ["PRODUCTS", "expm_stack"]
 
-#: Higham (2005) Table 2.3: largest 1-norm for which the [m/m] Padé approximant has backward error <= 2^-53.
-_THETA = {3: 1.495585217958292e-2, 5: 2.539398330063230e-1, 7: 9.504178996162932e-1, 9: 2.097847961257068e0,
-          13: 5.371920351148152e0}
+#: Higham (2005) Table 2.3: largest 1-norm for which the [m/m] Padé approximant has backward error <= 2^-53 (the
+#: lower degrees 3-7 are not needed: the Taylor schemes below cover their norms with fewer products).
+_THETA = {9: 2.097847961257068e0, 13: 5.371920351148152e0}
 
 #: Coefficients b_0..b_m of the [m/m] Padé approximant of exp (Higham 2005, Eq. 2.2 / Algorithm 2.3).
 _PADE = {
-    3: (120.0, 60.0, 12.0, 1.0),
-    5: (30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0),
-    7: (17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0),
     9: (17643225600.0, 8821612800.0, 2075673600.0, 302702400.0, 30270240.0, 2162160.0, 110880.0, 3960.0, 90.0,
         1.0),
     13: (64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0, 129060195264000.0,
          10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0, 40840800.0, 960960.0, 16380.0, 182.0, 1.0),
 }
 
+#: Matrix products of each approximant (Taylor schemes by negative degree); a Padé approximant adds a linear solve,
+#: counted as 4/3 of a product (LU and m right-hand sides: 8/3 m^3 flops against 2 m^3).
+PRODUCTS = {-4: 2, -8: 3, -12: 4, -18: 5, 9: 5 + 4 / 3, 13: 6 + 4 / 3}
 
 #: Bader, Blanes & Casas (2019) Table 1: largest 1-norm for which their degree-m Taylor scheme has backward
 #: error <= 2^-53.
@@ -131,8 +131,11 @@ def _pade(A: np.ndarray, m: int) -> np.ndarray:
     return np.linalg.solve(V - U, V + U)
 
 
-def expm_stack(A: np.ndarray) -> np.ndarray:
+def expm_stack(A: np.ndarray, cost: dict | None = None) -> np.ndarray:
     """``exp(A)`` of every matrix of a stack ``(..., m, m)`` (real or complex), vectorized over the stack.
+
+    With ``cost`` (a dict), adds to ``cost["products"]`` the matrix products spent, summed over the stack
+    (:data:`PRODUCTS` plus the squarings).
 
     Agrees with :func:`scipy.linalg.expm` to rounding where neither scales (1-norm <= 5.37), and with an mpmath
     reference to 1e-13 of the largest entry where it squares (tests/invariants/test_expm_stack.py).
@@ -159,6 +162,8 @@ def expm_stack(A: np.ndarray) -> np.ndarray:
     scale = scale.astype(int)
     for m, s in sorted(set(zip(degree.tolist(), scale.tolist()))):
         idx = np.flatnonzero((degree == m) & (scale == s))
+        if cost is not None:
+            cost["products"] = cost.get("products", 0.0) + idx.size * (PRODUCTS[m] + s)
         if m < 0:
             out[idx] = _taylor(flat[idx], -m)
             continue

@@ -48,6 +48,13 @@ class LowRankFluctuation:
     def rank(self) -> int:
         return self.coeffs.shape[-1]
 
+    @property
+    def products(self) -> float:
+        """Flops of one step's exponent (:meth:`magnus6`) in products of the block's size (``2 m^3`` flops): three
+        commutators of four ``4q x 4q`` products each and the expansion ``left @ (M @ right)``."""
+        m, n = self.left.shape
+        return (12 * 2 * n**3 + 2 * n * n * m + 2 * m * n * m) / (2 * m**3)
+
     def weights(self, phase) -> np.ndarray:
         """``w_k(phase)``, shape ``phase.shape + (n_weights,)``."""
         x = np.multiply.outer(np.asarray(phase, float), self.rates)

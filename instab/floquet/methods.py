@@ -219,7 +219,8 @@ class Magnus:
             Phi[idx] = self.period_product(scaling, omega_m[idx], eps[idx], int(count))
         return Phi, {"steps": int(S.max(initial=0)), "expm": int(S.sum())}
 
-    def period_product(self, scaling, omega_m: np.ndarray, eps: np.ndarray, S: int) -> np.ndarray:
+    def period_product(self, scaling, omega_m: np.ndarray, eps: np.ndarray, S: int,
+                       cost: dict | None = None) -> np.ndarray:
         """Product of ``S`` Magnus exponentials over one period for points sharing the step count.
 
         Public for engines that build their own first-order generator: ``scaling`` may be any object with
@@ -227,6 +228,8 @@ class Magnus:
         generator at mesh phase ``phase``); :meth:`n_steps` additionally needs ``spectral_bound(eps)`` and
         ``fluctuation_norm`` as on :class:`StateScaling`. An order-6 step uses ``scaling.low_rank`` (a
         :class:`~instab.floquet.lowrank.LowRankFluctuation` of the fluctuation) where that attribute is not None.
+        With ``cost`` (a dict), adds to ``cost["products"]`` the matrix products of the block's size spent, summed
+        over the points (exponents, exponentials, the running product).
         """
         if self.order == 4:
             nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
@@ -243,8 +246,11 @@ class Magnus:
                                         eps[:, None, None]) for i in range(S))
         Phi = None
         for Om in exponents:
-            E = expm_stack(Om)
+            E = expm_stack(Om, cost)
             Phi = E if Phi is None else E @ Phi
+        if cost is not None:
+            per_step = (2 if self.order == 4 else 6) if low_rank is None else low_rank.products
+            cost["products"] = cost.get("products", 0.0) + omega_m.size * (S * per_step + S - 1)
         return Phi
 
     def _exponent(self, scaling, phases, h, e):

@@ -55,3 +55,20 @@ def test_symmetry_method_plugs_into_core_monodromy(zs, zr):
     np.testing.assert_allclose(b.spectral_radius, a.spectral_radius, rtol=1e-8)
     assert np.abs(a.monodromy - b.monodromy).max() < 1e-6 * np.abs(a.monodromy).max()
     assert b.symplectic_defect.max() < 1e-12 and b.liouville_defect.max() < 1e-12
+
+
+@pytest.mark.parametrize("zs, zr", [(30, 100), (29, 101)])
+def test_dominant_shares_by_inverse_iteration_equal_those_of_eig(zs, zr):
+    """``participation`` (eigenvalues + inverse iteration) equals the dominant vector's row of ``shares`` (all
+    eigenvectors) where a multiplier leaves the unit circle."""
+    st = lumped_standin(5, 300.0)
+    md, d, cat, _ = classified_modes(st)
+    f = wang_parker_2021_table7()
+    s = with_mesh_harmonics(st.system, st.B_s, st.B_r, f, zs, zr, 1)
+    eng = cyclic_modal_floquet(s, md.omega, md.shapes, d, 5, zr)
+    t = max(closed_form_tongues(md.omega, md.shapes, st.B_s, st.B_r, f, zs, zr, d, cat, rotation=1),
+            key=lambda t: t.half_width_per_eps)
+    w = t.center + np.linspace(-0.5, 0.5, 5) * 0.1 * t.half_width_per_eps
+    fast, full = eng.multipliers(w, 0.1, participation=True), eng.multipliers(w, 0.1, shares=True)
+    assert np.all(fast.spectral_radius > 1.001)
+    np.testing.assert_allclose(fast.participation, full.shares[:, 0], atol=1e-10)

@@ -1,0 +1,78 @@
+"""The low-rank Magnus-6 exponents (instab.floquet.lowrank) against the dense formula, and the inverse-iteration
+Floquet vector against numpy's eig."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from instab.floquet import Magnus
+from instab.floquet.cyclic import dominant_vector
+from instab.floquet.lowrank import low_rank_fluctuation
+
+
+@dataclasses.dataclass
+class _Generator:
+    """``J0 + eps D(phase)`` with D a rank-q trigonometric polynomial (the interface of Magnus.period_product)."""
+
+    J0: np.ndarray
+    coeffs: dict
+    real: bool
+    low_rank: object = None
+
+    def fluctuation(self, phase):
+        phase = np.asarray(phase, float)
+        D = sum(C * np.exp(1j * rate * phase)[..., None, None] for rate, C in self.coeffs.items())
+        return 2.0 * D.real if self.real else D
+
+
+def _generator(m, q, real, seed=0):
+    rng = np.random.default_rng(seed)
+    w = np.sort(rng.uniform(1.0, 9.0, m // 2 if real else m))
+    if real:  # rotation pairs (p, q) of frequencies w, like a real modal block
+        J0 = np.block([[np.zeros((w.size,) * 2), -np.diag(w)], [np.diag(w), np.zeros((w.size,) * 2)]])
+    else:
+        J0 = np.diag(1j * w - 0.01 * w)
+    cplx = rng.standard_normal((m, q)) + 1j * rng.standard_normal((m, q))
+    right = rng.standard_normal((q, m)) + 1j * rng.standard_normal((q, m))
+    rates = (1.0, 2.0, 3.0) if real else (1.0, -1.0, 2.0, -2.0)
+    coeffs = {r: 0.3 * cplx @ np.diag(rng.standard_normal(q) + 1j * rng.standard_normal(q)) @ right
+              for r in rates}
+    return _Generator(J0, coeffs, real)
+
+
+@pytest.mark.parametrize("real", [True, False])
+def test_exponents_and_period_product_equal_the_dense_formula(real):
+    g = _generator(40, 2, real)
+    lr = low_rank_fluctuation(g.J0, g.coeffs, real=real)
+    assert lr is not None and lr.rank == (4 if real else 2)  # 2 Re(C e^{j x}): the columns of Re C and Im C
+    phase = np.linspace(0.0, 2 * np.pi, 7)
+    np.testing.assert_allclose(lr.fluctuation(phase), g.fluctuation(phase), atol=1e-13 * np.abs(g.fluctuation(phase)).max())
+    w, eps = np.array([0.7, 1.3, 2.9]), np.array([0.0, 0.4, 1.0])
+    dense = Magnus(order=6).period_product(g, w, eps, 24)
+    fast = Magnus(order=6).period_product(dataclasses.replace(g, low_rank=lr), w, eps, 24)
+    assert fast.dtype == dense.dtype
+    assert np.abs(fast - dense).max() <= 1e-12 * np.abs(dense).max()
+    # one step's exponent on its own: the Krylov blocks reach J0^3 exactly (nothing is dropped by the shifts)
+    nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10]) * 0.3
+    h = 0.3 / w
+    ref = Magnus(order=6)._exponent(g, nodes, h[:, None, None], eps[:, None, None])
+    got = lr.magnus6(lr.rho * h, eps * h, lr.kernel(nodes))
+    assert np.abs(got - ref).max() <= 1e-13 * np.abs(ref).max()
+
+
+def test_full_rank_fluctuation_is_not_factored():
+    g = _generator(20, 6, False)  # 4 q = 24 > m / 2
+    assert low_rank_fluctuation(g.J0, g.coeffs, real=False) is None
+
+
+@pytest.mark.parametrize("dtype", [float, complex])
+def test_inverse_iteration_vector_is_eigs_dominant_vector(dtype):
+    rng = np.random.default_rng(3)
+    Q = rng.standard_normal((6, 30, 30)) + (1j * rng.standard_normal((6, 30, 30)) if dtype is complex else 0)
+    lam, V = np.linalg.eig(Q)
+    top = np.argmax(np.abs(lam), axis=-1)
+    ref = V[np.arange(6), :, top]
+    got = dominant_vector(Q, lam[np.arange(6), top])
+    overlap = np.abs(np.sum(ref.conj() * got, axis=-1))  # unit vectors: 1 when parallel
+    np.testing.assert_allclose(overlap, 1.0, atol=1e-12)
