@@ -77,9 +77,13 @@ _T18 = np.array([
      -0.0000140086798182036159794363205726]])
 
 
-def _combine(coeffs: np.ndarray, powers: np.ndarray) -> np.ndarray:
-    """``sum_k coeffs[i, k] powers[k]`` for every row i: one GEMM over the stacked powers."""
-    return np.tensordot(coeffs.astype(powers.dtype), powers, axes=1)
+def _combine(coeffs: np.ndarray, powers: list) -> list:
+    """``sum_k coeffs[i, k] powers[k]`` for every row i: one small GEMM per matrix of the stack (the same for a
+    matrix alone or in any stack)."""
+    P = np.stack(powers, axis=-3)
+    flat = P.reshape(P.shape[:-2] + (-1,))
+    Q = (coeffs.astype(P.dtype) @ flat).reshape(P.shape[:-3] + (coeffs.shape[0],) + P.shape[-2:])
+    return [Q[..., i, :, :] for i in range(coeffs.shape[0])]
 
 
 def _taylor(A: np.ndarray, m: int) -> np.ndarray:
@@ -100,12 +104,12 @@ def _taylor(A: np.ndarray, m: int) -> np.ndarray:
         B[..., diag, diag] += c["c0"]
         E = A + c["u2"] * A2 + (c["x3"] * A2 + A4) @ B
     elif m == 12:
-        q1, q2, q3, q4 = _combine(_T12, np.stack([eye, A, A2, A @ A2]))
+        q1, q2, q3, q4 = _combine(_T12, [eye, A, A2, A @ A2])
         q61 = q3 + q4 @ q4
         return q1 + (q2 + q61) @ q61
     else:
         A3 = A @ A2
-        q31, q61, q62, q63, q64 = _combine(_T18, np.stack([eye, A, A2, A3, A3 @ A3]))
+        q31, q61, q62, q63, q64 = _combine(_T18, [eye, A, A2, A3, A3 @ A3])
         q91 = q31 @ q64 + q63
         return q61 + (q62 + q91) @ q91
     E[..., diag, diag] += 1.0

@@ -84,25 +84,26 @@ class LowRankFluctuation:
         return a * self._shift(Y) - c * self._shift(X) + XG @ Y - YG @ X
 
     def magnus6(self, beta, heps, K) -> np.ndarray:
-        """Order-6 exponents ``Omega`` of one step for a batch of points, ``(P, m, m)``.
+        """Order-6 exponents ``Omega`` of steps for a batch of points, ``(steps, P, m, m)``.
 
-        ``beta`` = ``h rho`` and ``heps`` = ``h eps`` per point (P,), ``K`` = ``K`` at the three Gauss-Legendre
-        nodes (3, q, q). Blanes, Casas & Ros (2000), the formula of :meth:`instab.floquet.Magnus.period_product`
-        with ``A_k = h (J0 + eps L K_k R)``.
+        ``beta`` = ``h rho`` and ``heps`` = ``h eps`` per point (P,), ``K`` = ``K`` at each step's three
+        Gauss-Legendre nodes (steps, 3, q, q). Blanes, Casas & Ros (2000), the formula of
+        :meth:`instab.floquet.Magnus.period_product` with ``A_k = h (J0 + eps L K_k R)``.
         """
         q, n = self.rank, self.left.shape[1]
         b = np.asarray(beta, float)[:, None, None]
         e = np.asarray(heps, float)[:, None, None]
+        K = np.asarray(K)[:, :, None]
 
         def core(X):
-            out = np.zeros((e.shape[0], n, n), dtype=np.result_type(X, e))
-            out[:, :q, :q] = e * X
+            out = np.zeros(X.shape[:1] + e.shape[:1] + (n, n), dtype=np.result_type(X, e))
+            out[..., :q, :q] = e * X
             return out
 
         zero = np.zeros_like(b)
-        a1 = core(K[1])
-        a2 = core((np.sqrt(15) / 3) * (K[2] - K[0]))
-        a3 = core((10 / 3) * (K[2] - 2 * K[1] + K[0]))
+        a1 = core(K[:, 1])
+        a2 = core((np.sqrt(15) / 3) * (K[:, 2] - K[:, 0]))
+        a3 = core((10 / 3) * (K[:, 2] - 2 * K[:, 1] + K[:, 0]))
         C1 = self._commutator(b, a1, zero, a2)
         C2 = -(1 / 60) * self._commutator(b, a1, zero, 2 * a3 + C1)
         M = a1 + a3 / 12 + (1 / 240) * self._commutator(-20 * b, -20 * a1 - a3 + C1, zero, a2 + C2)

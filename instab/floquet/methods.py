@@ -235,29 +235,39 @@ class Magnus:
             nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
         else:
             nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
-        dphase = 2 * np.pi / S
         low_rank = getattr(scaling, "low_rank", None) if self.order == 6 else None
-        if low_rank is not None:  # the same exponents from the factored fluctuation (instab.floquet.lowrank)
-            K = low_rank.kernel((np.arange(S)[:, None] + nodes) * dphase)
-            beta, heps = low_rank.rho * dphase / omega_m, eps * dphase / omega_m
-            exponents = (low_rank.magnus6(beta, heps, K[i]) for i in range(S))
-        else:
-            exponents = (self._exponent(scaling, (i + nodes) * dphase, (dphase / omega_m)[:, None, None],
-                                        eps[:, None, None]) for i in range(S))
-        Phi = None
-        for Om in exponents:
-            E = expm_stack(Om, cost)
-            Phi = E if Phi is None else E @ Phi
+        m = scaling.J0.shape[0]
+        # steps evaluated together: a number set by the block's size alone, so a point's result (and the order
+        # of its products) does not depend on the batch it came in
+        chunk = int(max(1, min(S, _STEP_BYTES // (_POINT_BATCH * m * m * 16))))
+        out = [self._product(scaling, low_rank, omega_m[i:i + _POINT_BATCH], eps[i:i + _POINT_BATCH], S, nodes,
+                             chunk, cost) for i in range(0, omega_m.size, _POINT_BATCH)]
         if cost is not None:
             per_step = (2 if self.order == 4 else 6) if low_rank is None else low_rank.products
             cost["products"] = cost.get("products", 0.0) + omega_m.size * (S * per_step + S - 1)
+        return np.concatenate(out) if len(out) > 1 else out[0]
+
+    def _product(self, scaling, low_rank, omega_m, eps, S, nodes, chunk, cost):
+        """:meth:`period_product` of a batch: the exponents and exponentials of ``chunk`` steps at once."""
+        dphase = 2 * np.pi / S
+        h = dphase / omega_m
+        Phi = None
+        for first in range(0, S, chunk):
+            phases = (np.arange(first, min(S, first + chunk))[:, None] + nodes) * dphase
+            if low_rank is not None:  # the same exponents from the factored fluctuation (instab.floquet.lowrank)
+                Om = low_rank.magnus6(low_rank.rho * h, eps * h, low_rank.kernel(phases))
+            else:
+                Om = self._exponent(scaling, phases, h[:, None, None], eps[:, None, None])
+            E = _ordered_product(expm_stack(Om, cost))
+            Phi = E if Phi is None else E @ Phi
         return Phi
 
     def _exponent(self, scaling, phases, h, e):
-        """The Magnus exponent of one step from the generator at its Gauss-Legendre ``phases``."""
-        D = scaling.fluctuation(phases)
+        """The Magnus exponents ``(steps, P, m, m)`` of steps from the generator at their Gauss-Legendre ``phases``
+        ``(steps, nodes)``; ``h``, ``e`` broadcast over the points ``(P, 1, 1)``."""
+        D = scaling.fluctuation(phases)[:, :, None]
         J0 = scaling.J0
-        A = [h * (J0 + e * D[k]) for k in range(phases.size)]
+        A = [h * (J0 + e * D[:, k]) for k in range(phases.shape[-1])]
         if self.order == 4:
             # Iserles & Norsett (1999) / Blanes, Casas & Ros (2000), two Gauss-Legendre nodes
             return 0.5 * (A[0] + A[1]) + (np.sqrt(3) / 12) * _comm(A[1], A[0])
@@ -268,6 +278,20 @@ class Magnus:
         C1 = _comm(a1, a2)
         C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
         return a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
+
+
+#: Points per batch of :meth:`Magnus.period_product` and the bytes of one array of a step chunk there.
+_POINT_BATCH = 16
+_STEP_BYTES = 1 << 20
+
+
+def _ordered_product(E: np.ndarray) -> np.ndarray:
+    """``E[-1] @ ... @ E[0]`` over the leading axis, by pairwise products (a batched call per halving)."""
+    while E.shape[0] > 1:
+        n = E.shape[0] // 2 * 2
+        paired = E[1:n:2] @ E[0:n:2]
+        E = np.concatenate([paired, E[n:]]) if n < E.shape[0] else paired
+    return E[0]
 
 
 def _step_ladder(need) -> np.ndarray:

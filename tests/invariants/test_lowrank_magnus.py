@@ -56,8 +56,8 @@ def test_exponents_and_period_product_equal_the_dense_formula(real):
     # one step's exponent on its own: the Krylov blocks reach J0^3 exactly (nothing is dropped by the shifts)
     nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10]) * 0.3
     h = 0.3 / w
-    ref = Magnus(order=6)._exponent(g, nodes, h[:, None, None], eps[:, None, None])
-    got = lr.magnus6(lr.rho * h, eps * h, lr.kernel(nodes))
+    ref = Magnus(order=6)._exponent(g, nodes[None], h[:, None, None], eps[:, None, None])
+    got = lr.magnus6(lr.rho * h, eps * h, lr.kernel(nodes[None]))
     assert np.abs(got - ref).max() <= 1e-13 * np.abs(ref).max()
 
 
