@@ -11,12 +11,13 @@ sqrt(k_zeta/m_p)), the same band for both cases.
   ``steps x 15``, the dense order-6 Magnus step), each of ``8 m^3`` real FLOPs (complex block) or ``2 m^3`` (real
   block), at the measured matmul rate of that size; ``floor_fraction`` = floor time / engine time per point, the
   engine (``modal_floquet`` with the dominant vector's shares, as the chart runs it) timed serially (one process,
-  one BLAS thread) on a subsample of the grid at the largest eps.
+  one BLAS thread) on a subsample of the grid at the largest eps. Both in CPU time, the least of three runs.
 * ``speedup``: chart seconds per point on that serial subsample with the code of the starting commit
   ``BASE_COMMIT`` (extracted by ``git archive`` into a temporary directory and run in a subprocess; its engine is
   the full-state cyclic-symmetry method, run on the Galerkin projection on the same band's modes) over the
   current main-job chart, both at the same fixed number of Magnus steps (the most the current engine picks there).
-* ``case2_over_case1``: chart time of Case II over Case I on the same grid and band (process pool).
+* ``case2_over_case1``: chart time of Case II over Case I on the same grid and band (process pool; each chart run
+  three times, alternating, the least time of each).
 * traced mode (:func:`instab.trace.trace_chart`, rtol 1e-6, on the main-job engine; ``--quick``: fewer eps levels
   and a sub-window): ``traced_eval_ratio`` = monodromies of a grid that locates boundaries to the same accuracy
   (spacing ``2 rtol omega_m``, whose midpoints are within ``rtol omega_m``, on every level: counted, not run)
@@ -129,18 +130,31 @@ def boundary_error(system, tc, method, rtol: float, n_max: int = 6):
     return np.where(ok, np.abs(0.5 * (a + b) - w0) / w0, np.inf), tc.eps[levels]
 
 
+def cpu_seconds(fn, repeats: int = 3) -> float:
+    """Least CPU time of this process over ``repeats`` calls of ``fn`` (serial work on one BLAS thread: the CPU
+    time is the work's own, whatever else the shared machine runs)."""
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.process_time()
+        fn()
+        best = min(best, time.process_time() - t0)
+    return best
+
+
 def matmul_seconds(m: int, dtype, batch: int, reps: int = 20) -> float:
-    """Seconds per m x m product of ``dtype``, batched like the engine."""
+    """Seconds per m x m product of ``dtype``, batched like the engine (CPU time, the least of 3 runs)."""
     rng = np.random.default_rng(0)
     a = rng.standard_normal((batch, m, m)).astype(dtype)
     if np.dtype(dtype).kind == "c":
         a = a + 1j * rng.standard_normal((batch, m, m))
     b = a.copy()
     a @ b
-    t0 = time.perf_counter()
-    for _ in range(reps):
-        a @ b
-    return (time.perf_counter() - t0) / (reps * batch)
+
+    def run():
+        for _ in range(reps):
+            a @ b
+
+    return cpu_seconds(run) / (reps * batch)
 
 
 def engine_steps(method, system, omega, eps: float):
@@ -186,32 +200,35 @@ def main(argv=None) -> int:
 
     # --- charts of both cases on the same grid and band
     def charts():
-        t = {}
+        t = {"I": np.inf, "II": np.inf}
         with process_pool(args.workers) as ex:
             ex.submit(int, 0).result()
-            for k, cc in cases.items():
-                ch = stability_chart(cc.system, omega, eps, method=methods[k], executor=ex, progress=False)
-                t[k] = ch.cost["seconds"]
-                print(f"Case {k}: chart {t[k]:.1f} s, {ch.cost['points'] / t[k]:.1f} points/s, "
-                      f"{len(ch.labels_present())} labelled regions; {ch.method}")
+            for _ in range(3):  # alternating, the least of three per case (the machine is shared)
+                for k, cc in cases.items():
+                    ch = stability_chart(cc.system, omega, eps, method=methods[k], executor=ex, progress=False)
+                    t[k] = min(t[k], ch.cost["seconds"])
+            for k in cases:
+                print(f"Case {k}: chart {t[k]:.2f} s (least of 3), {ch.cost['points'] / t[k]:.1f} points/s; "
+                      f"{methods[k].name}")
         return t["II"] / t["I"]
 
     ratio21 = run_part("case2_over_case1", charts)
 
-    # --- the FLOP floor of the engine on this machine (serial, the largest eps)
+    # --- the FLOP floor of each case's engine on this machine (serial, the largest eps)
     w_serial = np.linspace(lo, hi, n_serial)
     e_top = spec.eps_max
 
-    def floor_part():
-        eng, per_point = engine_steps(method, c.system, w_serial, e_top)
+    def engine_floor(k):
+        """The FLOP floor of Case k's engine at the serial subsample, printed; (floor seconds, engine seconds)."""
+        m_k, sys_k = methods[k], cases[k].system
+        eng, per_point = engine_steps(m_k, sys_k, w_serial, e_top)
         steps = per_point.mean(axis=1)
         sizes = [blk.J0.shape[0] for blk in eng.blocks]
         real = [blk.J0.dtype.kind == "f" for blk in eng.blocks]
         rate = [matmul_seconds(m, blk.J0.dtype, n_serial) for m, blk in zip(sizes, eng.blocks)]
-        method.modal_floquet(c.system, w_serial[:2], np.full(2, e_top), participation=True)
-        t0 = time.perf_counter()
-        res = method.modal_floquet(c.system, w_serial, np.full(n_serial, e_top), participation=True)
-        t_eng = (time.perf_counter() - t0) / n_serial
+        e_serial = np.full(n_serial, e_top)
+        res = m_k.modal_floquet(sys_k, w_serial, e_serial, participation=True)
+        t_eng = cpu_seconds(lambda: m_k.modal_floquet(sys_k, w_serial, e_serial, participation=True)) / n_serial
         # the method's own matrix products per point where it counts them, never more than 15 per Magnus-6 step
         dense = 15 * steps
         counted = np.asarray(res.cost.get("products", dense * n_serial), float) / n_serial
@@ -220,11 +237,20 @@ def main(argv=None) -> int:
         floor15 = sum(p * t for p, t in zip(dense, rate))
         floor = sum(p * t for p, t in zip(products, rate))
         kinds = ", ".join(f"{m}{'r' if r else 'c'}" for m, r in zip(sizes, real))
-        print(f"engine blocks [{kinds}] ({eng.strategy}; r real, c complex), Magnus-6 steps per block "
-              f"{[round(float(s), 1) for s in steps]}, matrix products per step {[round(float(p / s), 2) for p, s in zip(products, steps)]} "
-              f"(counted by the engine, at most 15): {flops / 1e6:.1f} MFLOP per point; matmul floor {1e3 * floor:.2f} ms "
-              f"(at 15 products per step {1e3 * floor15:.2f} ms), engine {1e3 * t_eng:.2f} ms per point (serial)")
-        return floor / t_eng
+        print(f"Case {k} engine blocks [{kinds}] ({eng.strategy}; r real, c complex), Magnus-6 steps per block "
+              f"{[round(float(s), 1) for s in steps]}, matrix products per step "
+              f"{[round(float(p / s), 2) for p, s in zip(products, steps)]} (counted by the engine, at most 15): "
+              f"{flops / 1e6:.1f} MFLOP per point; matmul floor {1e3 * floor:.2f} ms (at 15 products per step "
+              f"{1e3 * floor15:.2f} ms), engine {1e3 * t_eng:.2f} ms per point (serial CPU time) -> "
+              f"{floor / t_eng:.3f} of the floor")
+        return floor, t_eng, flops
+
+    def floor_part():
+        out = {k: engine_floor(k) for k in cases}
+        f1, f2 = out["I"], out["II"]
+        print(f"Case II over Case I per point: FLOPs {f2[2] / f1[2]:.2f}, matmul floors {f2[0] / f1[0]:.2f}, "
+              f"serial engine times {f2[1] / f1[1]:.2f}")
+        return out[args.case][0] / out[args.case][1]
 
     floor_fraction = run_part("floor_fraction", floor_part)
 

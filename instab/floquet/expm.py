@@ -77,41 +77,50 @@ _T18 = np.array([
      -0.0000140086798182036159794363205726]])
 
 
-def _combine(coeffs: np.ndarray, powers: list) -> list:
-    """``sum_k coeffs[i, k] powers[k]`` for every row i: one small GEMM per matrix of the stack (the same for a
-    matrix alone or in any stack)."""
-    P = np.stack(powers, axis=-3)
-    flat = P.reshape(P.shape[:-2] + (-1,))
-    Q = (coeffs.astype(P.dtype) @ flat).reshape(P.shape[:-3] + (coeffs.shape[0],) + P.shape[-2:])
-    return [Q[..., i, :, :] for i in range(coeffs.shape[0])]
+def _powers(A: np.ndarray, count: int) -> np.ndarray:
+    """``A, A^2, A^3`` (and ``A^6`` when ``count`` is 4) of a stack, side by side: shape ``(N, count, m, m)``."""
+    P = np.empty(A.shape[:1] + (count,) + A.shape[1:], dtype=A.dtype)
+    P[:, 0] = A
+    np.matmul(A, A, out=P[:, 1])
+    np.matmul(A, P[:, 1], out=P[:, 2])
+    if count == 4:
+        np.matmul(P[:, 2], P[:, 2], out=P[:, 3])
+    return P
+
+
+def _combine(coeffs: np.ndarray, powers: np.ndarray) -> list:
+    """``coeffs[i, 0] I + sum_k coeffs[i, k + 1] powers[:, k]`` for every row i: one small GEMM per matrix of
+    the stack (the same for a matrix alone or in any stack)."""
+    N, k, m, _ = powers.shape
+    Q = (coeffs[:, 1:].astype(powers.dtype) @ powers.reshape(N, k, m * m)).reshape(N, -1, m, m)
+    diag = np.arange(m)
+    Q[:, :, diag, diag] += coeffs[:, :1]
+    return [Q[:, i] for i in range(coeffs.shape[0])]
 
 
 def _taylor(A: np.ndarray, m: int) -> np.ndarray:
-    """Degree-m Taylor approximant of exp on a stack in the Bader, Blanes & Casas (2019) schemes."""
+    """Degree-m Taylor approximant of exp on a stack ``(N, n, n)`` in the Bader, Blanes & Casas (2019) schemes."""
     n = A.shape[-1]
     diag = np.arange(n)
-    eye = np.zeros_like(A)
-    eye[..., diag, diag] = 1.0
+    if m == 12:
+        q1, q2, q3, q4 = _combine(_T12, _powers(A, 3))
+        q61 = q3 + q4 @ q4
+        return q1 + (q2 + q61) @ q61
+    if m == 18:
+        q31, q61, q62, q63, q64 = _combine(_T18, _powers(A, 4))
+        q91 = q31 @ q64 + q63
+        return q61 + (q62 + q91) @ q91
     A2 = A @ A
     if m == 4:
         B = A / 6 + A2 / 24
         B[..., diag, diag] += 0.5
         E = A + A2 @ B
-    elif m == 8:
+    else:
         c = _T8
         A4 = A2 @ (c["a1"] * A + c["a2"] * A2)
         B = c["c1"] * A + c["c2"] * A2 + c["c4"] * A4
         B[..., diag, diag] += c["c0"]
         E = A + c["u2"] * A2 + (c["x3"] * A2 + A4) @ B
-    elif m == 12:
-        q1, q2, q3, q4 = _combine(_T12, [eye, A, A2, A @ A2])
-        q61 = q3 + q4 @ q4
-        return q1 + (q2 + q61) @ q61
-    else:
-        A3 = A @ A2
-        q31, q61, q62, q63, q64 = _combine(_T18, [eye, A, A2, A3, A3 @ A3])
-        q91 = q31 @ q64 + q63
-        return q61 + (q62 + q91) @ q91
     E[..., diag, diag] += 1.0
     return E
 
