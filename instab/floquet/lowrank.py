@@ -126,8 +126,8 @@ def low_rank_fluctuation(J0, coeffs: dict, real: bool, rtol: float = 1e-13) -> L
     scale = max(np.abs(c).max() for c in C)
     if scale == 0.0:
         return None
-    Ul, sl, _ = np.linalg.svd(np.concatenate(C, axis=1))
-    _, sr, Vr = np.linalg.svd(np.concatenate(C, axis=0))
+    Ul, sl, _ = np.linalg.svd(np.concatenate(C, axis=1), full_matrices=False)
+    _, sr, Vr = np.linalg.svd(np.concatenate(C, axis=0), full_matrices=False)
     q = max(int(np.sum(sl > rtol * sl[0])), int(np.sum(sr > rtol * sr[0])))
     if _DEPTH * q > m // 2:
         return None
