@@ -61,6 +61,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from ..modal import Modes
+from .interaction import InteractionPicture, interaction_picture
 from .lowrank import LowRankFluctuation, low_rank_fluctuation
 from .methods import Magnus
 from .result import FloquetResult
@@ -147,6 +148,7 @@ class _Block:
     fluct_norm: float
     T: np.ndarray | None = None
     low_rank: LowRankFluctuation | None = None
+    interaction: InteractionPicture | None = None
 
     def fluctuation(self, phase):
         phase = np.asarray(phase, dtype=float)
@@ -185,8 +187,9 @@ def _make_block(cols, J0, coeffs, nu, phase_factor, r):
     rho0 = float(np.linalg.norm(J0, 2))  # |jW - decay| for a diagonal J0; bounds the damping block's spectrum too
     mode_cols = cols[cols < r]
     if not np.array_equal(np.sort(cols), np.sort(np.concatenate([mode_cols, mode_cols + r]))):
-        return _Block(cols, J0, coeffs, int(nu), np.asarray(phase_factor), rho0, norm,
-                      low_rank=low_rank_fluctuation(J0, coeffs, real=False))
+        lr = low_rank_fluctuation(J0, coeffs, real=False)
+        return _Block(cols, J0, coeffs, int(nu), np.asarray(phase_factor), rho0, norm, low_rank=lr,
+                      interaction=interaction_picture(J0, lr, real=False))
     # y = T xi with xi = (p, q): y_k = p_k + j q_k, conj(y_k) = p_k - j q_k (T / sqrt 2 unitary: same norms)
     order = np.concatenate([np.flatnonzero(cols < r), [int(np.flatnonzero(cols == c + r)[0]) for c in mode_cols]])
     m = mode_cols.size
@@ -205,8 +208,9 @@ def _make_block(cols, J0, coeffs, nu, phase_factor, r):
     if defect > 1e-9:
         raise ValueError(f"the conjugate columns of a modal block are not conjugate (defect {defect:.3g}): the "
                          "system is not real")
-    return _Block(cols[order], J0r.real, real, int(nu), np.asarray(phase_factor)[order], rho0, norm, T,
-                  low_rank_fluctuation(J0r.real, real, real=True))
+    lr = low_rank_fluctuation(J0r.real, real, real=True)
+    return _Block(cols[order], J0r.real, real, int(nu), np.asarray(phase_factor)[order], rho0, norm, T, lr,
+                  interaction_picture(J0r.real, lr, real=True))
 
 
 @dataclass(frozen=True, eq=False)

@@ -236,6 +236,14 @@ class Magnus:
         else:
             nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
         low_rank = getattr(scaling, "low_rank", None) if self.order == 6 else None
+        interaction = getattr(scaling, "interaction", None) if self.order == 6 else None
+        if interaction is not None:  # the interaction picture of a diagonal J0 (instab.floquet.interaction)
+            out = [interaction.period_product(omega_m[i:i + _POINT_BATCH], eps[i:i + _POINT_BATCH], S, nodes)
+                   for i in range(0, omega_m.size, _POINT_BATCH)]
+            if cost is not None:
+                cost["products"] = cost.get("products", 0.0) + omega_m.size * S * interaction.products(
+                    scaling.J0.shape[0])
+            return np.concatenate(out) if len(out) > 1 else out[0]
         m = scaling.J0.shape[0]
         # steps evaluated together: a number set by the block's size alone, so a point's result (and the order
         # of its products) does not depend on the batch it came in

@@ -8,6 +8,7 @@ import pytest
 
 from instab.floquet import Magnus
 from instab.floquet.cyclic import dominant_vector
+from instab.floquet.interaction import interaction_picture
 from instab.floquet.lowrank import low_rank_fluctuation
 
 
@@ -76,3 +77,39 @@ def test_inverse_iteration_vector_is_eigs_dominant_vector(dtype):
     got = dominant_vector(Q, lam[np.arange(6), top])
     overlap = np.abs(np.sum(ref.conj() * got, axis=-1))  # unit vectors: 1 when parallel
     np.testing.assert_allclose(overlap, 1.0, atol=1e-12)
+
+
+def _diagonal_generator(real, seed=1):
+    """A modal block: mean eigenvalues j w - decay (rotation pairs in real coordinates), rank-2 fluctuation."""
+    g = _generator(40, 2, real, seed)
+    if not real:
+        g.J0 = np.diag(np.diag(g.J0))
+    return g
+
+
+@pytest.mark.parametrize("real", [True, False])
+def test_interaction_picture_converges_to_the_dense_magnus_monodromy(real):
+    """The interaction-picture steps (instab.floquet.interaction) and the dense order-6 Magnus steps converge to the
+    same period product; at equal steps the interaction picture is the closer of the two to the converged one."""
+    g = _diagonal_generator(real)
+    lr = low_rank_fluctuation(g.J0, g.coeffs, real=real)
+    ip = interaction_picture(g.J0, lr, real)
+    assert ip is not None
+    nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
+    w, eps = np.array([0.9, 1.7, 3.1]), np.array([0.02, 0.05, 0.1])
+    ref = Magnus(order=6).period_product(g, w, eps, 400)
+    fine = ip.period_product(w, eps, 400, nodes)
+    assert fine.dtype == ref.dtype
+    scale = np.abs(ref).max()
+    assert np.abs(fine - ref).max() <= 1e-10 * scale  # the dense 400-step product's own error is ~2e-11
+    coarse_ip = ip.period_product(w, eps, 40, nodes)
+    coarse_dense = Magnus(order=6).period_product(g, w, eps, 40)
+    assert np.abs(coarse_ip - ref).max() <= np.abs(coarse_dense - ref).max()
+
+
+def test_interaction_picture_needs_a_diagonal_mean_generator():
+    g = _generator(24, 2, False)
+    lr = low_rank_fluctuation(g.J0, g.coeffs, real=False)
+    coupled = g.J0 + 0.01 * np.eye(24, k=1)  # a damping block couples modes
+    assert interaction_picture(coupled, lr, real=False) is None
+    assert interaction_picture(np.diag(np.diag(g.J0)), None, real=False) is None
