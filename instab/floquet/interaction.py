@@ -8,13 +8,14 @@ analytically (Blanes, Casas, Oteo & Ros, Phys. Rep. 470 (2009) 151, Sec. 4.1) an
 order-6 exponent of ``B`` at its three Gauss-Legendre nodes has rank at most ``3 q``: every term is
 ``Lk X Rk`` with ``Lk = [E(-tau_k) L]_k`` (m x 3q), ``Rk = [R E(tau_k)]_k`` (3q x m), products
 ``X G Y`` with ``G = Rk Lk``. Its exponential is exact in that form, ``exp(Lk X Rk) = I + Lk phi(X G) X Rk``
-(``phi(x) = (e^x - 1) / x``, from the top-right block of ``exp([[X G, X], [0, 0]])``), so a step updates the running
-product with two thin products, ``Phi <- E(h) (Phi + Lk (W (Rk Phi)))``: ``12 q m^2`` flops instead of the
-several ``2 m^3`` products of a dense exponential.
+(``phi(x) = (e^x - 1) / x``, a short Taylor polynomial at the small norms of ``X G``; :func:`_phi_times`), so a step
+updates the running product with two thin products, ``Phi <- E(h) (Phi + Lk (W (Rk Phi)))``: ``12 q m^2`` flops
+instead of the several ``2 m^3`` products of a dense exponential.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,10 +57,10 @@ class InteractionPicture:
 
     def products(self, m: int) -> float:
         """Flops per point and step in products of the block's size (``2 m^3``): the thin update
-        (``12 q m^2``), the ``3q``-sized commutators (12 products) and the ``6q``-sized exponential (at most 5
-        products of the Taylor scheme of degree 18)."""
+        (``12 q m^2``), the ``3q``-sized commutators (12 products) and ``phi`` (4 products of that size, the
+        fewest :func:`_phi_times` takes, so that a floor built from this count is never too easy)."""
         q = self.rank
-        return (12 * q * m * m + 12 * 2 * (3 * q) ** 3 + 5 * 2 * (6 * q) ** 3) / (2 * m**3)
+        return (12 * q * m * m + 16 * 2 * (3 * q) ** 3) / (2 * m**3)
 
     def period_product(self, omega_m, eps, S: int, nodes) -> np.ndarray:
         """Product of the ``S`` steps of one period of the phase for the points (omega_m, eps) (1-D).
@@ -110,13 +111,36 @@ def _magnus6(A, G):
     return a1 + a3 / 12 + (1 / 240) * _commutator(-20 * a1 - a3 + C1, a2 + C2, G)
 
 
+#: Largest ``|Y|_1`` for which the degree-d Taylor polynomial of ``phi(Y) X`` is within ``2^-53 |X|``: its tail is
+#: at most ``|Y|^(d+1) e^|Y| / (d+2)!`` times ``|X|`` (``sum_(k>d) |Y|^k / (k+1)!``), equal to 2^-53 at these norms.
+_THETA_PHI = {4: 2.4007117721018857e-3, 6: 2.3835572363476224e-2, 8: 8.949765544174165e-2, 12: 3.9899228212987237e-1}
+
+
 def _phi_times(X, G):
-    """``W = phi(X G) X`` with ``exp(Lk X Rk) = I + Lk W Rk``: the top-right block of ``exp([[X G, X], [0, 0]])``."""
+    """``W = phi(X G) X`` with ``exp(Lk X Rk) = I + Lk W Rk`` (``phi(Y) = sum_k Y^k / (k+1)!``): by Horner's rule
+    on its Taylor polynomial of the degree each matrix's ``|X G|_1`` needs (:data:`_THETA_PHI`), or from the
+    top-right block of ``exp([[X G, X], [0, 0]])`` above those norms. Per matrix, so a batch does not change it."""
+    Y = X @ G
     n = X.shape[-1]
-    aug = np.zeros(X.shape[:-2] + (2 * n, 2 * n), dtype=X.dtype)
-    aug[..., :n, :n] = X @ G
-    aug[..., :n, n:] = X
-    return expm_stack(aug)[..., :n, n:]
+    Xf, Yf = X.reshape((-1, n, n)), Y.reshape((-1, n, n))
+    norm = np.abs(Yf).sum(axis=-2).max(axis=-1, initial=0.0)
+    degree = np.zeros(norm.shape, dtype=int)
+    for d in sorted(_THETA_PHI, reverse=True):
+        degree[norm <= _THETA_PHI[d]] = d
+    out = np.empty_like(Xf)
+    for d in np.unique(degree).tolist():
+        idx = np.flatnonzero(degree == d)
+        x, y = Xf[idx], Yf[idx]
+        if d == 0:
+            aug = np.zeros((idx.size, 2 * n, 2 * n), dtype=X.dtype)
+            aug[:, :n, :n], aug[:, :n, n:] = y, x
+            out[idx] = expm_stack(aug)[:, :n, n:]
+            continue
+        acc = x / math.factorial(d + 1)
+        for k in range(d - 1, -1, -1):
+            acc = x / math.factorial(k + 1) + y @ acc
+        out[idx] = acc
+    return out.reshape(X.shape)
 
 
 def interaction_picture(J0, low_rank: LowRankFluctuation | None, real: bool) -> InteractionPicture | None:

@@ -113,3 +113,25 @@ def test_interaction_picture_needs_a_diagonal_mean_generator():
     coupled = g.J0 + 0.01 * np.eye(24, k=1)  # a damping block couples modes
     assert interaction_picture(coupled, lr, real=False) is None
     assert interaction_picture(np.diag(np.diag(g.J0)), None, real=False) is None
+
+
+@pytest.mark.parametrize("dtype", [float, complex])
+def test_phi_by_horner_equals_the_augmented_exponential(dtype):
+    """``phi(X G) X`` of instab.floquet.interaction at every degree it picks (norms 1e-4 ... 2) against the top-right
+    block of ``scipy.linalg.expm([[X G, X], [0, 0]])``."""
+    import scipy.linalg as sla
+
+    from instab.floquet.interaction import _phi_times
+
+    rng = np.random.default_rng(5)
+    n = 6
+    X = rng.standard_normal((12, n, n)) + (1j * rng.standard_normal((12, n, n)) if dtype is complex else 0)
+    G = rng.standard_normal((12, n, n)) + (1j * rng.standard_normal((12, n, n)) if dtype is complex else 0)
+    Y = X @ G
+    G = G * (np.logspace(-4, 0.3, 12) / np.abs(Y).sum(axis=-2).max(axis=-1))[:, None, None]
+    W = _phi_times(X, G)
+    for x, g, w in zip(X, G, W):
+        aug = np.zeros((2 * n, 2 * n), dtype=x.dtype)
+        aug[:n, :n], aug[:n, n:] = x @ g, x
+        ref = sla.expm(aug)[:n, n:]
+        assert np.abs(w - ref).max() <= 4e-15 * np.abs(ref).max()
