@@ -77,7 +77,7 @@ API_MODULES = [
     "instab.floquet.monodromy",
     "instab.floquet.methods",
     "instab.floquet.result",
-    "instab.floquet.cyclic", "instab.floquet.expm",
+    "instab.floquet.cyclic", "instab.floquet.expm", "instab.floquet.lowrank", "instab.floquet.interaction",
     "instab.reduction",
     "instab.rigid",
     "instab.chart",
