@@ -42,8 +42,10 @@ with ``s = rotation * Z_r (mod N)`` (the planet sum of Eq. 42). So:
   ``P^-1 Psi``, one integration over a fifth of the period for five planets.
 * otherwise the full modal system over T.
 
-The integrator is the core's Gauss-Legendre Magnus scheme (:class:`instab.floquet.Magnus`) applied to these
-complex first-order blocks.
+The integrator is the core's Gauss-Legendre Magnus scheme (:class:`instab.floquet.Magnus`, its step control)
+applied to these first-order blocks; a mesh stiffness is a sum of rank-one springs, so a block's fluctuation has
+low rank (:mod:`instab.floquet.lowrank`), and where the block's mean generator is diagonal (no damping matrix) the
+steps run in its interaction picture (:mod:`instab.floquet.interaction`): two thin products per step.
 
 **As a monodromy method.** :class:`CyclicSymmetryMethod` plugs the engine into :func:`instab.floquet.monodromy`,
 :func:`instab.stability_chart` and :func:`instab.refine_boundaries`. With every mode of the system kept (from
