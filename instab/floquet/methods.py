@@ -219,39 +219,87 @@ class Magnus:
             Phi[idx] = self.period_product(scaling, omega_m[idx], eps[idx], int(count))
         return Phi, {"steps": int(S.max(initial=0)), "expm": int(S.sum())}
 
-    def period_product(self, scaling, omega_m: np.ndarray, eps: np.ndarray, S: int) -> np.ndarray:
+    def period_product(self, scaling, omega_m: np.ndarray, eps: np.ndarray, S: int,
+                       cost: dict | None = None) -> np.ndarray:
         """Product of ``S`` Magnus exponentials over one period for points sharing the step count.
 
         Public for engines that build their own first-order generator: ``scaling`` may be any object with
         ``J0`` (m x m mean matrix) and ``fluctuation(phase) -> (..., m, m)`` (the eps-coefficient of the
         generator at mesh phase ``phase``); :meth:`n_steps` additionally needs ``spectral_bound(eps)`` and
-        ``fluctuation_norm`` as on :class:`StateScaling`.
+        ``fluctuation_norm`` as on :class:`StateScaling`. An order-6 step uses ``scaling.low_rank`` (a
+        :class:`~instab.floquet.lowrank.LowRankFluctuation` of the fluctuation) where that attribute is not None.
+        With ``cost`` (a dict), adds to ``cost["products"]`` the matrix products of the block's size spent, summed
+        over the points (exponents, exponentials, the running product).
         """
         if self.order == 4:
             nodes = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
         else:
             nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
+        low_rank = getattr(scaling, "low_rank", None) if self.order == 6 else None
+        interaction = getattr(scaling, "interaction", None) if self.order == 6 else None
+        if interaction is not None:  # the interaction picture of a diagonal J0 (instab.floquet.interaction)
+            out = [interaction.period_product(omega_m[i:i + _POINT_BATCH], eps[i:i + _POINT_BATCH], S, nodes)
+                   for i in range(0, omega_m.size, _POINT_BATCH)]
+            if cost is not None:
+                cost["products"] = cost.get("products", 0.0) + omega_m.size * S * interaction.products(
+                    scaling.J0.shape[0])
+            return np.concatenate(out) if len(out) > 1 else out[0]
+        m = scaling.J0.shape[0]
+        # steps evaluated together: a number set by the block's size alone, so a point's result (and the order
+        # of its products) does not depend on the batch it came in
+        chunk = int(max(1, min(S, _STEP_BYTES // (_POINT_BATCH * m * m * 16))))
+        out = [self._product(scaling, low_rank, omega_m[i:i + _POINT_BATCH], eps[i:i + _POINT_BATCH], S, nodes,
+                             chunk, cost) for i in range(0, omega_m.size, _POINT_BATCH)]
+        if cost is not None:
+            per_step = (2 if self.order == 4 else 6) if low_rank is None else low_rank.products
+            cost["products"] = cost.get("products", 0.0) + omega_m.size * (S * per_step + S - 1)
+        return np.concatenate(out) if len(out) > 1 else out[0]
+
+    def _product(self, scaling, low_rank, omega_m, eps, S, nodes, chunk, cost):
+        """:meth:`period_product` of a batch: the exponents and exponentials of ``chunk`` steps at once."""
         dphase = 2 * np.pi / S
-        h = (dphase / omega_m)[:, None, None]
-        e = eps[:, None, None]
-        J0 = scaling.J0
-        Phi = np.broadcast_to(np.eye(J0.shape[0]), (omega_m.size,) + J0.shape).copy()
-        for i in range(S):
-            D = scaling.fluctuation((i + nodes) * dphase)
-            A = [h * (J0 + e * D[k]) for k in range(nodes.size)]
-            if self.order == 4:
-                # Iserles & Norsett (1999) / Blanes, Casas & Ros (2000), two Gauss-Legendre nodes
-                Om = 0.5 * (A[0] + A[1]) + (np.sqrt(3) / 12) * _comm(A[1], A[0])
+        h = dphase / omega_m
+        Phi = None
+        for first in range(0, S, chunk):
+            phases = (np.arange(first, min(S, first + chunk))[:, None] + nodes) * dphase
+            if low_rank is not None:  # the same exponents from the factored fluctuation (instab.floquet.lowrank)
+                Om = low_rank.magnus6(low_rank.rho * h, eps * h, low_rank.kernel(phases))
             else:
-                # Blanes, Casas & Ros (2000), order 6 with three Gauss-Legendre nodes
-                a1 = A[1]
-                a2 = (np.sqrt(15) / 3) * (A[2] - A[0])
-                a3 = (10 / 3) * (A[2] - 2 * A[1] + A[0])
-                C1 = _comm(a1, a2)
-                C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
-                Om = a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
-            Phi = expm_stack(Om) @ Phi
+                Om = self._exponent(scaling, phases, h[:, None, None], eps[:, None, None])
+            E = _ordered_product(expm_stack(Om, cost))
+            Phi = E if Phi is None else E @ Phi
         return Phi
+
+    def _exponent(self, scaling, phases, h, e):
+        """The Magnus exponents ``(steps, P, m, m)`` of steps from the generator at their Gauss-Legendre ``phases``
+        ``(steps, nodes)``; ``h``, ``e`` broadcast over the points ``(P, 1, 1)``."""
+        D = scaling.fluctuation(phases)[:, :, None]
+        J0 = scaling.J0
+        A = [h * (J0 + e * D[:, k]) for k in range(phases.shape[-1])]
+        if self.order == 4:
+            # Iserles & Norsett (1999) / Blanes, Casas & Ros (2000), two Gauss-Legendre nodes
+            return 0.5 * (A[0] + A[1]) + (np.sqrt(3) / 12) * _comm(A[1], A[0])
+        # Blanes, Casas & Ros (2000), order 6 with three Gauss-Legendre nodes
+        a1 = A[1]
+        a2 = (np.sqrt(15) / 3) * (A[2] - A[0])
+        a3 = (10 / 3) * (A[2] - 2 * A[1] + A[0])
+        C1 = _comm(a1, a2)
+        C2 = -(1 / 60) * _comm(a1, 2 * a3 + C1)
+        return a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
+
+
+#: Points per batch of :meth:`Magnus.period_product` and the bytes of one array of a step chunk there.
+_POINT_BATCH = 16
+_STEP_BYTES = 1 << 20
+
+
+def _ordered_product(E: np.ndarray) -> np.ndarray:
+    """``E[-1] @ ... @ E[0]`` over the leading axis, by pairwise products (a batched call per halving)."""
+    while E.shape[0] > 1:
+        n = E.shape[0] // 2 * 2
+        paired = E[1:n:2] @ E[0:n:2]
+        E = np.concatenate([paired, E[n:]]) if n < E.shape[0] else paired
+    return E[0]
 
 
 def _step_ladder(need) -> np.ndarray:
