@@ -2,8 +2,9 @@
 the traced mode and the naive per-point solve_ivp monodromy -- every ratio from this one run.
 
 The engine is the main job's: the cyclic-symmetry method on the first-order modal Galerkin truncation of the
-full model on its modes up to a band (``ParametricCase.floquet_method(c.band(B u))``, ``--band B`` in units of
-sqrt(k_zeta/m_p)), the same band for both cases.
+full model on its modes up to a band with the ring meshes' static-correction Ritz vectors
+(``ParametricCase.floquet_method(c.band(B u), static=True)``, ``--band B`` in units of sqrt(k_zeta/m_p); default 16,
+the band the main job's widening test accepts), the same band for both cases.
 
 * matmul rate: batched ``matmul`` at the engine's block sizes and dtypes (real for self-conjugate blocks).
 * FLOP floor of a point: for each block of size m, the matrix products the engine counts for it
@@ -28,7 +29,7 @@ sqrt(k_zeta/m_p)), the same band for both cases.
   projection, timed on ``--naive-points`` points, times the grid that reaches the traced accuracy, over the
   traced run's time.
 
-Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2] [--band 6] [--trace-levels N]
+Usage: python benchmarks/bench_case1_chart.py [--case I|II] [--quick] [--workers 2] [--band 16] [--trace-levels N]
 The machine-readable last line: ``floor_fraction=F case2_over_case1=R speedup=S traced_eval_ratio=E naive_ratio=N``
 (NaN, with the reason printed above it, for a part that could not run).
 Nothing is asserted; timings on a loaded machine are noisy, ratios within the run are what to read.
@@ -182,7 +183,8 @@ def main(argv=None) -> int:
     p.add_argument("--case", choices=("I", "II"), default="I", help="case of the floor, speedup and traced parts")
     p.add_argument("--quick", action="store_true", help="coarse grid, subsamples, traced sub-window (< 10 minutes)")
     p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--band", type=float, default=6.0, help="retained band, units of sqrt(k_zeta/m_p)")
+    p.add_argument("--band", type=float, default=16.0,
+                   help="retained band, units of sqrt(k_zeta/m_p) (default: the main job's converged band)")
     p.add_argument("--naive-points", type=int, default=1)
     p.add_argument("--trace-levels", type=int, help="eps levels of the traced part (default: the main job's grid)")
     args = p.parse_args(argv)
@@ -194,7 +196,7 @@ def main(argv=None) -> int:
     n_omega, n_eps = (24, 4) if args.quick else spec.grid
     lo, hi = spec.omega_window
     omega, eps = np.linspace(lo, hi, n_omega), np.linspace(0.0, spec.eps_max, n_eps)
-    methods = {k: cc.floquet_method(cc.band(args.band * u)) for k, cc in cases.items()}
+    methods = {k: cc.floquet_method(cc.band(args.band * u), static=True) for k, cc in cases.items()}
     method = methods[args.case]
     band_text = (f"band {args.band:g} sqrt(k_zeta/m_p): " +
                  ", ".join(f"Case {k} {m.modes.n_modes} modes" for k, m in methods.items()))
