@@ -1,12 +1,10 @@
-"""The main job's retained band on its default grid, as the README states it (issue 9 item 5; slow tier)."""
+"""The main job's retained band on its default grid, as the README states it (issue 9 item 5)."""
 
 import numpy as np
-import pytest
 
 from instab.catalog.elastic import window_band
 
 
-@pytest.mark.slow
 def test_main_job_band_is_the_one_the_readme_states(wp_case, wp_spec):
     """README: on the default grid the widening test accepts band 16 (94 modes + 5 Ritz vectors), confirmed by
     24 and 32 (instab.catalog.elastic.window_band, the call the main job makes)."""

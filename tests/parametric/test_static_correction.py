@@ -4,7 +4,6 @@ and what they buy against the full model where a band alone drifts (issue 9 item
 import tomllib
 
 import numpy as np
-import pytest
 import scipy.linalg as sla
 
 from instab.floquet.cyclic import phase_index_blocks
@@ -71,7 +70,6 @@ def test_static_correction_brings_a_band_to_the_full_model():
     assert np.median(err_static) < np.median(err_plain) / 5
 
 
-@pytest.mark.slow
 def test_static_correction_on_the_main_job_model(wp_case):
     """The 387-DOF Case I model at 1.5 eps_0: the band alone drifts for tens of modes (band 16 to 40: growth rates
     off the full model by up to 37 %); band 16 with the correction is within 1 % at strong points."""
