@@ -6,8 +6,8 @@ with the Table 7 excitation; its method is the cyclic-symmetry monodromy (:class
 exact for the reduced system); the window holds the L = 1 and L = 2 tongues of the paper's modes, in dimensionless
 display units. Its ``chart`` runs on the first-order modal coordinates of the full model's modes up to the band that
 :func:`window_band` chooses on the chart's own window, with the ring meshes' static-correction Ritz vectors
-(:mod:`instab.floquet.static`; docs/theory/parametric_elastic.md). Its chart labels, tongue tables (printed and ``tongues.csv``), mode table and overlay name the modes
-as the paper does (:func:`instab.gears.elastic.loci.named_modes`, with category and phase index d).
+(:mod:`instab.floquet.static`; docs/theory/parametric_elastic.md). Its chart labels, tongue tables (printed and
+``tongues.csv``), mode table and overlay name the modes as the paper does (:func:`instab.gears.elastic.loci.named_modes`, with category and phase index d).
 """
 
 from __future__ import annotations
@@ -119,7 +119,6 @@ REACH = 2.0
 #: A change at a probe on a steep flank that a boundary moving by this fraction of omega_m explains passes.
 SHIFT = 1e-3
 
-
 #: Probe points per task of the widening test (a few tasks per worker for the window's probes).
 PROBE_CHUNK = 32
 
@@ -133,6 +132,8 @@ def ritz_summary(method, c: ParametricCase, omega_m, u: float) -> str:
     """The static-correction Ritz vectors of a chart's method and the first-order combinations they can form in its
     window (:meth:`instab.floquet.static.StaticCorrection.window_combinations`)."""
     sc = method.correction
+    if sc.size == 0:
+        return "no static-correction Ritz vectors (the retained modes hold the ring meshes' static response)"
     window = (float(np.min(omega_m)), float(np.max(omega_m)))
     hits = sc.window_combinations(method.modes.omega, window, c.system.n_harmonics)
     kinds = {k: sum(h.startswith(k) for h in hits) for k in ("sum", "difference")}
