@@ -117,10 +117,11 @@ def static_correction(system, R, n_planets: int, omega, shapes, d, forces) -> St
         # B^-1 A B^-1 [f; 0] = [-s; K^-1 G s] (moment matching at zero frequency)
         X = np.concatenate([np.concatenate([np.zeros_like(S), S], axis=0),
                             np.concatenate([S, -sla.solve(blk.K0, blk.G @ S, assume_a="her")], axis=0)], axis=1)
-        X = X / np.sqrt(np.einsum("ij,ij->j", X.conj(), A @ X).real)  # unit A-norm: [s; 0] and [0; s] differ by w^2
+        X = X / np.sqrt(np.einsum("ij,ij->j", X.conj(), A @ X).real)  # unit A-norm: the two differ in scale by ~w^2
         for _ in range(2):  # A-orthogonal to the retained vectors (twice: round-off of nearly dependent ones)
             X = X - Phi @ (Phi.conj().T @ (A @ X))
-        lam, E = np.linalg.eigh(0.5 * (X.conj().T @ A @ X + (X.conj().T @ A @ X).conj().T))
+        gram = X.conj().T @ A @ X
+        lam, E = np.linalg.eigh(0.5 * (gram + gram.conj().T))
         keep = lam > RESIDUAL_TOL  # of unit-norm vectors: the rest lies in the retained span (round-off there)
         X = X @ (E[:, keep] / np.sqrt(lam[keep]))  # A-orthonormal basis of the added directions
         Hb = X.conj().T @ jB @ X
