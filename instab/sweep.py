@@ -393,6 +393,12 @@ class SweepPool(ProcessPoolExecutor):
             if p.is_alive():
                 p.kill()
                 p.join()
+        # let the pool's manager thread finish closing its wake-up pipe now: at interpreter exit CPython 3.11's
+        # atexit hook writes to that pipe unlocked, and a close racing with it prints "Bad file descriptor" (the
+        # pipe gained its own lock in CPython gh-125451)
+        manager = getattr(self, "_executor_manager_thread", None)
+        if manager is not None:
+            manager.join(timeout)
 
 
 def process_pool(max_workers: int | None = None) -> SweepPool:
