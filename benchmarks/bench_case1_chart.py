@@ -239,23 +239,42 @@ def main(argv=None) -> int:
         counted = np.asarray(res.cost.get("products", dense * n_serial), float) / n_serial
         products = np.minimum(counted, dense)
         flops = sum(p * (2 if r else 8) * m**3 for p, m, r in zip(products, sizes, real))
+        # the rest of the method's arithmetic: each block's eigenvalues (real Schur form, 10 m^3 flops; Golub &
+        # Van Loan, Matrix Computations, 4th ed., Sec. 7.5.6) and the dominant vector's LU (2 m^3 / 3), complex
+        # (4x) for a complex block, at the same product rate
+        extra = [(10 + 2 / 3) * (1 if r else 4) * m**3 for m, r in zip(sizes, real)]
         floor15 = sum(p * t for p, t in zip(dense, rate))
         floor = sum(p * t for p, t in zip(products, rate))
+        floor_all = floor + sum(x / ((2 if r else 8) * m**3) * t for x, m, r, t in zip(extra, sizes, real, rate))
         kinds = ", ".join(f"{m}{'r' if r else 'c'}" for m, r in zip(sizes, real))
-        print(f"Case {k} engine blocks [{kinds}] ({eng.strategy}; r real, c complex), Magnus-6 steps per block "
+        print(f"Case {k} engine blocks [{kinds}] ({eng.strategy}; r real, c complex), steps per block "
               f"{[round(float(s), 1) for s in steps]}, matrix products per step "
               f"{[round(float(p / s), 2) for p, s in zip(products, steps)]} (counted by the engine, at most 15): "
-              f"{flops / 1e6:.1f} MFLOP per point; matmul floor {1e3 * floor:.2f} ms (at 15 products per step "
-              f"{1e3 * floor15:.2f} ms), engine {1e3 * t_eng:.2f} ms per point (serial CPU time) -> "
-              f"{floor / t_eng:.3f} of the floor")
-        return floor, t_eng, flops
+              f"{flops / 1e6:.1f} MFLOP per point, {(flops + sum(extra)) / 1e6:.1f} with the eigenvalue problems; "
+              f"matmul floor {1e3 * floor:.2f} ms of products alone, {1e3 * floor_all:.2f} ms with the eigenvalue "
+              f"problems (at 15 products per step {1e3 * floor15:.2f} ms); engine {1e3 * t_eng:.2f} ms per point "
+              f"(serial CPU time) -> {floor / t_eng:.3f} of the products' floor, {floor_all / t_eng:.3f} of the "
+              "method's")
+        return floor_all, t_eng, flops + sum(extra), floor
 
     def floor_part():
         out = {k: engine_floor(k) for k in cases}
         f1, f2 = out["I"], out["II"]
         print(f"Case II over Case I per point: FLOPs {f2[2] / f1[2]:.2f}, matmul floors {f2[0] / f1[0]:.2f}, "
               f"serial engine times {f2[1] / f1[1]:.2f}")
+        eig_part(f1[1])
         return out[args.case][0] / out[args.case][1]
+
+    def eig_part(case1_seconds):
+        """Case II's eigenvalue problem alone (LAPACK through numpy.linalg.eigvals, on its T/N maps at the serial
+        subsample) against Case I's whole engine per point: a bound on case2_over_case1 that no integrator reaches
+        below."""
+        m2, sys2 = methods["II"], cases["II"].system
+        eng = m2._engine(sys2)[0]
+        (_, Q, _), = eng._propagators(w_serial, np.full(n_serial, e_top))  # the shifted strategy: one block
+        t_eig = cpu_seconds(lambda: np.linalg.eigvals(Q)) / n_serial
+        print(f"Case II eigenvalue problem ({Q.shape[-1]} real, one per point) alone: {1e3 * t_eig:.2f} ms per point "
+              f"= {t_eig / case1_seconds:.2f} x Case I's whole engine per point")
 
     floor_fraction = run_part("floor_fraction", floor_part)
 

@@ -251,7 +251,10 @@ class CyclicModalFloquet:
     @property
     def name(self) -> str:
         extra = f" + {self.n_corrections} static-correction" if self.n_corrections else ""
-        return f"cyclic-modal[{self.strategy}, {self.omega.size - self.n_corrections} modes{extra}]({self.method.name})"
+        steps = self.method.name
+        if any(b.interaction is not None for b in self.blocks):  # instab.floquet.interaction: same nodes and counts
+            steps += ", Gauss-Legendre collocation in the interaction picture"
+        return f"cyclic-modal[{self.strategy}, {self.omega.size - self.n_corrections} modes{extra}]({steps})"
 
     def _propagators(self, w, e):
         """Per block: ``Q = P^-1 Psi`` over ``T / nu`` for the 1-D points (w, e), and its cost: exponentials
@@ -360,18 +363,22 @@ class CyclicModalFloquet:
 
 def dominant_vector(Q, lam, iterations: int = 2) -> np.ndarray:
     """Eigenvectors of the stack ``Q`` (P, m, m) for its eigenvalues ``lam`` (P,), by inverse iteration
-    (Golub & Van Loan, Matrix Computations, 4th ed., Sec. 7.6.1): one LU solve per iteration instead of all
-    eigenvectors of ``numpy.linalg.eig``. The shift is moved off ``lam`` by ``2^-40 |lam|`` so the shifted matrix
-    is not singular to working precision; each iteration shrinks the other eigenvectors' parts by
-    ``|lam - shift| / |lam_j - shift|``. Returns unit vectors, shape (P, m)."""
+    (Golub & Van Loan, Matrix Computations, 4th ed., Sec. 7.6.1): one LU factorization per matrix and a solve per
+    iteration instead of all eigenvectors of ``numpy.linalg.eig``. The shift is moved off ``lam`` by
+    ``2^-40 |lam|`` so the shifted matrix is not singular to working precision; each iteration shrinks the other
+    eigenvectors' parts by ``|lam - shift| / |lam_j - shift|``. Returns unit vectors, shape (P, m)."""
     m = Q.shape[-1]
     shift = lam * (1.0 + 2.0**-40) + np.finfo(float).tiny
-    A = Q - shift[:, None, None] * np.eye(m)
-    x = np.broadcast_to(1.0 / np.sqrt(np.arange(1.0, m + 1.0)), (Q.shape[0], m)).astype(A.dtype)
-    for _ in range(iterations):
-        x = np.linalg.solve(A, x[..., None])[..., 0]
-        x /= np.linalg.norm(x, axis=-1, keepdims=True)
-    return x
+    start = 1.0 / np.sqrt(np.arange(1.0, m + 1.0))
+    out = np.empty((Q.shape[0], m), dtype=np.result_type(Q, shift))
+    for p in range(Q.shape[0]):  # scipy's LU is per matrix: one factorization for all the iterations
+        lu = sla.lu_factor(Q[p] - shift[p] * np.eye(m), check_finite=False)
+        x = start.astype(out.dtype)
+        for _ in range(iterations):
+            x = sla.lu_solve(lu, x, check_finite=False)
+            x /= np.linalg.norm(x)
+        out[p] = x
+    return out
 
 
 def _group_blocks(delta, N, strategy):

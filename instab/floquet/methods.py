@@ -162,6 +162,10 @@ def _comm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 class Magnus:
     """Gauss-Legendre Magnus exponential integrator (orders 4 and 6).
 
+    A generator that carries an interaction picture (``scaling.interaction``; the modal blocks of
+    :mod:`instab.floquet.cyclic`) is stepped at order 6 in that picture by the Gauss-Legendre collocation at the same
+    nodes and step counts (:mod:`instab.floquet.interaction`).
+
     Parameters
     ----------
     order : {4, 6}
@@ -238,11 +242,12 @@ class Magnus:
         low_rank = getattr(scaling, "low_rank", None) if self.order == 6 else None
         interaction = getattr(scaling, "interaction", None) if self.order == 6 else None
         if interaction is not None:  # the interaction picture of a diagonal J0 (instab.floquet.interaction)
-            out = [interaction.period_product(omega_m[i:i + _POINT_BATCH], eps[i:i + _POINT_BATCH], S, nodes)
-                   for i in range(0, omega_m.size, _POINT_BATCH)]
+            batch = interaction.point_batch(scaling.J0.shape[0])
+            out = [interaction.period_product(omega_m[i:i + batch], eps[i:i + batch], S, nodes)
+                   for i in range(0, omega_m.size, batch)]
             if cost is not None:
                 cost["products"] = cost.get("products", 0.0) + omega_m.size * S * interaction.products(
-                    scaling.J0.shape[0])
+                    scaling.J0.shape[0], S)
             return np.concatenate(out) if len(out) > 1 else out[0]
         m = scaling.J0.shape[0]
         # steps evaluated together: a number set by the block's size alone, so a point's result (and the order

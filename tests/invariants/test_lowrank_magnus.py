@@ -116,22 +116,45 @@ def test_interaction_picture_needs_a_diagonal_mean_generator():
 
 
 @pytest.mark.parametrize("dtype", [float, complex])
-def test_phi_by_horner_equals_the_augmented_exponential(dtype):
-    """``phi(X G) X`` of instab.floquet.interaction at every degree it picks (norms 1e-4 ... 2) against the top-right
-    block of ``scipy.linalg.expm([[X G, X], [0, 0]])``."""
-    import scipy.linalg as sla
-
-    from instab.floquet.interaction import _phi_times
+def test_gauss_core_is_the_dense_collocation_step(dtype):
+    """One step ``I + Lk W Rk`` from the ``3q``-sized cores of instab.floquet.interaction against the 3-stage
+    Gauss-Legendre collocation of ``z' = B(tau) z`` solved on the dense ``3m``-sized stage system, with
+    ``B(tau_k) = Lk_k (eps K_k) Rk_k``."""
+    from instab.floquet.interaction import _GAUSS_A, _GAUSS_B, _gauss_cores
 
     rng = np.random.default_rng(5)
-    n = 6
-    X = rng.standard_normal((12, n, n)) + (1j * rng.standard_normal((12, n, n)) if dtype is complex else 0)
-    G = rng.standard_normal((12, n, n)) + (1j * rng.standard_normal((12, n, n)) if dtype is complex else 0)
-    Y = X @ G
-    G = G * (np.logspace(-4, 0.3, 12) / np.abs(Y).sum(axis=-2).max(axis=-1))[:, None, None]
-    W = _phi_times(X, G)
-    for x, g, w in zip(X, G, W):
-        aug = np.zeros((2 * n, 2 * n), dtype=x.dtype)
-        aug[:n, :n], aug[:n, n:] = x @ g, x
-        ref = sla.expm(aug)[:n, n:]
-        assert np.abs(w - ref).max() <= 4e-15 * np.abs(ref).max()
+    m, q, P = 10, 2, 3
+
+    def rand(*shape):
+        x = rng.standard_normal(shape)
+        return x + 1j * rng.standard_normal(shape) if dtype is complex else x
+
+    Lk, Rk, kern = rand(P, 3, m, q), rand(P, 3, q, m), rand(1, 3, q, q)
+    h, eps = np.array([0.05, 0.1, 0.2]), np.array([0.3, 1.0, 2.0])
+    G = np.concatenate([np.concatenate([Rk[:, k] @ Lk[:, l] for l in range(3)], axis=-1) for k in range(3)], axis=1)
+    W = _gauss_cores(kern, G, h, eps)[0]
+    for p in range(P):
+        B = [Lk[p, k] @ (eps[p] * kern[0, k]) @ Rk[p, k] for k in range(3)]
+        stages = np.eye(3 * m, dtype=W.dtype) - h[p] * np.block([[_GAUSS_A[k, l] * B[l] for l in range(3)]
+                                                                   for k in range(3)])
+        Z = np.linalg.solve(stages, np.tile(np.eye(m), (3, 1))).reshape(3, m, m)
+        dense = np.eye(m) + h[p] * sum(_GAUSS_B[k] * B[k] @ Z[k] for k in range(3))
+        factored = np.eye(m) + np.concatenate(list(Lk[p]), axis=1) @ W[p] @ np.concatenate(list(Rk[p]), axis=0)
+        assert np.abs(factored - dense).max() <= 1e-13 * np.abs(dense).max()
+
+
+@pytest.mark.parametrize("real", [True, False])
+def test_grouped_steps_equal_single_steps(real, monkeypatch):
+    """Pairs of steps in their compact form (instab.floquet.interaction.group_steps) give the product of the
+    single steps, to rounding."""
+    import instab.floquet.interaction as ia
+
+    g = _diagonal_generator(real)
+    ip = interaction_picture(g.J0, low_rank_fluctuation(g.J0, g.coeffs, real=real), real)
+    nodes = np.array([0.5 - np.sqrt(15) / 10, 0.5, 0.5 + np.sqrt(15) / 10])
+    w, eps = np.array([0.9, 1.7, 3.1]), np.array([0.02, 0.05, 0.1])
+    assert ia.group_steps(40, g.J0.shape[0], 3 * ip.rank) == 2
+    paired = ip.period_product(w, eps, 40, nodes)
+    monkeypatch.setattr(ia, "MAX_GROUP", 1)
+    single = ip.period_product(w, eps, 40, nodes)
+    assert np.abs(paired - single).max() <= 1e-12 * np.abs(single).max()
