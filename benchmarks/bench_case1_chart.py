@@ -10,9 +10,13 @@ the band the main job's widening test accepts), the same band for both cases.
 * FLOP floor of a point: for each block of size m, the matrix products the engine counts for it
   (``FloquetResult.cost["products"]``: exponents, exponentials, the running product; never more than
   ``steps x 15``, the dense order-6 Magnus step), each of ``8 m^3`` real FLOPs (complex block) or ``2 m^3`` (real
-  block), at the measured matmul rate of that size; ``floor_fraction`` = floor time / engine time per point, the
-  engine (``modal_floquet`` with the dominant vector's shares, as the chart runs it) timed serially (one process,
-  one BLAS thread) on a subsample of the grid at the largest eps. Both in CPU time, the least of three runs.
+  block), at the measured matmul rate of that size; the method's floor adds the rest of its arithmetic, each
+  block's eigenvalue problem (10 m^3 FLOPs, Golub & Van Loan) and the dominant vector's LU (2 m^3 / 3), 4x for a
+  complex block, at the same rate. ``floor_fraction`` = the method's floor time / engine time per point (the
+  products' floor alone is printed beside it), the engine (``modal_floquet`` with the dominant vector's shares, as
+  the chart runs it) timed serially (one process, one BLAS thread) on a subsample of the grid at the largest eps.
+  Both in CPU time, the least of three runs. Case II's eigenvalue problem alone is timed against Case I's engine:
+  a bound on ``case2_over_case1`` that no integrator gets below.
 * ``speedup``: chart seconds per point on that serial subsample with the code of the starting commit
   ``BASE_COMMIT`` (extracted by ``git archive`` into a temporary directory and run in a subprocess; its engine is
   the full-state cyclic-symmetry method, run on the Galerkin projection on the same band's modes) over the
@@ -230,10 +234,15 @@ def main(argv=None) -> int:
         steps = per_point.mean(axis=1)
         sizes = [blk.J0.shape[0] for blk in eng.blocks]
         real = [blk.J0.dtype.kind == "f" for blk in eng.blocks]
-        rate = [matmul_seconds(m, blk.J0.dtype, n_serial) for m, blk in zip(sizes, eng.blocks)]
         e_serial = np.full(n_serial, e_top)
         res = m_k.modal_floquet(sys_k, w_serial, e_serial, participation=True)
-        t_eng = cpu_seconds(lambda: m_k.modal_floquet(sys_k, w_serial, e_serial, participation=True)) / n_serial
+        # rates and engine in alternating rounds, the least of each, so a drift of the shared machine's speed
+        # affects both sides of the fraction alike
+        rate, t_eng = [np.inf] * len(sizes), np.inf
+        for _ in range(3):
+            rate = [min(r, matmul_seconds(m, blk.J0.dtype, n_serial)) for r, m, blk in zip(rate, sizes, eng.blocks)]
+            t_eng = min(t_eng, cpu_seconds(lambda: m_k.modal_floquet(sys_k, w_serial, e_serial, participation=True),
+                                           repeats=1) / n_serial)
         # the method's own matrix products per point where it counts them, never more than 15 per Magnus-6 step
         dense = 15 * steps
         counted = np.asarray(res.cost.get("products", dense * n_serial), float) / n_serial

@@ -67,6 +67,7 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
 
     band = c.band(band_dimless * u)
     checks = {}  # widening tests already run, by window, eps_max, damping and harmonics
+    methods = {}  # the bands' methods (static correction, engine caches), shared by the widening test and the chart
 
     def chart(omega_m, eps, harmonics=None, executor=None, zeta=0.0, rayleigh=None, **run):
         # first-order modal Galerkin on exactly the band's modes of the full model (instab.reduction), modes named
@@ -76,12 +77,12 @@ def _chart_spec(c: ParametricCase, name: str, band_dimless: float, window_dimles
                tuple(harmonics or ()))  # the probes are the chart's own mesh frequencies
         if key not in checks:
             checks[key] = window_band(c, system, omega_m, eps, zeta, band_dimless, band_max_dimless, rayleigh,
-                                      executor=executor)
+                                      executor=executor, methods=methods)
         check = checks[key]
         if not check.converged:
             warnings.warn(check.summary(u, UNIT), AccuracyWarning, stacklevel=2)
         cols = c.band(check.band)
-        method = c.floquet_method(cols, zeta=zeta, rayleigh=rayleigh, static=True)
+        method = band_method(c, check.band, zeta, rayleigh, methods)
         result = stability_chart(system, omega_m, eps, method=method, names=c.names_of(cols), executor=executor,
                                  **run)
         return replace(result, tongues=c.named_table(result.tongues, cols),
@@ -143,8 +144,20 @@ def ritz_summary(method, c: ParametricCase, omega_m, u: float) -> str:
             f"centred in the window)")
 
 
+def band_method(c: ParametricCase, band: float, zeta, rayleigh, methods: dict | None = None):
+    """The main job's method on the modes up to ``band`` (rad/s) with the static correction, from ``methods`` (a
+    cache keyed by band and damping, filled here) when given."""
+    key = (float(band), tuple(np.ravel(zeta)), rayleigh)
+    if methods is None or key not in methods:
+        method = c.floquet_method(c.band(band), zeta=zeta, rayleigh=rayleigh, static=True)
+        if methods is None:
+            return method
+        methods[key] = method
+    return methods[key]
+
+
 def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: float,
-                max_dimless: float = 32.0, rayleigh=None, executor=None) -> BandConvergence:
+                max_dimless: float = 32.0, rayleigh=None, executor=None, methods: dict | None = None) -> BandConvergence:
     """The retained band a chart of ``system`` needs in its own window (:func:`instab.reduction.converge_band`).
 
     Growth rates at every mesh frequency of the chart at its largest eps (where tongues are widest) are computed
@@ -153,7 +166,8 @@ def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: fl
     moves by more than :data:`instab.reduction.BAND_TOL` of its own value where it is at least :data:`STRONG` of
     the window's peak, or of the peak elsewhere, unless a boundary (steep flank) moving by less than
     :data:`SHIFT` (relative) explains the change. The verdict changes between bands are recorded with it. The
-    probes of each band run in chunks of :data:`PROBE_CHUNK` through ``executor`` (None: serially).
+    probes of each band run in chunks of :data:`PROBE_CHUNK` through ``executor`` (None: serially). ``methods``
+    caches each band's method (:func:`band_method`) for the chart that follows.
     """
     u = c.model.omega_scale
     if float(np.max(eps)) == 0.0:  # the mean system's modal form is exact on any band
@@ -164,7 +178,7 @@ def window_band(c: ParametricCase, system, omega_m, eps, zeta, start_dimless: fl
     bands = [b for b in TRIAL_BANDS if start_dimless <= b <= min(top, max_dimless)]
 
     def growth(band):
-        method = c.floquet_method(c.band(band), zeta=zeta, rayleigh=rayleigh, static=True)
+        method = band_method(c, band, zeta, rayleigh, methods)
         out, _ = run_points(_growth_kernel, system, w, e, method=method, executor=executor, chunk_size=PROBE_CHUNK,
                             progress=False)
         return out["growth_rate"]
