@@ -68,12 +68,13 @@ class InteractionPicture:
     def products(self, m: int, S: int) -> float:
         """Flops per point and step, in products of the block's size (``2 m^3``), of :meth:`period_product` at
         ``S`` steps: with ``n = 3 q`` and ``g`` steps per group (:func:`group_steps`), the grouped update
-        (``4 n m^2 + 2 g n^2 m``), the group's triangular core (``2 n^3`` per product of its blocks) and the Gauss
-        core of the step (its ``n``-sized product and solve, ``14 n^3 / 3``)."""
+        (``4 n m^2 + 2 g n^2 m``), the merges that form the group's core (two products of size ``s n`` per merge
+        of two groups of ``s`` steps: ``2 s^2 n^3`` per step for each ``s < g``) and the Gauss core of the step
+        (its ``n``-sized product and solve, ``14 n^3 / 3``)."""
         n = 3 * self.rank
         g = group_steps(S, m, n)
-        core = sum(j - k + 1 for j in range(g) for k in range(j))  # products of T's blocks per group
-        return (4 * n * m * m + 2 * g * n * n * m + 2 * n**3 * core / g + 14 / 3 * n**3) / (2 * m**3)
+        merges = sum(2 * s * s for s in (2**i for i in range(g.bit_length() - 1)))
+        return (4 * n * m * m + 2 * g * n * n * m + (merges + 14 / 3) * n**3) / (2 * m**3)
 
     def period_product(self, omega_m, eps, S: int, nodes) -> np.ndarray:
         """Product of the ``S`` steps of one period of the phase for the points (omega_m, eps) (1-D).
@@ -87,7 +88,8 @@ class InteractionPicture:
         ``g`` consecutive steps are applied at once in the compact form of a product of low-rank updates (the
         compact WY form of Householder products, Schreiber & Van Loan 1989):
         ``prod_j (I + L_j W_j R_j) = I + [L_0 .. L_(g-1)] T [R_0; ..; R_(g-1)]`` with ``T`` block lower triangular,
-        ``T_j = W_j (e_j + sum_(k<j) Gamma_(j-k) T_k)`` and ``Gamma_d = R_(i+d) L_i = Rk E(d h) Lk``. The running
+        ``T_j = W_j (e_j + sum_(k<j) Gamma_(j-k) T_k)`` and ``Gamma_d = R_(i+d) L_i = Rk E(d h) Lk``, formed by
+        merging consecutive groups (``T = [[T_a, 0], [T_b (R_b L_a) T_a, T_b]]``). The running
         product then takes three products of rank ``g n`` per group instead of ``g`` of rank ``n``: the same
         leading flops at a higher rate of this machine's small products.
         """
