@@ -399,6 +399,11 @@ class SweepPool(ProcessPoolExecutor):
         manager = getattr(self, "_executor_manager_thread", None)
         if manager is not None:
             manager.join(timeout)
+            if manager.is_alive():
+                # blocked reading a result that a killed worker left half-written: the result pipe's write end
+                # is open only in this process now, so closing it ends that read (EOF, a broken pool)
+                self._result_queue._writer.close()
+                manager.join(timeout)
 
 
 def process_pool(max_workers: int | None = None) -> SweepPool:

@@ -56,7 +56,10 @@ available as modal multipliers and Floquet vectors only (:meth:`CyclicSymmetryMe
 
 from __future__ import annotations
 
+import hashlib
 import math
+import pickle
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -522,6 +525,12 @@ def _damping_block(C, V, delta, structure_tol):
     return D
 
 
+#: Engine caches of the methods unpickled in this process (a worker's), by the method's pickled state; the
+#: least recently unpickled are dropped beyond :data:`_SHARED_CACHE_METHODS` methods.
+_SHARED_CACHES: OrderedDict = OrderedDict()
+_SHARED_CACHE_METHODS = 4
+
+
 @dataclass(frozen=True, eq=False)
 class CyclicSymmetryMethod:
     """Monodromy method by the system's cyclic symmetry (module docstring; :class:`~instab.floquet.MonodromyMethod`).
@@ -583,6 +592,23 @@ class CyclicSymmetryMethod:
         if self.damping is not None:
             n = self.R.shape[0] if self.modes is None else self.modes.shapes.shape[0]
             object.__setattr__(self, "damping", check_damping_matrix(self.damping, n, self.R))
+
+    def __getstate__(self):
+        """The method without its engine caches: a pickle sent to a worker process stays the size of the method's
+        data (not of its engines and the last system), and its bytes do not depend on what was computed before
+        (sweep stores key their chunks by them, :func:`instab.sweep.fingerprint`)."""
+        return {k: v for k, v in self.__dict__.items() if k not in ("_cache", "_last")}
+
+    def __setstate__(self, state):
+        """Unpickled copies of one method in a process share one engine cache (:data:`_SHARED_CACHES`), so a
+        worker builds each engine once, not once per task."""
+        self.__dict__.update(state)
+        key = hashlib.sha256(pickle.dumps(state, protocol=4)).digest()
+        cache = _SHARED_CACHES.pop(key, None)
+        _SHARED_CACHES[key] = {} if cache is None else cache
+        while len(_SHARED_CACHES) > _SHARED_CACHE_METHODS:
+            _SHARED_CACHES.popitem(last=False)
+        self.__dict__["_cache"] = _SHARED_CACHES[key]
 
     @property
     def name(self) -> str:

@@ -72,3 +72,20 @@ def test_dominant_shares_by_inverse_iteration_equal_those_of_eig(zs, zr):
     fast, full = eng.multipliers(w, 0.1, participation=True), eng.multipliers(w, 0.1, shares=True)
     assert np.all(fast.spectral_radius > 1.001)
     np.testing.assert_allclose(fast.participation, full.shares[:, 0], atol=1e-10)
+
+
+def test_pickled_method_carries_no_engine_and_copies_share_one():
+    """A method sent to a worker pickles without its engine caches (the same bytes before and after an engine was
+    built, so sweep-store keys do not depend on it), and the copies unpickled in one process share one engine."""
+    import pickle
+
+    st = lumped_standin(5)
+    s = with_mesh_harmonics(st.system, st.B_s, st.B_r, wang_parker_2021_table7(), 29, 101, 1)
+    method = CyclicSymmetryMethod(st.R, 5, 101)
+    fresh = pickle.dumps(method, protocol=4)
+    w = np.linspace(2e4, 4e4, 4)
+    ref = method.modal_floquet(s, w, 0.1).multipliers
+    assert pickle.dumps(method, protocol=4) == fresh
+    one, two = pickle.loads(fresh), pickle.loads(fresh)
+    np.testing.assert_array_equal(one.modal_floquet(s, w, 0.1).multipliers, ref)
+    assert two._engine(s)[0] is one._engine(s)[0]
