@@ -293,7 +293,9 @@ class Magnus:
         return a1 + a3 / 12 + (1 / 240) * _comm(-20 * a1 - a3 + C1, a2 + C2)
 
 
-#: Points per batch of :meth:`Magnus.period_product` and the bytes of one array of a step chunk there.
+#: Points per batch of :meth:`Magnus.period_product` on its dense and low-rank paths (the interaction picture sizes
+#: its own batches, :meth:`instab.floquet.interaction.InteractionPicture.point_batch`) and the bytes of one array
+#: of a step chunk there.
 _POINT_BATCH = 16
 _STEP_BYTES = 1 << 20
 
