@@ -24,11 +24,15 @@ import numpy as np
 import scipy.linalg as sla
 
 from ..floquet.cyclic import PhaseBlock, phase_index_blocks
-from ..modal import Modes
+from ..modal import Modes, _fix_phase, _residuals
 from ..resonance import CLUSTER_RTOL, frequency_clusters
 
 __all__ = ["CLUSTER_RTOL", "PhaseBlock", "category_of", "label_symmetry_operator",
-           "phase_index_blocks", "phase_indices", "pure_cluster", "resolve_degenerate", "symmetry_defect"]
+           "phase_index_blocks", "phase_indices", "pure_cluster", "pure_modes_by_blocks", "resolve_degenerate",
+           "symmetry_defect"]
+
+#: Largest :func:`symmetry_defect` at which :func:`pure_modes_by_blocks` splits a system by phase index.
+SYMMETRY_TOL = 1e-10
 
 
 _CENTRAL = re.compile(r"^(sun|carrier|ring)\.(x|y|u)$")
@@ -115,6 +119,51 @@ def phase_indices(U: np.ndarray, R: np.ndarray, n_planets: int):
     lam = np.exp(2j * np.pi * d / n_planets)
     defect = np.linalg.norm(RU - lam[None, :] * U, axis=0) / np.sqrt(den)
     return d, defect
+
+
+def pure_modes_by_blocks(system, R: np.ndarray, n_planets: int, tol: float = SYMMETRY_TOL,
+                         rigid_tol: float = 1e-10) -> Modes | None:
+    """The modes of ``system`` (as :func:`instab.modal.modes` gives them, degenerate clusters pure in phase index) from
+    its N phase-index blocks (:func:`phase_index_blocks`), each solved in the first-order Hermitian form that
+    :func:`instab.modal.modes` uses (Cholesky factors of the block's mass and stiffness, so the form is as accurate
+    as the full one), with the complex conjugate transpose for the complex blocks; a block's positive frequencies
+    are its modes (its negative ones are block N - d's conjugates). For N = 5 and the elastic ring's 387 DOF this is
+    about a fifth of the cost of the full eigenproblem and needs no cluster rotation.
+
+    Returns None where the route does not apply: ``R`` not a symmetry of the mean system (:func:`symmetry_defect`
+    above ``tol``), or a rigid-body or diverging mode (an eigenvalue ``w^2`` of a block's ``(K0, M)`` at most
+    ``rigid_tol`` times the largest, or negative: :func:`instab.modal.modes`' test); the full route with
+    :func:`resolve_degenerate` is then the one to take.
+    """
+    if symmetry_defect(system, R) > tol:
+        return None
+    blocks = phase_index_blocks(system, R, n_planets)
+    try:
+        w2 = np.concatenate([sla.eigvalsh(blk.K0, blk.M) for blk in blocks])
+    except np.linalg.LinAlgError:  # a mass matrix that is not positive definite
+        return None
+    if np.min(w2) <= rigid_tol * max(np.max(np.abs(w2)), np.finfo(float).tiny):
+        return None
+    omegas, shapes = [], []
+    for blk in blocks:
+        Lm, F = np.linalg.cholesky(blk.M), np.linalg.cholesky(blk.K0)
+        n = blk.M.shape[0]
+        X = sla.solve_triangular(Lm, F, lower=True)  # Lm^-1 F
+        H = np.zeros((2 * n, 2 * n), dtype=complex)  # y = [Lm^H q'; F^H q]: y' = H y, H skew-Hermitian
+        H[:n, :n] = -sla.solve_triangular(Lm, sla.solve_triangular(Lm, blk.G, lower=True).conj().T,
+                                          lower=True).conj().T
+        H[:n, n:], H[n:, :n] = -X, X.conj().T
+        om, Y = np.linalg.eigh(-1j * (0.5 * (H - H.conj().T)))
+        pos = om > 0
+        u = sla.solve_triangular(Lm.conj().T, Y[:n, pos], lower=False) / (1j * om[pos])[None, :]
+        omegas.append(om[pos])
+        shapes.append(blk.basis @ u)
+    omega, U = np.concatenate(omegas), np.concatenate(shapes, axis=1)
+    order = np.argsort(omega, kind="stable")
+    omega, U = omega[order], _fix_phase(U[:, order])
+    one = np.ones(omega.size)
+    return Modes(omega, U, one.astype(int), 0 * one, one < 0, _residuals(system, 1j * omega, U), "hermitian",
+                 system.labels)
 
 
 def resolve_degenerate(system, md: Modes, R: np.ndarray, n_planets: int, rtol: float = CLUSTER_RTOL) -> Modes:

@@ -8,7 +8,13 @@ import scipy.linalg as sla
 
 from instab import modes
 from instab.gears import geometry
-from instab.gears.cyclic import phase_index_blocks, symmetry_defect
+from instab.gears.cyclic import (
+    phase_index_blocks,
+    phase_indices,
+    pure_modes_by_blocks,
+    resolve_degenerate,
+    symmetry_defect,
+)
 from instab.gears.elastic.classify import classify, pure_modes, ring_spectrum
 from instab.gears.elastic.modelfile import load_builtin
 
@@ -101,6 +107,22 @@ def test_phase_index_blocks_exact():
         for c in blocks:
             if c.d != b.d:
                 assert np.linalg.norm(b.basis.conj().T @ s.K0 @ c.basis) < 1e-12 * np.linalg.norm(s.K0)
+
+
+@pytest.mark.parametrize("ring_speed", [0.0, -0.05])
+def test_block_route_gives_the_full_routes_modes(ring_speed):
+    """pure_modes' route (the phase-index blocks) against the full eigenproblem with its clusters resolved: the same
+    frequencies of every phase index, at rest (degenerate pairs) and spinning."""
+    model = _model(5)
+    s, R = model.system(0.0, model.speed_rad_s(ring_speed)), model.symmetry_operator()
+    blocks, full = pure_modes_by_blocks(s, R, 5), resolve_degenerate(s, modes(s), R, 5)
+    assert blocks.n_modes == full.n_modes
+    for md in (blocks, full):
+        assert np.max(phase_indices(md.shapes, R, 5)[1]) < 1e-10
+    for d in range(5):
+        np.testing.assert_allclose(*(np.sort(md.omega[phase_indices(md.shapes, R, 5)[0] == d]) for md in (blocks, full)),
+                                   rtol=1e-11)
+    assert np.max(blocks.residual) < 1e-13
 
 
 def _rigid_ring_lumped(model):

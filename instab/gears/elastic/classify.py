@@ -20,7 +20,7 @@ import numpy as np
 
 from ...modal import Modes, modes
 from ...resonance import frequency_clusters
-from ..cyclic import CLUSTER_RTOL, category_of, phase_indices, resolve_degenerate
+from ..cyclic import CLUSTER_RTOL, category_of, phase_indices, pure_modes_by_blocks, resolve_degenerate
 
 __all__ = ["ModeClasses", "classify", "multiplicities", "pure_modes", "ring_spectrum", "wave_content"]
 
@@ -56,12 +56,15 @@ class ModeClasses:
 
 
 def pure_modes(model, carrier_speed: float = 0.0, ring_speed: float = 0.0, rtol: float = CLUSTER_RTOL) -> Modes:
-    """Modes of ``model.system(carrier_speed, ring_speed)`` (Hermitian route) with degenerate clusters rotated to pure d."""
+    """Modes of ``model.system(carrier_speed, ring_speed)`` (Hermitian route) pure in phase index: from the phase-index
+    blocks when the planets are equally spaced (:func:`instab.gears.cyclic.pure_modes_by_blocks`, the cheaper route),
+    else, or where that route does not apply, the full system's with degenerate clusters rotated to pure d."""
     system = model.system(carrier_speed, ring_speed)
-    md = modes(system)
-    if model.planets.equally_spaced:
-        md = resolve_degenerate(system, md, model.symmetry_operator(), model.n_planets, rtol=rtol)
-    return md
+    if not model.planets.equally_spaced:
+        return modes(system)
+    R = model.symmetry_operator()
+    md = pure_modes_by_blocks(system, R, model.n_planets)
+    return resolve_degenerate(system, modes(system), R, model.n_planets, rtol=rtol) if md is None else md
 
 
 def classify(model, md: Modes, ring_tol: float = 1e-7) -> ModeClasses:
