@@ -511,13 +511,17 @@ def cyclic_modal_floquet(system, omega, shapes, d, n_planets: int, shift: int, m
     Z = np.concatenate([U, U.conj()], axis=1)
     W = np.concatenate([w, -w])
     V = 1j * W * Z if velocities is None else np.concatenate([velocities, np.conj(velocities)], axis=1)
-    Vm = 1j * W * Z  # the stiffness coupling's left factor, a mode's for every column (module docstring)
     delta = np.concatenate([np.mod(d, N), np.mod(-np.asarray(d), N)]).astype(int)
     H = system.n_harmonics
-    # C_L[a, b] = j W_a conj(z_a)^T K_L z_b (coefficient of e^{+jL w_m t}), the conjugate part with conj(K_L)
-    Cp = [-(Vm.conj().T @ KL @ Z) for KL in system.harmonics]
-    # a real K_L (every gear model's) is its own conjugate: the same product, not computed twice
-    Cm = [C if np.isrealobj(KL) else -(Vm.conj().T @ KL.conj() @ Z) for C, KL in zip(Cp, system.harmonics)]
+    # C_L[a, b] = j W_a conj(z_a)^T K_L z_b (coefficient of e^{+jL w_m t}), the conjugate part with conj(K_L).
+    # The left factor is a mode's j W z for every column (module docstring), so with G_L = Z^H K_L Z that is
+    # C_L = j W G_L; and as conj(Z) = Z P (P swaps the two halves),
+    # Z^H conj(K_L) Z = conj(P G_L P): the conjugate part costs no product (a real K_L gives C_L itself)
+    swap = np.concatenate([np.arange(r, 2 * r), np.arange(r)])
+    G = [Z.conj().T @ (KL @ Z) for KL in system.harmonics]
+    Cp = [1j * W[:, None] * GL for GL in G]
+    Cm = [C if np.isrealobj(KL) else 1j * W[:, None] * GL[np.ix_(swap, swap)].conj()
+          for C, GL, KL in zip(Cp, G, system.harmonics)]
     big = max(max(np.abs(C).max() for C in Cp), max(np.abs(C).max() for C in Cm), np.finfo(float).tiny)
     allowed_p = [np.mod(delta[:, None] - delta[None, :] - s * L, N) == 0 for L in range(1, H + 1)]
     allowed_m = [np.mod(delta[:, None] - delta[None, :] + s * L, N) == 0 for L in range(1, H + 1)]
