@@ -364,6 +364,7 @@ class BandedChart:
     _known: dict = field(default_factory=dict, repr=False)
     _estimates: dict = field(default_factory=dict, repr=False)
     _timings: dict = field(default_factory=dict, repr=False)
+    _floors: dict = field(default_factory=dict, repr=False)
 
     def cols(self, band: float) -> np.ndarray:
         """Indices (into ``named.modes``) of the oscillating modes up to ``band`` (rad/s)."""
@@ -450,8 +451,12 @@ class BandedChart:
 
     def floor(self, system, omega_lo: float, omega_hi: float, eps: float) -> tuple:
         """``(floor, reason)``: the a-priori band of a call on ``[omega_lo, omega_hi]`` at largest ``eps``
-        (:func:`first_order_floor`)."""
-        return first_order_floor(self.named, system, omega_lo, omega_hi, eps)
+        (:func:`first_order_floor`), computed once per system and window (the estimate's pilot and the chart ask
+        for the same one)."""
+        key = (id(system), float(omega_lo), float(omega_hi), float(eps))
+        if key not in self._floors:
+            self._floors[key] = (system, first_order_floor(self.named, system, omega_lo, omega_hi, eps))
+        return self._floors[key][1]
 
     def trial_bands(self, omega_m, floor: float = 0.0) -> list:
         """The trial bands (rad/s) of a call at the mesh frequencies ``omega_m``: from the start and the smallest trial

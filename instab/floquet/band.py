@@ -20,7 +20,7 @@ __all__ = ["band_method"]
 
 
 def band_method(system, modes, d, n_planets: int = 1, shift: int = 0, R=None, zeta=0.0, rayleigh=None, damping=None,
-                static_forces=None, magnus=None, structure_tol: float = 1e-8) -> CyclicSymmetryMethod:
+                static_forces=None, magnus=None, structure_tol: float = 1e-8, blocks=None) -> CyclicSymmetryMethod:
     """The cyclic-symmetry monodromy method on the retained ``modes`` of ``system``.
 
     Parameters
@@ -47,6 +47,9 @@ def band_method(system, modes, d, n_planets: int = 1, shift: int = 0, R=None, ze
         None: no correction.
     magnus : Magnus, optional
         Step control (default order 6, ``min_steps = 8``).
+    blocks : list of PhaseBlock, optional
+        :func:`instab.floquet.cyclic.phase_index_blocks` of ``system`` and ``R`` when already computed (the static
+        correction's; computed when omitted).
     """
     R = np.eye(system.n_dof) if R is None else R
     d = np.asarray(d, dtype=int)
@@ -59,7 +62,7 @@ def band_method(system, modes, d, n_planets: int = 1, shift: int = 0, R=None, ze
     if np.any(C):
         check_damping_matrix(C, system.n_dof, R, name="the damping matrix")
     correction = (None if static_forces is None else
-                  static_correction(system, R, n_planets, modes.omega, modes.shapes, d, static_forces))
+                  static_correction(system, R, n_planets, modes.omega, modes.shapes, d, static_forces, blocks))
     kw = {} if magnus is None else {"magnus": magnus}
     return CyclicSymmetryMethod(None, n_planets, shift, modes=modes, d=d, structure_tol=structure_tol,
                                 decay=decay if np.any(decay) else None, damping=C if np.any(C) else None,

@@ -85,10 +85,11 @@ class StaticCorrection:
         return hits
 
 
-def static_correction(system, R, n_planets: int, omega, shapes, d, forces) -> StaticCorrection:
+def static_correction(system, R, n_planets: int, omega, shapes, d, forces, blocks=None) -> StaticCorrection:
     """Static-correction Ritz vectors of ``system`` for the retained modes (``omega``, A-normalized ``shapes``,
     phase indices ``d``, as :func:`instab.floquet.cyclic.cyclic_modes` gives them) and the force distributions
-    ``forces`` (n_dof, f) real (module docstring). ``R`` is the symmetry operator, ``n_planets`` N."""
+    ``forces`` (n_dof, f) real (module docstring). ``R`` is the symmetry operator, ``n_planets`` N; ``blocks`` its
+    :func:`~instab.floquet.cyclic.phase_index_blocks` of ``system`` when already computed."""
     N = int(n_planets)
     w = np.asarray(omega, float)
     U = np.asarray(shapes)
@@ -98,7 +99,7 @@ def static_correction(system, R, n_planets: int, omega, shapes, d, forces) -> St
         raise ValueError(f"forces must be an (n_dof={system.n_dof}, f) array of force distributions; got shape "
                          f"{F.shape}")
     ws, zs, vs, ds = [], [], [], []
-    for blk in phase_index_blocks(system, R, N):
+    for blk in phase_index_blocks(system, R, N) if blocks is None else blocks:
         Q = blk.basis
         n = Q.shape[1]
         Fd = Q.conj().T @ F

@@ -11,12 +11,14 @@ tongue table
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
 from ...errors import ModelError
 from ...floquet import CyclicSymmetryMethod, Magnus
 from ...floquet.band import band_method
+from ...floquet.cyclic import phase_index_blocks
 from ...perturbation import TongueTable
 from ...resonance import CLUSTER_RTOL
 from ..kinematics import rotation_sign
@@ -142,7 +144,13 @@ class ElasticCase:
         return band_method(self.system, self.named.modes.subset(cols), self.named.d[cols], self.n_planets,
                            self.rotation * self.z_ring, self.model.symmetry_operator(), zeta=zeta, rayleigh=rayleigh,
                            damping=damping, static_forces=self.model.mesh_rows()[1].T if static else None,
-                           magnus=magnus)
+                           magnus=magnus, blocks=self.phase_blocks if static else None)
+
+    @cached_property
+    def phase_blocks(self) -> list:
+        """:attr:`system`'s phase-index blocks (:func:`instab.floquet.cyclic.phase_index_blocks`), computed once for
+        the static corrections of every band."""
+        return phase_index_blocks(self.system, self.model.symmetry_operator(), self.n_planets)
 
     def names_of(self, cols) -> list[str]:
         """Paper names of the modes ``cols``."""
