@@ -139,14 +139,10 @@ def damped_survivors(tongues, model, axis, zeta: float, rayleigh=None) -> str:
             + (": " + ", ".join(closed) if closed else ""))
 
 
-def write_files(chart, model, analysis, axis, out: Path, damping: str, zeta_typical: float, log,
-                ratio=None) -> list[Path]:
-    """chart.png (the undamped growth rate beside the damping each point needs), chart.csv, tongues.csv, chart.nc
-    (with the io extra) and, last, chart.log (``log``: its text, or ``log(seconds)`` of the seconds the other files
-    took), each written atomically; returns their paths."""
-    import time
-
-    t0 = time.perf_counter()
+def draw_chart_png(path: Path, chart, overlay, scale: float, unit: str, nominal_eps, damping: str,
+                   zeta_typical: float, ratio=None) -> None:
+    """chart.png: the growth rate (``overlay``: the closed-form tongues drawn on it) beside the modal damping each
+    unstable point needs, written atomically; a top-level function, so that a pool worker can draw it."""
     import matplotlib
 
     matplotlib.use("Agg")  # a command-line run draws to files only
@@ -154,20 +150,36 @@ def write_files(chart, model, analysis, axis, out: Path, damping: str, zeta_typi
 
     from instab.plot import chart_caption, plot_chart, plot_damping_needed
 
-    paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv", out / "chart.log"]
     fig, (ax, az) = plt.subplots(1, 2, figsize=(16, 6.5), layout="constrained", width_ratios=(1.25, 1))
-    plot_chart(chart, ax=ax, tongues=analysis.overlay(chart), omega_scale=axis.scale, omega_unit=axis.unit,
-               regions=N_REGIONS, nominal_eps=model.nominal_eps, caption=chart_caption(chart, damping), damping=ratio)
+    plot_chart(chart, ax=ax, tongues=overlay, omega_scale=scale, omega_unit=unit, regions=N_REGIONS,
+               nominal_eps=nominal_eps, caption=chart_caption(chart, damping), damping=ratio)
     ax.set_title("growth rate of the undamped model (Floquet): the truth" if damping == UNDAMPED else
                  f"growth rate with {damping} (Floquet)", fontsize="medium")
-    plot_damping_needed(chart, ax=az, zeta_typical=zeta_typical, omega_scale=axis.scale, omega_unit=axis.unit,
-                        nominal_eps=model.nominal_eps)
+    plot_damping_needed(chart, ax=az, zeta_typical=zeta_typical, omega_scale=scale, omega_unit=unit,
+                        nominal_eps=nominal_eps)
     az.set_title("modal damping ratio each unstable point needs" + ("" if damping == UNDAMPED else " on top")
                  + " (first order in ε)", fontsize="medium")
     fig.suptitle(textwrap.fill(chart.system_name, 140), fontsize="small")
-    with atomic_path(paths[0]) as tmp:
+    with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=120)
     plt.close(fig)
+
+
+def write_files(chart, model, analysis, axis, out: Path, damping: str, zeta_typical: float, log,
+                ratio=None, executor=None) -> list[Path]:
+    """chart.png (:func:`draw_chart_png`), chart.csv, tongues.csv, chart.nc (with the io extra) and, last, chart.log
+    (``log``: its text, or ``log(seconds)`` of the seconds the other files took), each written atomically; returns
+    their paths. With ``executor`` (the chart's pool, its work done) a worker draws the figure while this process
+    writes the tables: the figure and the NetCDF file take about as long."""
+    import time
+
+    t0 = time.perf_counter()
+    paths = [out / "chart.png", out / "chart.csv", out / "tongues.csv", out / "chart.log"]
+    figure = (paths[0], chart, analysis.overlay(chart), axis.scale, axis.unit, model.nominal_eps, damping,
+              zeta_typical, ratio)
+    drawn = None if executor is None else executor.submit(draw_chart_png, *figure)
+    if drawn is None:
+        draw_chart_png(*figure)
     meta = {**file_meta(model, axis), "model": chart.system_name}
     with atomic_path(paths[1]) as tmp:
         chart.to_csv(tmp, meta=meta, frequency_unit=axis.scale, unit=axis.unit)
@@ -182,6 +194,8 @@ def write_files(chart, model, analysis, axis, out: Path, damping: str, zeta_typi
         paths.append(out / "chart.nc")
         with atomic_path(paths[-1]) as tmp:
             chart.to_netcdf(tmp, attrs=meta, frequency_unit=axis.scale, unit=axis.unit)
+    if drawn is not None:
+        drawn.result()  # the worker's error, if any, is this call's
     with atomic_path(paths[3]) as tmp:
         tmp.write_text(log(time.perf_counter() - t0) if callable(log) else log, encoding="utf-8")
     return paths

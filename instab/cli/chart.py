@@ -222,8 +222,6 @@ def _run(args, out, name, say, pool, warming=()) -> int:
     chart = analysis.run(omega, eps, harmonics=args.harmonics, executor=pool, zeta=args.zeta, **damp,
                          progress=not args.no_progress, store=store)
     sweep = time.perf_counter() - t2
-    if pool is not None:  # not needed any more: its workers exit while the files are written
-        pool.shutdown(wait=False)
     widening = min(chart.cost.get("widening_seconds", 0.0), sweep)
     if "widening test" in plan_["todo"]:
         taken["widening test"] = widening
@@ -236,8 +234,10 @@ def _run(args, out, name, say, pool, warming=()) -> int:
                                   took_text(plan_, {**taken, "files": files_taken}))
 
     files = _chartout.write_files(chart, model, analysis, axis, out, damping, args.zeta_typical, log,
-                                  ratio=_chartout.modal_ratio(args.zeta, args.rayleigh))
+                                  ratio=_chartout.modal_ratio(args.zeta, args.rayleigh), executor=pool)
     taken["files"] = time.perf_counter() - t3
+    if pool is not None:  # not needed any more: its workers exit while the summary is printed
+        pool.shutdown(wait=False)
     eps0 = model.nominal_eps if model.nominal_eps is not None else float(eps[-1])
     print("\n".join(_chartout.summary_lines(chart, model, axis, eps0, args.zeta_typical, files, damping)))
     print(f"took {_longrun.duration(sum(taken.values()))} in all (estimated {_longrun.duration(plan_['total'])} "

@@ -74,3 +74,5 @@ def test_chart_with_worker_processes_matches_serial(tmp_path):
     for key in ("growth_rate", "spectral_radius", "unstable"):
         np.testing.assert_array_equal(a[key], b[key])
     assert list(a["label"]) == list(b["label"])
+    # the pooled run draws its figure in a worker while it writes the tables: the same image
+    assert (tmp_path / "a" / "chart.png").read_bytes() == (tmp_path / "b" / "chart.png").read_bytes()
