@@ -24,11 +24,12 @@ the band the main job's widening test accepts), the same band for both cases. Th
 * ``main_job_over_chart``: the main job's whole run as the issue defines it -- model build, the estimate's pilot and
   the widening test that picks the band (the pilot is the widening test's first part), and the chart -- over one chart
   pass of the same grid at the accepted band (in another fresh process, its engines built, every point computed).
-  The run is ``instab chart`` with ``--workers`` processes in a fresh process; its parts are the times chart.log
-  measured (``took ... (start-up, model build, pilot, widening test, chart, files)``). What lies above 1 is the model
-  build, the engines of the tested bands and the widening test's probes at the bands it rejects; the chart starting
-  from the test's probes and the test from the pilot's points (:mod:`instab.bands`) is what lowers it. The part also
-  prints what a user waits for, the run's wall time timed from outside (interpreter start-up and the files
+  The run is ``instab chart`` with ``--workers`` processes in a fresh process, twice, alternating with the chart
+  pass, the least of each (``MAIN_JOB_ROUNDS``); its parts are the times chart.log measured (``took ... (start-up,
+  model build, pilot, widening test, chart, files)``). What lies above 1 is the model build, the engines of the
+  tested bands, the widening test's probes at the bands it rejects and the resumable store's writes; the chart
+  starting from the test's probes and the test from the pilot's points (:mod:`instab.bands`) is what lowers it. The
+  part also prints what a user waits for, the run's wall time timed from outside (interpreter start-up and the files
   included), over the same chart pass: ``main_job_wall_over_chart``.
 * ``speedup``: Case II's chart on the same grid and band with the code of ``BASE_COMMIT`` (``git archive``) over the
   current code, each in a fresh process on the same saved matrices with ``--workers`` processes (engines built by a
@@ -303,22 +304,34 @@ def stress_part(ctx, figures):
     return {"pair_defect": d_fast}
 
 
+#: Rounds of the main-job part: a main job and a chart pass each, alternating; the least time of each is taken.
+MAIN_JOB_ROUNDS = 2
+
+
 def main_job_part(ctx, figures):
     """The main job's whole run over one chart pass at its accepted band (module docstring; issue 24 item 2: what the
-    run costs on top of the chart it makes)."""
+    run costs on top of the chart it makes): :data:`MAIN_JOB_ROUNDS` alternating rounds of a main job and a chart
+    pass, each in a fresh process, the least of each over the least of the other (so that a drift of the shared
+    machine's speed affects both sides alike)."""
     name = f"wang_parker_2021_case_{ctx.args.case}"
-    wall, timing = main_job_wall(name, ctx.args.workers, ROOT)
-    r = subprocess_json(_CHART_PASS, [name, ctx.args.workers], ROOT)
-    taken = {k: float(v) for k, v in re.findall(r"([a-z][a-z -]*?) ([0-9.]+)(?: \(est\. [0-9.]+\))?(?:,|\))",
-                                                timing.split("took", 1)[1])}
-    run = sum(taken[k] for k in ("model build", "pilot", "widening test", "chart"))
-    print(f"main job (instab chart {name}, grid {r['grid'][0]} x {r['grid'][1]}, {ctx.args.workers} workers, fresh "
-          f"process): {wall:.1f} s wall; chart.log: {timing}")
-    print(f"one chart pass at the accepted band ({r['modes']} modes, engines built, every point): {r['chart']:.1f} s "
-          f"-> main_job_over_chart {run / r['chart']:.2f} (model build + pilot + widening test + chart = {run:.1f} s); "
-          f"main_job_wall_over_chart {wall / r['chart']:.2f} (what a user waits for: start-up "
-          f"{taken['start-up']:.1f} s and files {taken['files']:.1f} s included)")
-    return {"main_job_over_chart": run / r["chart"]}
+    runs, walls, passes = [], [], []
+    for k in range(MAIN_JOB_ROUNDS):
+        wall, timing = main_job_wall(name, ctx.args.workers, ROOT)
+        r = subprocess_json(_CHART_PASS, [name, ctx.args.workers], ROOT)
+        taken = {k: float(v) for k, v in re.findall(r"([a-z][a-z -]*?) ([0-9.]+)(?: \(est\. [0-9.]+\))?(?:,|\))",
+                                                    timing.split("took", 1)[1])}
+        run = sum(taken[k] for k in ("model build", "pilot", "widening test", "chart"))
+        runs.append(run)
+        walls.append(wall)
+        passes.append(r["chart"])
+        print(f"round {k + 1}: main job (instab chart {name}, grid {r['grid'][0]} x {r['grid'][1]}, "
+              f"{ctx.args.workers} workers, fresh process): {wall:.1f} s wall; chart.log: {timing}; one chart pass at "
+              f"the accepted band ({r['modes']} modes, engines built, every point): {r['chart']:.1f} s")
+    best = min(passes)
+    print(f"least of {MAIN_JOB_ROUNDS} rounds: model build + pilot + widening test + chart {min(runs):.1f} s, chart "
+          f"pass {best:.1f} s -> main_job_over_chart {min(runs) / best:.2f}; main_job_wall_over_chart "
+          f"{min(walls) / best:.2f} (what a user waits for: start-up and files included)")
+    return {"main_job_over_chart": min(runs) / best}
 
 
 def speedup_part(ctx, figures):
