@@ -12,6 +12,8 @@ model between ring speeds -0.02 and -0.03), their names do not change there.
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 from ...campbell import SpeedLoci
@@ -63,9 +65,14 @@ def named_modes(model, carrier_speed: float, ring_speed: float, keys=None) -> Na
     keys : list, optional
         :func:`paper_keys` of ``model`` for all its modes (computed when omitted; pass them to name many speeds).
     """
-    keys = paper_keys(model) if keys is None else keys
+    if keys is None:  # the zero-speed spectrum beside the operating one: two eigenproblems, LAPACK frees the GIL
+        with ThreadPoolExecutor(max_workers=1) as thread:
+            reference = thread.submit(paper_keys, model)
+            _, cls, groups, md = _by_class(model, carrier_speed, ring_speed)
+            keys = reference.result()
+    else:
+        _, cls, groups, md = _by_class(model, carrier_speed, ring_speed)
     number = {key: i + 1 for i, key in enumerate(keys)}
-    _, cls, groups, md = _by_class(model, carrier_speed, ring_speed)
     index = np.zeros(md.n_modes, dtype=int)
     for d, idx in groups.items():
         for k, i in enumerate(idx):
