@@ -31,10 +31,14 @@ BYTES_PER_POINT = 1000
 #: A typical modal damping ratio of a gear set's modes: the console's second verdict and the figure's contour.
 ZETA_TYPICAL = 0.02
 
-#: Seconds to write a chart's files, fixed part and per point (the figure, CSVs, NetCDF and log of the shipped models'
-#: quick charts took 2.9-7 s on 2 shared cores under a load of 4; docs/performance.md).
-FILES_SECONDS = 3.0
+#: Seconds to write a chart's files in one process, fixed part and per point (the figure, CSVs, NetCDF and log of
+#: mathieu, gyro3 and Case I --quick took 2.0-2.7 s on a quiet 2-core machine, 2.9-7 s under a load of 4).
+FILES_SECONDS = 2.0
 FILES_SECONDS_PER_POINT = 2e-4
+
+#: With a pool a worker draws the figure while the parent writes the tables (:func:`instab.cli._chartout.write_files`):
+#: this fraction of the time in one process (the same charts took 1.2-1.7 s, the main job's 9600 points 1.9 s).
+FILES_POOLED_FRACTION = 0.55
 
 
 def _default_max_memory_gb() -> float:
@@ -147,10 +151,10 @@ def _warm_worker() -> None:
     import instab.bands  # noqa: F401
 
 
-def files_seconds(n_points: int) -> float:
+def files_seconds(n_points: int, workers: int = 1) -> float:
     """Estimated seconds to write a chart's files (figure, CSVs, NetCDF, log): :data:`FILES_SECONDS` plus
-    :data:`FILES_SECONDS_PER_POINT` a point."""
-    return FILES_SECONDS + FILES_SECONDS_PER_POINT * n_points
+    :data:`FILES_SECONDS_PER_POINT` a point, :data:`FILES_POOLED_FRACTION` of that on more than one worker."""
+    return (FILES_SECONDS + FILES_SECONDS_PER_POINT * n_points) * (FILES_POOLED_FRACTION if workers > 1 else 1.0)
 
 
 def plan(estimate: dict, workers: int, done: dict, n_points: int) -> dict:
@@ -163,7 +167,7 @@ def plan(estimate: dict, workers: int, done: dict, n_points: int) -> dict:
         chart = estimate["chart"] / workers
     else:  # the whole system: no widening test; the chart call's own cost (modes, tongue table, labels) is serial
         todo, chart = {}, estimate["build"] + estimate["chart"] / workers
-    todo.update({"chart": chart, "files": files_seconds(n_points)})
+    todo.update({"chart": chart, "files": files_seconds(n_points, workers)})
     return {"done": done, "todo": todo, "total": sum(done.values()) + sum(todo.values())}
 
 

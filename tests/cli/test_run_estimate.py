@@ -18,8 +18,9 @@ class _Tty(io.StringIO):
 def test_the_estimate_names_the_parts_done_and_to_come_and_a_long_run_asks(monkeypatch):
     estimate = {"build": 0.0, "widening": 200.0, "chart": 1180.0, "pilot_seconds": 3.0}
     p = plan(estimate, workers=2, done={"start-up": 1.0, "model build": 2.0, "pilot": 3.0}, n_points=9600)
-    assert p["todo"] == {"widening test": 100.0, "chart": 590.0, "files": files_seconds(9600)}
-    assert p["total"] == pytest.approx(6.0 + 100.0 + 590.0 + files_seconds(9600))
+    assert p["todo"] == {"widening test": 100.0, "chart": 590.0, "files": files_seconds(9600, 2)}
+    assert p["total"] == pytest.approx(6.0 + 100.0 + 590.0 + files_seconds(9600, 2))
+    assert files_seconds(9600, 2) < files_seconds(9600, 1)  # a worker draws the figure beside the tables
     out = io.StringIO()
     monkeypatch.setattr("sys.stdin", _Tty())
     asked = []
@@ -27,7 +28,7 @@ def test_the_estimate_names_the_parts_done_and_to_come_and_a_long_run_asks(monke
     with pytest.raises(_longrun.RunDeclined, match="--yes"):
         _longrun.confirm(p, 9600, 2, assume_yes=False, stream=out)
     text = out.getvalue()
-    total, files = _longrun.duration(p["total"]), _longrun.duration(files_seconds(9600))
+    total, files = _longrun.duration(p["total"]), _longrun.duration(files_seconds(9600, 2))
     assert text.startswith(f"estimated time: {total} in all for 9,600 points on 2 worker(s) (so far 6 s: start-up 1 s, "
                            f"model build 2 s, pilot 3 s; to come, from a pilot: widening test 1.7 min, chart 9.8 min, "
                            f"files {files})")
@@ -42,7 +43,7 @@ def test_a_short_run_does_not_ask_and_the_log_sets_estimate_against_time_taken(m
     _longrun.confirm(p, 100, 1, assume_yes=False, stream=io.StringIO())
     text = took_text(p, {"start-up": 1.0, "widening test": 4.0, "chart": 22.0, "files": 1.0})
     whole = plan({"build": 0.5, "widening": 0.0, "chart": 20.0}, workers=2, done={}, n_points=100)  # no widening test
-    assert whole["todo"] == {"chart": 10.5, "files": files_seconds(100)}
+    assert whole["todo"] == {"chart": 10.5, "files": files_seconds(100, 2)}
     assert text.startswith(f"estimated {p['total']:.1f} s in all before the run; took 28.0 s (start-up 1.0, "
                            "widening test 4.0 (est. 4.5), chart 22.0 (est. 20.0), files 1.0 (est.")
 
