@@ -180,3 +180,24 @@ def test_stiff_ring_reproduces_rigid_ring_lumped_model():
     assert 0.08 < errs[1] / errs[0] < 0.12  # 1/p
     limit = (10 * ws[1] - ws[0]) / 9
     assert np.max(np.abs(limit / lumped - 1)) < 0.1 * errs[1]  # what remains is O(1/p^2)
+
+
+def test_a_model_at_rest_only_is_named_at_rest_and_has_no_campbell_diagram():
+    """The FE/CM comparison model (ring_inertia = 'relative', Table 1) exists at rest only: its modes are named at
+    rest, each degenerate pair's lower phase index first, and the Campbell command is refused with that reason."""
+    from instab import catalog
+    from instab.gears.elastic.loci import named_modes
+
+    model = load_builtin("wang_parker_2021_table1")
+    assert not model.spins and BASE.spins
+    named = named_modes(model, 0.0, 0.0)
+    number = {name: int(name[1:]) for name in named.names}
+    pairs = [(a, b) for a in range(named.modes.n_modes) for b in range(a + 1, named.modes.n_modes)
+             if abs(named.modes.omega[a] - named.modes.omega[b]) <= 1e-9 * named.modes.omega[a]]
+    assert pairs
+    for a, b in pairs:
+        lo, hi = sorted((a, b), key=lambda i: named.d[i])
+        assert number[named.names[lo]] + 1 == number[named.names[hi]]
+    shipped = {path.name: path for path, _ in catalog.shipped_files()}
+    reason = catalog.load(shipped["wang_parker_2021_table1.toml"]).unsupported("campbell")
+    assert reason and "ring_inertia" in reason

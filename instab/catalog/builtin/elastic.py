@@ -130,6 +130,9 @@ class ElasticRingModel(Model):
         del out["convergence"]
         if self._case is not None:  # the interference diagram needs the excitation
             del out["safe"]
+        if not self.gear.spins:
+            out["campbell"] = ("this model's ring inertia is relative to the ring body (ring_inertia = 'relative', "
+                               "Wang & Parker 2021 Sec. 2.2's zero-speed FE/CM comparison): it has no speed to sweep")
         return out
 
     def mistunable(self) -> tuple:

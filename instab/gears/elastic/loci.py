@@ -17,6 +17,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from ...campbell import SpeedLoci
+from ...resonance import CLUSTER_RTOL, frequency_clusters
 from ..cyclic import phase_indices
 from ..naming import NamedModes
 from .classify import classify, pure_modes
@@ -43,11 +44,19 @@ def paper_keys(model, n_curves: int | None = None, delta: float = REFERENCE_DELT
     """``(d, rank within d)`` of the paper's modes 1, 2, ... (the lowest ``n_curves``, default all).
 
     Read in ascending order at ring speed ``-delta`` (dimensionless), carrier at rest: the zero-speed order, with
-    degenerate partners ordered as they split at negative ring speed.
+    degenerate partners ordered as they split at negative ring speed. A model that exists at rest only
+    (:attr:`~instab.gears.elastic.ElasticPlanetary.spins` false) is read at rest, degenerate partners by ascending d.
     """
-    w0, _, groups0, _ = _by_class(model, 0.0, model.speed_rad_s(-delta))
+    spins = model.spins
+    w0, cls, groups0, _ = _by_class(model, 0.0, model.speed_rad_s(-delta) if spins else 0.0)
     rank = {i: (d, k) for d, idx in groups0.items() for k, i in enumerate(idx)}
-    return [rank[i] for i in np.argsort(w0, kind="stable")[:n_curves]]
+    order = np.argsort(w0, kind="stable")
+    if not spins:  # a degenerate pair's frequencies differ by round-off only: the lower d first
+        level = np.empty(w0.size)
+        for group in frequency_clusters(w0, CLUSTER_RTOL):
+            level[group] = w0[group].min()
+        order = np.lexsort((cls.phase_index, level))
+    return [rank[i] for i in order[:n_curves]]
 
 
 def named_modes(model, carrier_speed: float, ring_speed: float, keys=None) -> NamedModes:

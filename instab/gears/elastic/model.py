@@ -126,6 +126,12 @@ class ElasticPlanetary:
     # -- layout -----------------------------------------------------------------------------------------------
 
     @property
+    def spins(self) -> bool:
+        """The model runs at speed: not the zero-speed FE/CM comparison (``ring_inertia = "relative"``, the ring's
+        inertia relative to the ring body's rigid motion; Wang & Parker 2021 Sec. 2.2), which exists at rest only."""
+        return self.options.ring_inertia != "relative"
+
+    @property
     def n_planets(self) -> int:
         return self.planets.n
 
@@ -336,7 +342,7 @@ class ElasticPlanetary:
         for name, val in (("carrier_speed", carrier_speed), ("ring_speed", ring_speed)):
             if not np.isfinite(val):
                 raise ModelError(f"{name} must be finite; got {val!r}")
-        if self.options.ring_inertia == "relative" and (carrier_speed or ring_speed):
+        if not self.spins and (carrier_speed or ring_speed):
             raise ModelError(f"ring_inertia='relative' is the zero-speed FE/CM comparison (paper Sec. 2.2); got "
                              f"carrier_speed={carrier_speed!r}, ring_speed={ring_speed!r} rad/s")
         M, G, Kc = kinetic_matrices(self._kinetic_terms(carrier_speed, ring_speed), self.n_full)
