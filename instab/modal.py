@@ -188,22 +188,15 @@ def modes(system, rigid_tol: float = 1e-10) -> Modes:
         return _modes_general(system, rigid_tol)
     Lm = np.linalg.cholesky(M)
     F = _stiffness_factor(K, n - int(np.count_nonzero(zero)))
-    X = sla.solve_triangular(Lm, F, lower=True)  # Lm^-1 F
     r = F.shape[1]
-    H = np.zeros((n + r, n + r))
-    H[:n, :n] = -sla.solve_triangular(Lm, sla.solve_triangular(Lm, G, lower=True).T, lower=True).T
-    H[:n, n:] = -X
-    H[n:, :n] = X.T
-    H = 0.5 * (H - H.T)
-    om, Y = np.linalg.eigh(-1j * H)
+    om, Y = np.linalg.eigh(-1j * hermitian_form(Lm, F, G))
     if r == n:
         # K0 > 0: H is nonsingular and its n positive eigenvalues are all modes, however slow
         pos = np.arange(n + r) >= n
     else:
         pos = om > np.sqrt(rigid_tol) * np.sqrt(scale)
     om_p = om[pos]
-    # y = [Lm^T q'; F^T q] and q' = j w u  =>  u = Lm^-T y_1 / (j w)
-    U = _fix_phase(sla.solve_triangular(Lm.T, Y[:n, pos], lower=False) / (1j * om_p)[None, :])
+    U = _fix_phase(form_shapes(Lm, Y[:n, pos], om_p))
     Z = V[:, zero]  # rigid-body modes: null space of K0 (M-orthonormal)
     omega = np.concatenate([np.zeros(Z.shape[1]), om_p])
     shapes = np.concatenate([Z.astype(complex), U], axis=1)
@@ -212,6 +205,25 @@ def modes(system, rigid_tol: float = 1e-10) -> Modes:
     growth = np.zeros(omega.size)
     res = _residuals(system, 1j * omega, shapes)
     return Modes(omega, shapes, krein, growth, rigid, res, "hermitian", system.labels)
+
+
+def hermitian_form(Lm: np.ndarray, F: np.ndarray, G: np.ndarray) -> np.ndarray:
+    """The skew-Hermitian generator ``H`` of ``y = [Lm^H q'; F^H q]`` for ``M q'' + G q' + K q = 0`` with
+    ``M = Lm Lm^H`` (Cholesky) and ``K = F F^H``: ``y' = H y``, ``H = [[-Lm^-1 G Lm^-H, -Lm^-1 F], [(Lm^-1 F)^H, 0]]``;
+    the modes' frequencies are the eigenvalues of the Hermitian ``-j H`` (real or complex Hermitian M, K, skew G)."""
+    n, r = Lm.shape[0], F.shape[1]
+    X = sla.solve_triangular(Lm, F, lower=True)  # Lm^-1 F
+    H = np.zeros((n + r, n + r), dtype=np.result_type(Lm, F, G))
+    H[:n, :n] = -sla.solve_triangular(Lm, sla.solve_triangular(Lm, G, lower=True).conj().T, lower=True).conj().T
+    H[:n, n:] = -X
+    H[n:, :n] = X.conj().T
+    return 0.5 * (H - H.conj().T)
+
+
+def form_shapes(Lm: np.ndarray, Y1: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """Mode shapes from the velocity part ``Y1`` of eigenvectors of :func:`hermitian_form`: ``y_1 = Lm^H q'`` and
+    ``q' = j w u``, so ``u = Lm^-H y_1 / (j w)``."""
+    return sla.solve_triangular(Lm.conj().T, Y1, lower=False) / (1j * omega)[None, :]
 
 
 def _stiffness_factor(K: np.ndarray, rank: int) -> np.ndarray:

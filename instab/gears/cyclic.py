@@ -24,7 +24,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from ..floquet.cyclic import PhaseBlock, phase_index_blocks
-from ..modal import Modes, _fix_phase, _residuals
+from ..modal import Modes, _fix_phase, _residuals, form_shapes, hermitian_form
 from ..resonance import CLUSTER_RTOL, frequency_clusters
 
 __all__ = ["CLUSTER_RTOL", "PhaseBlock", "category_of", "label_symmetry_operator",
@@ -146,18 +146,11 @@ def pure_modes_by_blocks(system, R: np.ndarray, n_planets: int, tol: float = SYM
         return None
     omegas, shapes = [], []
     for blk in blocks:
-        Lm, F = np.linalg.cholesky(blk.M), np.linalg.cholesky(blk.K0)
-        n = blk.M.shape[0]
-        X = sla.solve_triangular(Lm, F, lower=True)  # Lm^-1 F
-        H = np.zeros((2 * n, 2 * n), dtype=complex)  # y = [Lm^H q'; F^H q]: y' = H y, H skew-Hermitian
-        H[:n, :n] = -sla.solve_triangular(Lm, sla.solve_triangular(Lm, blk.G, lower=True).conj().T,
-                                          lower=True).conj().T
-        H[:n, n:], H[n:, :n] = -X, X.conj().T
-        om, Y = np.linalg.eigh(-1j * (0.5 * (H - H.conj().T)))
+        Lm = np.linalg.cholesky(blk.M)
+        om, Y = np.linalg.eigh(-1j * hermitian_form(Lm, np.linalg.cholesky(blk.K0), blk.G))
         pos = om > 0
-        u = sla.solve_triangular(Lm.conj().T, Y[:n, pos], lower=False) / (1j * om[pos])[None, :]
         omegas.append(om[pos])
-        shapes.append(blk.basis @ u)
+        shapes.append(blk.basis @ form_shapes(Lm, Y[:blk.M.shape[0], pos], om[pos]))
     omega, U = np.concatenate(omegas), np.concatenate(shapes, axis=1)
     order = np.argsort(omega, kind="stable")
     omega, U = omega[order], _fix_phase(U[:, order])
