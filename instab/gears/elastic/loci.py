@@ -50,8 +50,9 @@ def paper_keys(model, n_curves: int | None = None, delta: float = REFERENCE_DELT
     spins = model.spins
     w0, cls, groups0, _ = _by_class(model, 0.0, model.speed_rad_s(-delta) if spins else 0.0)
     rank = {i: (d, k) for d, idx in groups0.items() for k, i in enumerate(idx)}
-    order = np.argsort(w0, kind="stable")
-    if not spins:  # a degenerate pair's frequencies differ by round-off only: the lower d first
+    if spins:
+        order = np.argsort(w0, kind="stable")
+    else:  # a degenerate pair's frequencies differ by round-off only: the lower d first
         level = np.empty(w0.size)
         for group in frequency_clusters(w0, CLUSTER_RTOL):
             level[group] = w0[group].min()
